@@ -1,0 +1,41 @@
+"""Rigid and affine transforms of meshes, with normals carried by the inverse transpose."""
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+
+from filters.constants import SINGULAR_DETERMINANT
+
+
+def transform(mesh: pv.PolyData, matrix: np.ndarray) -> pv.PolyData:
+    """Return a copy of ``mesh`` with points mapped by the 4x4 affine ``matrix``.
+
+    Point normals (``point_data["Normals"]``) and cell normals are mapped by the inverse
+    transpose of the upper-left 3x3 block and renormalised (the seeds' "Transforming
+    Normals": ``n_new = T^-T n``). A mirroring matrix (negative determinant) also reverses
+    the face winding so that the right-handed face normals keep pointing outwards.
+
+    Raises ``ValueError`` for a singular or non-finite matrix.
+    """
+    m = np.asarray(matrix, dtype=np.float64)
+    if m.shape != (4, 4) or not np.all(np.isfinite(m)):
+        raise ValueError("transform matrix must be a finite 4x4 array")
+    linear = m[:3, :3]
+    det = float(np.linalg.det(linear))
+    scale = float(np.abs(linear).max()) or 1.0
+    if abs(det) <= SINGULAR_DETERMINANT * scale**3:
+        raise ValueError(f"transform matrix is singular (determinant {det:.3g}); a scale of 0 flattens the mesh")
+    out = mesh.copy(deep=True)
+    points = np.asarray(mesh.points, dtype=np.float64)
+    out.points = points @ linear.T + m[:3, 3]
+    normal_matrix = np.linalg.inv(linear).T
+    for data in (out.point_data, out.cell_data):
+        if "Normals" in data:
+            n = np.asarray(data["Normals"], dtype=np.float64) @ normal_matrix.T
+            length = np.linalg.norm(n, axis=1, keepdims=True)
+            n = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+            data["Normals"] = n.astype(np.float32)
+            data.active_normals_name = "Normals"
+    if det < 0 and out.n_cells > 0:
+        out.flip_faces(inplace=True)  # keeps the (already transformed) normals as they are
+    return out
