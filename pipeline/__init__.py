@@ -1,0 +1,16 @@
+"""shadepipe: classic local illumination through VTK shader replacements, off-screen.
+
+Public API (SPEC §5): :func:`load` → :class:`Scene` (``render()``, ``plotter()``), and
+:func:`apply_material` for any PyVista/VTK actor.
+"""
+import os as _os
+
+# Choose VTK's EGL window before VTK is first imported: otherwise the wheel tries X first and
+# prints "bad X server connection" without a display (FACTS.md). Pixels are identical.
+if not _os.environ.get("DISPLAY"):
+    _os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+
+from pipeline.errors import PipelineError, Problem, ShaderCompileError  # noqa: E402
+from pipeline.scene import Scene, load  # noqa: E402
+
+__all__ = ["PipelineError", "Problem", "Scene", "ShaderCompileError", "load"]

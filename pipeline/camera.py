@@ -1,0 +1,69 @@
+"""The camera of a scene (SPEC §3): given, or fitted to the scene's bounds as VTK would.
+
+The same :class:`Camera` drives the VTK renderer and the float64 reference renderer, so both
+see the scene through identical rays.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from pipeline.config.schema import CameraConfig
+
+
+@dataclass(frozen=True)
+class Camera:
+    position: np.ndarray
+    focal_point: np.ndarray
+    view_up: np.ndarray
+    parallel: bool
+    view_angle: float  # degrees, vertical
+    parallel_scale: float
+
+    def view_matrix(self) -> np.ndarray:
+        """World-to-view 4x4 matrix: the camera at the origin looking along −z, y up (VTK's)."""
+        z = self.position - self.focal_point
+        z = z / np.linalg.norm(z)
+        x = np.cross(self.view_up, z)
+        x = x / np.linalg.norm(x)
+        y = np.cross(z, x)
+        m = np.eye(4)
+        m[:3, :3] = np.stack([x, y, z])
+        m[:3, 3] = -m[:3, :3] @ self.position
+        return m
+
+
+def fit_camera(cfg: CameraConfig, bounds: np.ndarray, aspect: float) -> Camera:
+    """Resolve a camera config against scene ``bounds`` (xmin, xmax, ymin, ymax, zmin, zmax).
+
+    Omitted fields are fitted as ``vtkRenderer.ResetCamera`` does: the focal point at the
+    centre of the bounds, the camera on +z of it at the distance where the bounding sphere
+    fills the view angle (narrowed for portrait windows), ``parallel_scale`` the radius.
+    """
+    b = np.asarray(bounds, dtype=np.float64).reshape(3, 2)
+    centre = b.mean(axis=1)
+    radius = 0.5 * float(np.linalg.norm(b[:, 1] - b[:, 0])) or 0.5
+    focal = np.asarray(cfg.focal_point, dtype=np.float64) if cfg.focal_point is not None else centre
+    up = np.asarray(cfg.view_up, dtype=np.float64)
+    if cfg.position is not None:
+        position = np.asarray(cfg.position, dtype=np.float64)
+    else:
+        half = math.radians(cfg.view_angle) / 2
+        if aspect < 1:
+            half = math.atan(math.tan(half) * aspect)
+        position = focal + np.array([0.0, 0.0, radius / math.sin(half)])
+    forward = focal - position
+    if np.linalg.norm(forward) == 0:
+        raise ValueError("camera.position and camera.focal_point coincide")
+    if np.linalg.norm(np.cross(forward, up)) <= 1e-12 * np.linalg.norm(forward) * np.linalg.norm(up):
+        raise ValueError("camera.view_up is parallel to the viewing direction")
+    return Camera(
+        position=position,
+        focal_point=focal,
+        view_up=up / np.linalg.norm(up),
+        parallel=cfg.projection == "parallel",
+        view_angle=cfg.view_angle,
+        parallel_scale=cfg.parallel_scale if cfg.parallel_scale is not None else radius,
+    )

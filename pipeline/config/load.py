@@ -1,0 +1,225 @@
+"""Reading a pipeline file (or a mapping) into a validated :class:`PipelineConfig`.
+
+Every problem is reported at once, as ``file:line field.path: what was expected``.
+"""
+from __future__ import annotations
+
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pydantic
+import yaml
+
+from pipeline.config.lines import line_of, load_yaml_with_lines
+from pipeline.config.schema import CrossFieldError, PipelineConfig
+from pipeline.errors import PipelineError, Problem
+from pipeline.lighting import MODELS, get_model
+from pipeline.lights import LIGHT_TYPES
+
+#: Keys whose value is a union tagged by one of its own keys; pydantic puts the tag in the
+#: error location, which the user never wrote, so it is dropped from reported paths.
+_TAGGED = {"material", "source"}
+
+
+@dataclass(frozen=True)
+class LoadedConfig:
+    """A validated pipeline file and where it came from."""
+
+    config: PipelineConfig
+    source: str  # file name as given, or "<dict>"
+    base_dir: Path  # relative paths in the file are resolved against this
+    lines: dict = field(default_factory=dict)  # field path -> line, empty for a mapping
+
+    def problem(self, path: tuple, message: str) -> Problem:
+        """A :class:`Problem` at field ``path`` of this file, with its line."""
+        return Problem(self.source, format_path(path), message, line_of(self.lines, path))
+
+
+def load_config(spec: str | Path | dict) -> LoadedConfig:
+    """Validate a pipeline file path or an already-parsed mapping; raise :class:`PipelineError`."""
+    if isinstance(spec, dict):
+        return _validate(spec, {}, "<dict>", Path.cwd())
+    path = Path(spec)
+    source = str(spec)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise PipelineError([Problem(source, "", "pipeline file not found")]) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise PipelineError([Problem(source, "", f"cannot read pipeline file: {exc}")]) from None
+    try:
+        data, lines = load_yaml_with_lines(text)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = mark.line + 1 if mark else None
+        raise PipelineError([Problem(source, "", f"not valid YAML: {exc.problem or exc}", line)]) from None
+    except yaml.YAMLError as exc:
+        raise PipelineError([Problem(source, "", f"not valid YAML: {exc}")]) from None
+    return _validate(data, lines, source, path.resolve().parent)
+
+
+def _validate(data: Any, lines: dict, source: str, base_dir: Path) -> LoadedConfig:
+    if not isinstance(data, dict):
+        raise PipelineError([Problem(source, "", "a pipeline file is a mapping with at least 'objects'", 1)])
+    try:
+        config = PipelineConfig.model_validate(data)
+    except pydantic.ValidationError as exc:
+        raise PipelineError(_problems(exc, data, lines, source)) from None
+    return LoadedConfig(config, source, base_dir, lines)
+
+
+def _problems(exc: pydantic.ValidationError, data: Any, lines: dict, source: str) -> list[Problem]:
+    problems = []
+    for err in exc.errors():
+        loc = _user_loc(err["loc"])
+        cause = err.get("ctx", {}).get("error")
+        if isinstance(cause, CrossFieldError):
+            for path, message in cause.problems:
+                problems.append(Problem(source, path, message, line_of(lines, _parse_path(path))))
+            continue
+        problems.append(Problem(source, format_path(loc), _message(err, loc, data), line_of(lines, loc)))
+    return problems
+
+
+def _user_loc(loc: tuple) -> tuple:
+    """Drop the union tags pydantic inserts after tagged keys and list items of lights."""
+    out: list = []
+    skip = False
+    for i, part in enumerate(loc):
+        if skip:
+            skip = False
+            if isinstance(part, str) and (part in MODELS or part in LIGHT_TYPES or _is_source_tag(part)):
+                continue
+        out.append(part)
+        if part in _TAGGED or (isinstance(part, int) and i > 0 and loc[i - 1] == "lights" and len(out) == 2):
+            skip = True
+    return tuple(out)
+
+
+def _is_source_tag(part: str) -> bool:
+    return part in {"sphere", "cube", "cylinder", "cone", "torus", "plane", "file"}
+
+
+def format_path(loc: tuple) -> str:
+    """``('objects', 0, 'material')`` → ``objects[0].material``."""
+    text = ""
+    for part in loc:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text
+
+
+def _parse_path(path: str) -> tuple:
+    parts: list = []
+    for token in path.replace("]", "").replace("[", ".").split("."):
+        if token:
+            parts.append(int(token) if token.isdigit() else token)
+    return tuple(parts)
+
+
+def _message(err: dict, loc: tuple, data: Any) -> str:
+    kind, ctx, value = err["type"], err.get("ctx", {}), err.get("input")
+    if kind == "missing":
+        return "required field is missing"
+    if kind == "extra_forbidden":
+        allowed = _allowed_keys(loc[:-1], data)
+        return f"unknown key {loc[-1]!r}" + (f"; expected one of: {', '.join(allowed)}" if allowed else "")
+    if kind in ("greater_than_equal", "greater_than", "less_than_equal", "less_than"):
+        op = {"greater_than_equal": ">=", "greater_than": ">", "less_than_equal": "<=", "less_than": "<"}[kind]
+        bound = next(iter(ctx.values()))
+        return f"must be {op} {bound}, got {value!r}"
+    if kind == "literal_error":
+        return f"expected {ctx['expected']}, got {value!r}"
+    if kind in ("union_tag_invalid", "union_tag_not_found"):
+        return _tag_message(kind, ctx, loc)
+    if kind == "too_short" and loc == ("objects",):
+        return "a scene needs at least one object"
+    if kind == "value_error":
+        return str(ctx.get("error", err["msg"]))
+    if kind == "finite_number":
+        return f"must be a finite number, got {value!r}"
+    message = err["msg"].replace("Input should be", "must be")
+    if value is not None and not isinstance(value, (dict, list)) and kind != "model_type":
+        message += f", got {value!r}"
+    return message
+
+
+def _tag_message(kind: str, ctx: dict, loc: tuple) -> str:
+    tag = ctx.get("tag")
+    if loc and loc[-1] == "material":
+        if kind == "union_tag_not_found":
+            return f"a material needs 'model', one of: {', '.join(MODELS)}"
+        try:
+            get_model(str(tag))
+        except ValueError as exc:
+            return str(exc)
+    if "lights" in loc:
+        if kind == "union_tag_not_found":
+            return f"a light needs 'type', one of: {', '.join(LIGHT_TYPES)}"
+        return f"unknown light type {tag!r}; choose from {', '.join(LIGHT_TYPES)}"
+    return f"expected one of {ctx.get('expected_tags')}"
+
+
+def _allowed_keys(loc: tuple, data: Any) -> list[str]:
+    """The keys the schema accepts at ``loc``, following the file's own union tags."""
+    node: Any = PipelineConfig
+    value = data
+    for part in loc:
+        value = value[part] if isinstance(value, (dict, list)) and _has(value, part) else None
+        node = _field_type(node, part) if isinstance(part, str) else _item_type(node)
+        node = _resolve_union(node, value)
+        if node is None:
+            return []
+    if isinstance(node, type) and issubclass(node, pydantic.BaseModel):
+        return list(node.model_fields)
+    return []
+
+
+def _has(container, key) -> bool:
+    return key in container if isinstance(container, dict) else isinstance(key, int) and 0 <= key < len(container)
+
+
+def _strip(tp):
+    while typing.get_origin(tp) is typing.Annotated:
+        tp = typing.get_args(tp)[0]
+    return tp
+
+
+def _field_type(model, name: str):
+    if isinstance(model, type) and issubclass(model, pydantic.BaseModel) and name in model.model_fields:
+        return model.model_fields[name].annotation
+    return None
+
+
+def _item_type(tp):
+    tp = _strip(tp)
+    args = [a for a in typing.get_args(tp) if a is not type(None)]
+    if typing.get_origin(tp) is list:
+        return args[0]
+    if typing.get_origin(tp) in (typing.Union, getattr(__import__("types"), "UnionType", None)):
+        for arg in args:
+            if typing.get_origin(_strip(arg)) is list:
+                return typing.get_args(_strip(arg))[0]
+    return None
+
+
+def _resolve_union(tp, value):
+    tp = _strip(tp)
+    if tp is None:
+        return None
+    args = [_strip(a) for a in typing.get_args(tp) if a is not type(None)]
+    if not args or typing.get_origin(tp) in (list, tuple):
+        return tp
+    models = [a for a in args if isinstance(a, type) and issubclass(a, pydantic.BaseModel)]
+    if len(models) == 1:
+        return models[0]
+    if isinstance(value, dict):
+        for model in models:
+            for key in ("model", "type", "primitive"):
+                field = model.model_fields.get(key)
+                if field is not None and value.get(key) in typing.get_args(field.annotation):
+                    return model
+            if "file" in value and "file" in model.model_fields:
+                return model
+    return None

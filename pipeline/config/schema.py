@@ -1,0 +1,252 @@
+"""The version-1 pipeline-file schema (SPEC §3), as pydantic models.
+
+Every node forbids unknown keys. Materials are a union tagged by ``model`` (each model's own
+parameter class, :mod:`pipeline.lighting`), lights a union tagged by ``type``
+(:mod:`pipeline.lights`), sources a union of primitives tagged by ``primitive`` and mesh files.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import Discriminator, Field, Tag, field_validator, model_validator
+
+from pipeline.colors import Color
+from pipeline.config.types import ColorField, Direction, StrictModel, Vec3
+from pipeline.lighting import MODELS
+from pipeline.lights import DirectionalLight, PointLight, SpotLight
+
+WHITE = Color.from_encoded((1.0, 1.0, 1.0))
+BLACK = Color.from_encoded((0.0, 0.0, 0.0))
+Resolution = Annotated[int, Field(ge=3, le=4096)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+
+
+class RenderConfig(StrictModel):
+    size: tuple[Annotated[int, Field(ge=1, le=16384)], Annotated[int, Field(ge=1, le=16384)]] = Field(
+        (640, 480), description="width, height in pixels"
+    )
+    background: ColorField = Field(WHITE, description="not lit; written as given")
+    color_space: Literal["linear", "display"] = Field(
+        "linear", description="linear: shade in linear RGB, sRGB-encode the result; display: VTK's legacy"
+    )
+    samples: Literal[0, 2, 4, 8] = Field(0, description="MSAA samples; 0 = off (bit-identical output)")
+    output: str | None = Field(None, description="PNG path, relative to the pipeline file; the CLI's -o wins")
+
+
+class CameraConfig(StrictModel):
+    position: Vec3 | None = Field(None, description="omitted: fitted to the scene along +z of the focal point")
+    focal_point: Vec3 | None = Field(None, description="omitted: the centre of the scene's bounds")
+    view_up: Direction = (0.0, 1.0, 0.0)
+    projection: Literal["perspective", "parallel"] = "perspective"
+    view_angle: float = Field(30.0, gt=0, lt=180, allow_inf_nan=False, description="vertical field of view, degrees")
+    parallel_scale: Positive | None = Field(None, description="half the viewport height (parallel); omitted: fitted")
+
+
+class AmbientConfig(StrictModel):
+    color: ColorField = WHITE
+    intensity: float = Field(0.0, ge=0, allow_inf_nan=False)
+
+
+LightConfig = Annotated[Union[DirectionalLight, PointLight, SpotLight], Field(discriminator="type")]
+
+
+class Sphere(StrictModel):
+    primitive: Literal["sphere"]
+    radius: Positive = 0.5
+    resolution: Resolution = 30
+
+
+class Cube(StrictModel):
+    primitive: Literal["cube"]
+    size: Positive = 1.0
+
+
+class Cylinder(StrictModel):
+    primitive: Literal["cylinder"]
+    radius: Positive = 0.5
+    height: Positive = 1.0
+    resolution: Resolution = 100
+    direction: Direction = (1.0, 0.0, 0.0)
+    capping: bool = True
+
+
+class Cone(StrictModel):
+    primitive: Literal["cone"]
+    radius: Positive = 0.5
+    height: Positive = 1.0
+    resolution: Resolution = 6
+    direction: Direction = (1.0, 0.0, 0.0)
+    capping: bool = True
+
+
+class Torus(StrictModel):
+    primitive: Literal["torus"]
+    ring_radius: Positive = 1.0
+    cross_section_radius: Positive = 0.2
+    resolution: Resolution = 50
+
+
+class Plane(StrictModel):
+    primitive: Literal["plane"]
+    size: Positive = 1.0
+    resolution: Resolution = 10
+
+
+class MeshFile(StrictModel):
+    file: str = Field(description="mesh path (.ply .obj .stl .vtk .vtp .off), relative to the pipeline file")
+    package: str | None = Field(
+        None, description="read `file` from inside this installed Python package (e.g. pyvista)"
+    )
+
+
+def _source_tag(value: Any) -> str | None:
+    if isinstance(value, dict):
+        return "file" if "file" in value else value.get("primitive")
+    return getattr(value, "primitive", "file" if isinstance(value, MeshFile) else None)
+
+
+Source = Annotated[
+    Union[
+        Annotated[Sphere, Tag("sphere")],
+        Annotated[Cube, Tag("cube")],
+        Annotated[Cylinder, Tag("cylinder")],
+        Annotated[Cone, Tag("cone")],
+        Annotated[Torus, Tag("torus")],
+        Annotated[Plane, Tag("plane")],
+        Annotated[MeshFile, Tag("file")],
+    ],
+    Discriminator(
+        _source_tag,
+        custom_error_type="source",
+        custom_error_message="expected {primitive: sphere|cube|cylinder|cone|torus|plane, ...} or {file: PATH}",
+    ),
+]
+
+
+class TransformConfig(StrictModel):
+    scale: Vec3 = (1.0, 1.0, 1.0)
+    rotate: Vec3 = Field((0.0, 0.0, 0.0), description="degrees about x, then y, then z")
+    translate: Vec3 = (0.0, 0.0, 0.0)
+
+    @field_validator("scale")
+    @classmethod
+    def _no_zero_scale(cls, v):
+        if any(c == 0 for c in v):
+            raise ValueError("scale components must be non-zero (a zero scale flattens the mesh)")
+        return v
+
+
+class CleanParams(StrictModel):
+    tolerance: float = Field(0.0, ge=0, allow_inf_nan=False, description="merge distance, world units")
+
+
+class NormalsParams(StrictModel):
+    crease_angle: float = Field(30.0, ge=0, le=180, allow_inf_nan=False, description="degrees; 180 never splits")
+    weighting: Literal["uniform", "area", "angle", "max"] = "angle"
+
+
+FILTERS: dict[str, type[StrictModel]] = {"clean": CleanParams, "normals": NormalsParams}
+
+
+class FilterStep(StrictModel):
+    """One ``filters:`` entry: a mapping with exactly one key, the filter's name."""
+
+    clean: CleanParams | None = None
+    normals: NormalsParams | None = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _one_filter(cls, value):
+        if isinstance(value, str):
+            value = {value: None}
+        if not isinstance(value, dict) or len(value) != 1:
+            raise ValueError(f"each filter is a mapping with one key, one of {', '.join(FILTERS)}")
+        (name, params), = value.items()
+        if name not in FILTERS:
+            raise ValueError(f"unknown filter {name!r}; choose from {', '.join(FILTERS)}")
+        return {name: params if params is not None else {}}
+
+    @property
+    def name(self) -> str:
+        return next(iter(self.model_fields_set))
+
+    @property
+    def params(self) -> StrictModel:
+        return getattr(self, self.name)
+
+
+class EdgesConfig(StrictModel):
+    silhouette: bool = False
+    crease: bool = False
+    color: ColorField = BLACK
+    width: Positive = 1.0
+
+    @model_validator(mode="after")
+    def _not_yet(self):
+        if self.silhouette or self.crease:
+            raise ValueError("edge lines are not implemented yet")
+        return self
+
+
+Material = Annotated[Union[tuple(m.Params for m in MODELS.values())], Field(discriminator="model")]
+
+
+class ObjectConfig(StrictModel):
+    name: str | None = None
+    source: Source
+    transform: TransformConfig = TransformConfig()
+    filters: list[FilterStep] = Field(default_factory=list, description="run in order")
+    interpolation: Literal["flat", "gouraud", "phong"] = "phong"
+    two_sided: bool = False
+    lights: list[str] | None = Field(None, description="names of the lights that reach this object; omitted = all")
+    material: Material = Field(default_factory=lambda: MODELS["lambert"].Params(model="lambert"))
+    edges: EdgesConfig = EdgesConfig()
+
+    @field_validator("interpolation")
+    @classmethod
+    def _not_yet(cls, v):
+        if v != "phong":
+            raise ValueError(f"interpolation {v!r} is not implemented yet; use phong")
+        return v
+
+
+#: The light a scene gets when it names no ``lights`` at all: a headlight, as in VTK.
+HEADLIGHT = DirectionalLight(type="directional", name="headlight", direction=(0.0, 0.0, -1.0), frame="camera")
+
+
+class PipelineConfig(StrictModel):
+    version: Literal[1] = 1
+    render: RenderConfig = RenderConfig()
+    camera: CameraConfig = CameraConfig()
+    ambient: AmbientConfig = AmbientConfig()
+    lights: list[LightConfig] = Field(
+        default_factory=lambda: [HEADLIGHT],
+        description="omitted: one camera-frame headlight; [] for none",
+    )
+    objects: list[ObjectConfig] = Field(min_length=1)
+
+    @model_validator(mode="after")
+    def _light_links(self):
+        names = [light.name for light in self.lights if light.name is not None]
+        problems = [
+            (f"lights[{i}].name", f"light name {light.name!r} is used twice")
+            for i, light in enumerate(self.lights)
+            if light.name is not None and names.count(light.name) > 1
+        ]
+        known = ", ".join(names) or "none"
+        for i, obj in enumerate(self.objects):
+            for j, name in enumerate(obj.lights or []):
+                if name not in names:
+                    problems.append((f"objects[{i}].lights[{j}]", f"unknown light {name!r}; lights named in this file: {known}"))
+        if problems:
+            raise CrossFieldError(problems)
+        return self
+
+
+class CrossFieldError(ValueError):
+    """Errors found across fields (light links), each with its own field path."""
+
+    def __init__(self, problems: list[tuple[str, str]]):
+        self.problems = problems
+        super().__init__("; ".join(f"{path}: {message}" for path, message in problems))

@@ -1,0 +1,58 @@
+"""Field types shared by the pipeline-file schema and the lighting models' parameters."""
+from __future__ import annotations
+
+import math
+from typing import Annotated
+
+from pydantic import BaseModel, ConfigDict, PlainValidator, WithJsonSchema, AfterValidator
+
+from pipeline.colors import Color, parse_color
+
+
+class StrictModel(BaseModel):
+    """Base of every schema node: unknown keys are errors, values are immutable once loaded."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True)
+
+
+_COLOR_JSON_SCHEMA = {
+    "description": "sRGB-encoded colour: CSS/matplotlib name, hex string, [r, g, b] in 0..1, "
+    "or {temperature: K} (blackbody, luminance 1)",
+    "anyOf": [
+        {"type": "string"},
+        {"type": "array", "items": {"type": "number", "minimum": 0, "maximum": 1}, "minItems": 3, "maxItems": 3},
+        {
+            "type": "object",
+            "properties": {"temperature": {"type": "number", "minimum": 1000, "maximum": 40000}},
+            "required": ["temperature"],
+            "additionalProperties": False,
+        },
+    ],
+}
+
+#: A colour as written in a pipeline file, parsed to a :class:`~pipeline.colors.Color`.
+ColorField = Annotated[Color, PlainValidator(parse_color), WithJsonSchema(_COLOR_JSON_SCHEMA)]
+
+
+def _finite_vec3(value) -> tuple[float, float, float]:
+    if not isinstance(value, (list, tuple)) or len(value) != 3:
+        raise ValueError(f"expected a list of three numbers, got {value!r}")
+    if any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value):
+        raise ValueError(f"expected a list of three numbers, got {value!r}")
+    if not all(math.isfinite(c) for c in value):
+        raise ValueError(f"expected finite numbers, got {list(value)}")
+    return tuple(float(c) for c in value)
+
+
+def _nonzero(v: tuple[float, float, float]) -> tuple[float, float, float]:
+    if not any(v):
+        raise ValueError("must not be the zero vector")
+    return v
+
+
+_VEC3_JSON_SCHEMA = {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3}
+
+#: Three finite numbers.
+Vec3 = Annotated[tuple[float, float, float], PlainValidator(_finite_vec3), WithJsonSchema(_VEC3_JSON_SCHEMA)]
+#: Three finite numbers, not all zero (a direction).
+Direction = Annotated[Vec3, AfterValidator(_nonzero)]

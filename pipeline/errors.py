@@ -1,0 +1,38 @@
+"""Errors that shadepipe reports to users, as opposed to internal failures."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One thing wrong with a pipeline file: where it is and what was expected."""
+
+    source: str  # the pipeline file's name, or "<dict>" for a mapping passed from Python
+    path: str  # field path, e.g. "objects[0].material.shininess"; "" for the whole file
+    message: str
+    line: int | None = None
+
+    def __str__(self) -> str:
+        where = self.source if self.line is None else f"{self.source}:{self.line}"
+        return f"{where} {self.path}: {self.message}" if self.path else f"{where}: {self.message}"
+
+
+class PipelineError(ValueError):
+    """Invalid user input: a pipeline file, a mesh it names, or a value given from Python.
+
+    Carries every problem found, so a user fixes them all in one pass. The CLI prints one
+    line per problem and exits with status 2.
+    """
+
+    def __init__(self, problems: list[Problem]):
+        self.problems = list(problems)
+        super().__init__("\n".join(str(p) for p in self.problems))
+
+
+class ShaderCompileError(RuntimeError):
+    """A composed shader failed to compile or link; carries VTK's compile log."""
+
+    def __init__(self, log: str):
+        self.log = log
+        super().__init__(f"shader failed to compile:\n{log}")

@@ -1,0 +1,37 @@
+"""blinn_phong: Lambert plus the half-vector lobe (seeds, "Specular Component"; Blinn 1977).
+
+``R = lambert + Σ E_i · k_s · C_s · max(n·h_i, 0)^p``, ``h_i = (l_i + v)/‖l_i + v‖``, counted
+only where ``n·l_i > 0`` (SPEC §4).
+
+Parameters: as phong (color, ambient, diffuse, specular, specular_color, metal, shininess).
+"""
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+from pipeline.lighting.base import dot
+from pipeline.lighting.specular import SpecularModel, SpecularParams
+
+
+class BlinnPhongParams(SpecularParams):
+    model: Literal["blinn_phong"]
+
+
+class BlinnPhong(SpecularModel):
+    name = "blinn_phong"
+    Params = BlinnPhongParams
+    # l + v vanishes only for a light exactly opposite the viewer; there n·h is taken as 0.
+    LOBE_GLSL = """\
+float sp_lobe(vec3 n, vec3 l, vec3 v) {
+  vec3 h = l + v;
+  float len_h = length(h);
+  return len_h > 0.0 ? dot(n, h) / len_h : 0.0;
+}
+"""
+
+    def lobe(self, n, l, v):
+        h = l + v
+        length = np.linalg.norm(h, axis=1, keepdims=True)
+        return np.divide(dot(n, h), length, out=np.zeros_like(length), where=length > 0)

@@ -1,0 +1,28 @@
+"""phong: Lambert plus Phong's lobe about the mirror direction (seeds, "Specular Component").
+
+``R = lambert + Σ E_i · k_s · C_s · max(r_i·v, 0)^p``, ``r_i = 2(n·l_i)n − l_i``, counted only
+where ``n·l_i > 0`` (SPEC §4).
+
+Parameters: those of lambert (color, ambient, diffuse), plus
+specular : float >= 0, default 0.5 (``k_s``); specular_color : colour, default white (``C_s``);
+metal : bool, default false (``C_s`` = color); shininess : float >= 0, default 32 (``p``).
+"""
+from __future__ import annotations
+
+from typing import Literal
+
+from pipeline.lighting.base import dot
+from pipeline.lighting.specular import SpecularModel, SpecularParams
+
+
+class PhongParams(SpecularParams):
+    model: Literal["phong"]
+
+
+class Phong(SpecularModel):
+    name = "phong"
+    Params = PhongParams
+    LOBE_GLSL = "float sp_lobe(vec3 n, vec3 l, vec3 v) { return dot(2.0 * dot(n, l) * n - l, v); }\n"
+
+    def lobe(self, n, l, v):
+        return dot(2.0 * dot(n, l) * n - l, v)

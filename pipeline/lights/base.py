@@ -1,0 +1,75 @@
+"""What every light provides: its schema, the GLSL of one sample, and the float64 reference.
+
+A light sample at a surface point ``p`` is the unit direction ``l`` towards the light and the
+irradiance colour ``E = intensity · color · att · spot`` (SPEC §4). Lights are given in world
+coordinates, or with ``frame: camera`` in the camera's own frame (x right, y up, looking
+along −z, as VTK's view coordinates), so that they move with the camera. The shader works in
+view coordinates: :meth:`Light.view_uniforms` moves positions and directions there each frame.
+"""
+from __future__ import annotations
+
+from typing import ClassVar, Literal
+
+import numpy as np
+from pydantic import Field
+
+from pipeline.config.types import ColorField, StrictModel
+from pipeline.lighting.unlit import WHITE
+
+#: Distance below which a point light is treated as at this distance (keeps 1/r finite for a
+#: light lying on the surface; float32 still holds 1/r² = 1e30).
+MIN_LIGHT_DISTANCE = 1e-15
+
+
+class Light(StrictModel):
+    """Fields shared by every light type."""
+
+    kind: ClassVar[str]
+    name: str | None = Field(None, description="used by light linking (objects[].lights)")
+    color: ColorField = WHITE
+    intensity: float = Field(1.0, allow_inf_nan=False, description="negative = a negative light")
+    frame: Literal["world", "camera"] = Field("world", description="camera: moves with the camera")
+
+    def radiance(self, color_space: str) -> tuple[float, float, float]:
+        """``intensity · color`` in the shading colour space."""
+        return tuple(float(c) for c in self.intensity * self.color.values(color_space))
+
+    def glsl_helpers(self) -> str:
+        """GLSL functions this light type needs (include-guarded), emitted once before ``main``."""
+        return ""
+
+    def in_world(self, camera_to_world: np.ndarray, point=None, direction=None) -> np.ndarray:
+        """A position or unit direction of this light in world coordinates."""
+        if direction is not None:
+            direction = np.asarray(direction, dtype=np.float64) / np.linalg.norm(direction)
+        if self.frame == "world":
+            return np.asarray(point if point is not None else direction, dtype=np.float64)
+        return to_frame(camera_to_world, point=point, direction=direction)
+
+    def glsl(self, i: int) -> str:
+        """GLSL statements adding light ``i``'s term to ``sp_color`` (uses ``sp_n, sp_p, sp_v``)."""
+        raise NotImplementedError
+
+    def static_uniforms(self, i: int, color_space: str) -> dict:
+        """Uniforms that do not depend on the camera."""
+        return {f"sp_L{i}_E": self.radiance(color_space)}
+
+    def view_uniforms(self, i: int, view: np.ndarray) -> dict:
+        """Uniforms in view coordinates, given the 4x4 world-to-view matrix."""
+        return {}
+
+    def sample(self, p: np.ndarray, color_space: str, camera_to_world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Float64 ``(l, E)`` at world points ``p`` ``(N, 3)``."""
+        raise NotImplementedError
+
+
+def to_frame(matrix: np.ndarray, point=None, direction=None) -> np.ndarray:
+    """Map a point (w = 1) or a unit direction (w = 0, renormalised) by a 4x4 matrix."""
+    if point is not None:
+        return matrix[:3, :3] @ np.asarray(point, dtype=np.float64) + matrix[:3, 3]
+    d = matrix[:3, :3] @ np.asarray(direction, dtype=np.float64)
+    return d / np.linalg.norm(d)
+
+
+def vec3(v) -> tuple[float, float, float]:
+    return tuple(float(c) for c in v)

@@ -1,0 +1,26 @@
+"""directional: a light at infinity travelling along ``direction``; ``l = −direction``, att = spot = 1."""
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+from pipeline.config.types import Direction
+from pipeline.lights.base import Light, to_frame, vec3
+
+
+class DirectionalLight(Light):
+    kind = "directional"
+    type: Literal["directional"]
+    direction: Direction
+
+    def glsl(self, i: int) -> str:
+        return f"sp_color += sp_light(sp_n, sp_L{i}_l, sp_v, sp_L{i}_E);\n"
+
+    def view_uniforms(self, i: int, view: np.ndarray) -> dict:
+        world = self.in_world(np.linalg.inv(view), direction=self.direction)
+        return {f"sp_L{i}_l": vec3(-to_frame(view, direction=world))}
+
+    def sample(self, p, color_space, camera_to_world):
+        l = np.broadcast_to(-self.in_world(camera_to_world, direction=self.direction), p.shape)
+        return l, np.broadcast_to(self.radiance(color_space), p.shape)

@@ -1,0 +1,54 @@
+"""point: a light at ``position`` shining every way, with falloff ``att = 1 | 1/r | 1/r²`` (SPEC §4).
+
+The seeds ("Falloff"): 1/r² is physically correct but tends to look bad, 1/r is the usual
+compromise, and none is what most renderers use; all three are offered. No falloff code is
+compiled for ``none``.
+"""
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field
+
+from pipeline.config.types import Vec3
+from pipeline.lights.base import MIN_LIGHT_DISTANCE, Light, to_frame, vec3
+
+Falloff = Literal["none", "inverse", "inverse_square"]
+_FALLOFF_GLSL = {"none": "", "inverse": " / sp_r", "inverse_square": " / (sp_r * sp_r)"}
+
+
+class PointLight(Light):
+    kind = "point"
+    type: Literal["point"]
+    position: Vec3
+    falloff: Falloff = Field("none", description="none | inverse (1/r) | inverse_square (1/r²)")
+
+    def _glsl_geometry(self, i: int) -> str:
+        return (
+            f"vec3 sp_d = sp_L{i}_pos - sp_p;\n"
+            f"float sp_r = max(length(sp_d), {MIN_LIGHT_DISTANCE:.1e});\n"
+            "vec3 sp_l = sp_d / sp_r;\n"
+        )
+
+    def _glsl_irradiance(self, i: int) -> str:
+        return f"sp_L{i}_E{_FALLOFF_GLSL[self.falloff]}"
+
+    def glsl(self, i: int) -> str:
+        return "{\n" + self._glsl_geometry(i) + f"sp_color += sp_light(sp_n, sp_l, sp_v, {self._glsl_irradiance(i)});\n}}\n"
+
+    def view_uniforms(self, i: int, view: np.ndarray) -> dict:
+        world = self.in_world(np.linalg.inv(view), point=self.position)
+        return {f"sp_L{i}_pos": vec3(to_frame(view, point=world))}
+
+    def _reference_geometry(self, p, camera_to_world):
+        d = self.in_world(camera_to_world, point=self.position) - p
+        r = np.maximum(np.linalg.norm(d, axis=1, keepdims=True), MIN_LIGHT_DISTANCE)
+        return d / r, r
+
+    def _reference_attenuation(self, r: np.ndarray) -> np.ndarray:
+        return {"none": np.ones_like(r), "inverse": 1.0 / r, "inverse_square": 1.0 / (r * r)}[self.falloff]
+
+    def sample(self, p, color_space, camera_to_world):
+        l, r = self._reference_geometry(p, camera_to_world)
+        return l, np.asarray(self.radiance(color_space)) * self._reference_attenuation(r)

@@ -1,0 +1,55 @@
+"""spot: a point light limited to a cone about ``direction`` (SPEC §4).
+
+With ``s = max(dot(−l, d), 0)``, ``spot = s^exponent`` inside the cone (angle to the axis ≤
+``cone_angle``) and 0 outside; falloff as for point lights.
+"""
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+import numpy as np
+from pydantic import Field
+
+from pipeline.config.types import Direction
+from pipeline.lights.base import to_frame, vec3
+from pipeline.lights.point import PointLight
+from pipeline.shaders.snippets import SAFE_POW_GLSL
+
+
+class SpotLight(PointLight):
+    kind = "spot"
+    type: Literal["spot"]
+    direction: Direction
+    cone_angle: float = Field(30.0, gt=0, le=180, allow_inf_nan=False, description="half-angle of the cone, degrees")
+    exponent: float = Field(1.0, ge=0, allow_inf_nan=False, description="cos^exponent inside the cone")
+
+    def glsl_helpers(self) -> str:
+        return SAFE_POW_GLSL
+
+    def glsl(self, i: int) -> str:
+        return (
+            "{\n"
+            + self._glsl_geometry(i)
+            + f"float sp_c = dot(-sp_l, sp_L{i}_axis);\n"
+            + f"if (sp_c >= sp_L{i}_cos_cone) {{\n"
+            + f"sp_color += sp_light(sp_n, sp_l, sp_v, {self._glsl_irradiance(i)} * sp_pow(max(sp_c, 0.0), sp_L{i}_exponent));\n"
+            + "}\n}\n"
+        )
+
+    def static_uniforms(self, i: int, color_space: str) -> dict:
+        return super().static_uniforms(i, color_space) | {
+            f"sp_L{i}_cos_cone": math.cos(math.radians(self.cone_angle)),
+            f"sp_L{i}_exponent": self.exponent,
+        }
+
+    def view_uniforms(self, i: int, view: np.ndarray) -> dict:
+        axis = self.in_world(np.linalg.inv(view), direction=self.direction)
+        return super().view_uniforms(i, view) | {f"sp_L{i}_axis": vec3(to_frame(view, direction=axis))}
+
+    def sample(self, p, color_space, camera_to_world):
+        l, r = self._reference_geometry(p, camera_to_world)
+        cosine = -(l @ self.in_world(camera_to_world, direction=self.direction))[:, None]
+        inside = cosine >= math.cos(math.radians(self.cone_angle))
+        spot = np.where(inside, np.power(np.maximum(cosine, 0.0), self.exponent), 0.0)
+        return l, np.asarray(self.radiance(color_space)) * self._reference_attenuation(r) * spot

@@ -1,0 +1,160 @@
+"""A loaded scene: meshes ready to shade, and the renders made from them (SPEC §5)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pyvista as pv
+from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper
+
+import filters
+from pipeline.camera import Camera, fit_camera
+from pipeline.config import LoadedConfig, load_config
+from pipeline.config.schema import ObjectConfig
+from pipeline.errors import PipelineError
+from pipeline.lighting import get_model
+from pipeline.lights import Light
+from pipeline.shaders.binding import CompileErrorCatcher, ShaderBinding
+from pipeline.shaders.compose import ComposedShader, compose
+from pipeline.sources import SourceError, load_source
+from pipeline.transforms import is_identity, object_matrix
+
+
+@dataclass
+class SceneObject:
+    """One object of a scene: its config, its world-space mesh and the lights that reach it."""
+
+    index: int
+    config: ObjectConfig
+    mesh: pv.PolyData
+    lights: list[Light]
+    matrix: np.ndarray  # object-to-world, already applied to ``mesh``
+
+    @property
+    def label(self) -> str:
+        return self.config.name or f"objects[{self.index}]"
+
+
+class Scene:
+    """A validated pipeline file with its meshes loaded, cleaned and transformed."""
+
+    def __init__(self, loaded: LoadedConfig, objects: list[SceneObject]):
+        self.loaded = loaded
+        self.config = loaded.config
+        self.objects = objects
+
+    # -- building ---------------------------------------------------------------------------
+
+    @property
+    def color_space(self) -> str:
+        return self.config.render.color_space
+
+    def size(self, size: tuple[int, int] | None = None) -> tuple[int, int]:
+        return tuple(size) if size is not None else tuple(self.config.render.size)
+
+    def bounds(self) -> np.ndarray:
+        b = np.array([obj.mesh.bounds for obj in self.objects], dtype=np.float64)
+        return np.array([b[:, 0].min(), b[:, 1].max(), b[:, 2].min(), b[:, 3].max(), b[:, 4].min(), b[:, 5].max()])
+
+    def camera(self, size: tuple[int, int] | None = None) -> Camera:
+        w, h = self.size(size)
+        try:
+            return fit_camera(self.config.camera, self.bounds(), w / h)
+        except ValueError as exc:
+            raise PipelineError([self.loaded.problem(("camera",), str(exc))]) from None
+
+    def ambient_rgb(self) -> np.ndarray:
+        a = self.config.ambient
+        return a.intensity * a.color.values(self.color_space)
+
+    def shader(self, obj: SceneObject) -> ComposedShader:
+        """The composed shader of one object (what :meth:`plotter` installs on its actor)."""
+        return compose(obj.config.material, obj.lights, self.ambient_rgb(), obj.config.two_sided, self.color_space)
+
+    def plotter(self, size: tuple[int, int] | None = None) -> pv.Plotter:
+        """An off-screen ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot."""
+        w, h = self.size(size)
+        pl = pv.Plotter(off_screen=True, window_size=(w, h), lighting=None)
+        pl.ren_win.SetMultiSamples(self.config.render.samples)
+        pl.set_background(self.config.render.background.encoded)
+        # VTK passes normals and view positions to the fragment shader only when the renderer
+        # has a light; this one contributes nothing (our shaders replace VTK's lighting).
+        keep_normals = vtkLight()
+        keep_normals.SetLightTypeToHeadlight()
+        keep_normals.SetIntensity(0.0)
+        pl.renderer.AddLight(keep_normals)
+        for obj in self.objects:
+            mapper = vtkPolyDataMapper()
+            mapper.SetInputData(obj.mesh)
+            mapper.ScalarVisibilityOff()
+            actor = pv.Actor(mapper=mapper, name=obj.label)
+            actor.prop.interpolation = "phong"
+            pl.add_actor(actor, reset_camera=False, name=obj.label)
+            ShaderBinding(actor, self.shader(obj)).attach(pl.renderer)
+        self._set_camera(pl, self.camera((w, h)))
+        with CompileErrorCatcher():
+            pl.ren_win.Render()
+        return pl
+
+    @staticmethod
+    def _set_camera(pl: pv.Plotter, cam: Camera) -> None:
+        vcam = pl.renderer.GetActiveCamera()
+        vcam.SetPosition(*cam.position)
+        vcam.SetFocalPoint(*cam.focal_point)
+        vcam.SetViewUp(*cam.view_up)
+        vcam.SetViewAngle(cam.view_angle)
+        vcam.SetParallelScale(cam.parallel_scale)
+        vcam.SetParallelProjection(cam.parallel)
+        pl.renderer.camera_set = True
+        pl.renderer.ResetCameraClippingRange()
+
+    def render(self, size: tuple[int, int] | None = None) -> np.ndarray:
+        """Render off-screen; the ``(H, W, 3)`` uint8 image, the same pixels as the CLI's PNG."""
+        pl = self.plotter(size)
+        try:
+            with CompileErrorCatcher():
+                pl.ren_win.Render()
+                return np.ascontiguousarray(pl.screenshot(return_img=True)[..., :3])
+        finally:
+            pl.close()
+
+
+def load(spec: str | Path | dict) -> Scene:
+    """Load a pipeline file (path) or mapping into a :class:`Scene`; raise :class:`PipelineError`."""
+    loaded = load_config(spec)
+    cfg = loaded.config
+    problems = []
+    objects = []
+    for i, obj_cfg in enumerate(cfg.objects):
+        try:
+            mesh = build_mesh(obj_cfg, loaded.base_dir)
+        except SourceError as exc:
+            problems.append(loaded.problem(("objects", i, "source"), str(exc)))
+            continue
+        except ValueError as exc:  # a filter refusing its input
+            problems.append(loaded.problem(("objects", i, "filters"), str(exc)))
+            continue
+        linked = [l for l in cfg.lights if obj_cfg.lights is None or l.name in obj_cfg.lights]
+        objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform)))
+    if problems:
+        raise PipelineError(problems)
+    return Scene(loaded, objects)
+
+
+def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
+    """Source → transform (normals by the inverse transpose) → the object's filters → normals if shading needs them.
+
+    Filters run in world space, so ``clean``'s tolerance is in world units and creases are
+    judged on the shape the user sees.
+    """
+    mesh = load_source(obj.source, base_dir)
+    if not is_identity(obj.transform):
+        mesh = filters.transform(mesh, object_matrix(obj.transform))
+    for step in obj.filters:
+        mesh = getattr(filters, step.name)(mesh, **step.params.model_dump())
+    if get_model(obj.material.model).uses_lights and "Normals" not in mesh.point_data:
+        mesh = filters.normals(mesh)
+    if "Normals" in mesh.point_data:
+        mesh.point_data.active_normals_name = "Normals"
+    return mesh

@@ -1,0 +1,79 @@
+"""Install a composed shader on a VTK actor and keep its view-space uniforms current."""
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkOutputWindow
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
+from vtkmodules.vtkRenderingOpenGL2 import vtkShader
+
+from pipeline.errors import ShaderCompileError
+from pipeline.shaders.compose import ComposedShader
+
+
+def set_uniforms(uniforms, values: dict) -> None:
+    """Set ``sp_*`` values on a ``vtkUniforms``: floats, ints and 3-vectors."""
+    for name, value in values.items():
+        if isinstance(value, tuple):
+            uniforms.SetUniform3f(name, value)
+        elif isinstance(value, int) and not isinstance(value, bool):
+            uniforms.SetUniformi(name, value)
+        else:
+            uniforms.SetUniformf(name, float(value))
+
+
+class ShaderBinding:
+    """A composed shader on one actor; :meth:`update_view` moves lights into view space."""
+
+    def __init__(self, actor: vtkActor, shader: ComposedShader):
+        self.actor = actor
+        self.shader = shader
+        prop = actor.GetShaderProperty()
+        prop.ClearAllFragmentShaderReplacements()
+        # replace-first: ours runs before VTK's own substitutions. Light::Dec keeps its tag so
+        # VTK still declares its light uniforms in front of our functions; Light::Impl loses
+        # it, so VTK's lighting code is never inserted.
+        prop.AddShaderReplacement(vtkShader.Fragment, "//VTK::Light::Dec", True, "//VTK::Light::Dec\n" + shader.declarations, False)
+        prop.AddShaderReplacement(vtkShader.Fragment, "//VTK::Light::Impl", True, shader.light_impl, False)
+        self.uniforms = prop.GetFragmentCustomUniforms()
+        self.uniforms.RemoveAllUniforms()
+        set_uniforms(self.uniforms, shader.uniforms)
+        # Declare the view-space uniforms now, so later updates change values, never the list.
+        set_uniforms(self.uniforms, shader.view_uniforms(np.eye(4)))
+
+    def update_view(self, renderer: vtkRenderer) -> None:
+        view = pv.array_from_vtkmatrix(renderer.GetActiveCamera().GetViewTransformMatrix())
+        set_uniforms(self.uniforms, self.shader.view_uniforms(view))
+
+    def attach(self, renderer: vtkRenderer) -> int:
+        """Update the view uniforms at the start of every render of ``renderer``; returns the observer id."""
+        return renderer.AddObserver("StartEvent", lambda *_: self.update_view(renderer))
+
+
+class CompileErrorCatcher:
+    """Collect VTK's shader compile/link errors during a render and raise them as one error.
+
+    VTK logs a failed compile and still renders an image from the broken program (FACTS.md);
+    this turns that into :class:`ShaderCompileError` carrying VTK's log.
+    """
+
+    def __init__(self):
+        self.messages: list[str] = []
+        self._window = vtkOutputWindow.GetInstance()
+        self._observer = None
+
+    def __enter__(self):
+        @calldata_type(VTK_STRING)
+        def on_error(_obj, _event, text):
+            self.messages.append(text)
+
+        self._observer = self._window.AddObserver("ErrorEvent", on_error)
+        return self
+
+    def __exit__(self, *exc):
+        self._window.RemoveObserver(self._observer)
+        failures = [m for m in self.messages if "Shader" in m or "shader" in m]
+        if exc[0] is None and failures:
+            raise ShaderCompileError("\n".join(failures))
+        return False

@@ -1,0 +1,18 @@
+"""GLSL helpers shared by several shader units, each behind an include guard."""
+
+# GLSL leaves pow(0, p) undefined (NaN on some drivers): make 0^0 = 1 and 0^p = 0 as NumPy does.
+SAFE_POW_GLSL = """\
+#ifndef SP_POW
+#define SP_POW
+float sp_pow(float x, float p) { return x > 0.0 ? pow(x, p) : (p == 0.0 ? 1.0 : 0.0); }
+#endif
+"""
+
+# IEC 61966-2-1 sRGB encoding of a value already clamped to [0, 1].
+SRGB_ENCODE_GLSL = """\
+vec3 sp_encode_srgb(vec3 c) {
+  vec3 lo = 12.92 * c;
+  vec3 hi = 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055;
+  return mix(hi, lo, vec3(lessThanEqual(c, vec3(0.0031308))));
+}
+"""

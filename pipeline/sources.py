@@ -1,0 +1,94 @@
+"""Meshes a scene starts from: PyVista primitives centred at the origin, or mesh files."""
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pyvista as pv
+
+from pipeline.config import schema
+
+#: Mesh file extensions read, by PyVista's VTK readers.
+MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".vtk", ".vtp", ".off")
+
+
+class SourceError(ValueError):
+    """A source that cannot become a mesh; the message says why (the caller adds the field path)."""
+
+
+def build_primitive(src) -> pv.PolyData:
+    """A primitive (SPEC §3) built with PyVista, centred at the origin."""
+    if isinstance(src, schema.Sphere):
+        return pv.Sphere(radius=src.radius, theta_resolution=src.resolution, phi_resolution=src.resolution)
+    if isinstance(src, schema.Cube):
+        return pv.Cube(x_length=src.size, y_length=src.size, z_length=src.size).triangulate()
+    if isinstance(src, schema.Cylinder):
+        return pv.Cylinder(
+            radius=src.radius, height=src.height, resolution=src.resolution, direction=src.direction, capping=src.capping
+        ).triangulate()
+    if isinstance(src, schema.Cone):
+        return pv.Cone(
+            radius=src.radius, height=src.height, resolution=src.resolution, direction=src.direction, capping=src.capping
+        ).triangulate()
+    if isinstance(src, schema.Torus):
+        return pv.ParametricTorus(
+            ringradius=src.ring_radius, crosssectionradius=src.cross_section_radius,
+            u_res=src.resolution, v_res=src.resolution, w_res=src.resolution,
+        ).triangulate()
+    if isinstance(src, schema.Plane):
+        return pv.Plane(i_size=src.size, j_size=src.size, i_resolution=src.resolution, j_resolution=src.resolution).triangulate()
+    raise TypeError(f"not a primitive: {src!r}")
+
+
+def resolve_mesh_path(src: schema.MeshFile, base_dir: Path) -> Path:
+    """The mesh file a source names: relative to the pipeline file, or inside a package."""
+    if src.package is None:
+        return (base_dir / src.file).resolve()
+    spec = importlib.util.find_spec(src.package)
+    if spec is None or not spec.submodule_search_locations:
+        raise SourceError(f"package {src.package!r} is not installed")
+    return Path(next(iter(spec.submodule_search_locations))) / src.file
+
+
+def read_mesh(path: Path) -> pv.PolyData:
+    """Read a mesh file as surface ``PolyData``; raise :class:`SourceError` with the reason."""
+    if path.suffix.lower() not in MESH_EXTENSIONS:
+        raise SourceError(f"unsupported mesh format {path.suffix!r}; expected one of {', '.join(MESH_EXTENSIONS)}")
+    if not path.is_file():
+        raise SourceError(f"mesh file not found: {path}")
+    try:
+        mesh = pv.read(path) if path.suffix.lower() != ".off" else _read_off(path)
+    except Exception as exc:  # VTK readers raise many kinds; all mean an unreadable file
+        raise SourceError(f"cannot read mesh file {path}: {exc}") from None
+    if not isinstance(mesh, pv.PolyData):
+        mesh = mesh.extract_surface(algorithm=None)
+    return mesh
+
+
+def _read_off(path: Path) -> pv.PolyData:
+    """Read an OFF file through pymeshlab (VTK has no OFF reader)."""
+    import pymeshlab
+
+    ms = pymeshlab.MeshSet()
+    ms.load_new_mesh(str(path))
+    m = ms.current_mesh()
+    faces = m.face_matrix()
+    cells = np.hstack([np.full((len(faces), 1), 3), faces]).ravel()
+    return pv.PolyData(m.vertex_matrix(), cells)
+
+
+def check_mesh(mesh: pv.PolyData) -> None:
+    """Refuse meshes that cannot be shaded: no faces, or non-finite coordinates."""
+    if mesh.n_points == 0 or len(mesh.faces) == 0:
+        raise SourceError("the mesh is empty (no faces)")
+    bad = int(np.count_nonzero(~np.isfinite(np.asarray(mesh.points)).all(axis=1)))
+    if bad:
+        raise SourceError(f"the mesh has {bad} point(s) with non-finite coordinates")
+
+
+def load_source(src, base_dir: Path) -> pv.PolyData:
+    """The mesh of an object's ``source``, checked; raise :class:`SourceError` for bad input."""
+    mesh = read_mesh(resolve_mesh_path(src, base_dir)) if isinstance(src, schema.MeshFile) else build_primitive(src)
+    check_mesh(mesh)
+    return mesh
