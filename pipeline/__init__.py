@@ -11,6 +11,7 @@ if not _os.environ.get("DISPLAY"):
     _os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
 from pipeline.errors import PipelineError, Problem, ShaderCompileError  # noqa: E402
+from pipeline.plotting import apply_material  # noqa: E402
 from pipeline.scene import Scene, load  # noqa: E402
 
-__all__ = ["PipelineError", "Problem", "Scene", "ShaderCompileError", "load"]
+__all__ = ["PipelineError", "Problem", "Scene", "ShaderCompileError", "apply_material", "load"]

@@ -7,7 +7,7 @@ colour-science's IEC 61966-2-1 piecewise sRGB curve.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import colour
@@ -43,6 +43,7 @@ class Color:
 
     linear: tuple[float, float, float]
     encoded: tuple[float, float, float]
+    spec: object = field(default=None, compare=False)  # as written in the file (for schema defaults, reports)
 
     @classmethod
     def from_encoded(cls, rgb) -> Color:
@@ -65,7 +66,7 @@ def parse_color(value) -> Color:
         return value
     if isinstance(value, str):
         try:
-            return Color.from_encoded(pv.Color(value).float_rgb)
+            return replace(Color.from_encoded(pv.Color(value).float_rgb), spec=value)
         except ValueError:
             raise ValueError(
                 f"unknown colour {value!r}: expected a CSS/matplotlib name (e.g. 'tan'), "
@@ -80,13 +81,13 @@ def parse_color(value) -> Color:
         lo, hi = TEMPERATURE_RANGE
         if not lo <= kelvin <= hi:
             raise ValueError(f"temperature must be between {lo:g} and {hi:g} K, got {kelvin:g}")
-        return Color.from_temperature(kelvin)
+        return replace(Color.from_temperature(kelvin), spec={"temperature": kelvin})
     if isinstance(value, (list, tuple)):
         if len(value) != 3 or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value):
             raise ValueError(f"an RGB colour is a list of three numbers in 0..1, got {value!r}")
         if any(not (0.0 <= c <= 1.0) for c in value):
             raise ValueError(f"RGB components must be in 0..1 (sRGB-encoded), got {list(value)}")
-        return Color.from_encoded(value)
+        return replace(Color.from_encoded(value), spec=list(value))
     raise ValueError(f"expected a colour (name, hex, [r, g, b] or {{temperature: K}}), got {value!r}")
 
 

@@ -15,7 +15,7 @@ from pipeline.config.schema import ObjectConfig
 from pipeline.errors import PipelineError
 from pipeline.lighting import get_model
 from pipeline.lights import Light
-from pipeline.shaders.binding import CompileErrorCatcher, ShaderBinding
+from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader, compose
 from pipeline.sources import SourceError, load_source
 from pipeline.transforms import is_identity, object_matrix
@@ -93,7 +93,7 @@ class Scene:
             pl.add_actor(actor, reset_camera=False, name=obj.label)
             ShaderBinding(actor, self.shader(obj)).attach(pl.renderer)
         self._set_camera(pl, self.camera((w, h)))
-        with CompileErrorCatcher():
+        with compile_errors_raised():
             pl.ren_win.Render()
         return pl
 
@@ -113,7 +113,7 @@ class Scene:
         """Render off-screen; the ``(H, W, 3)`` uint8 image, the same pixels as the CLI's PNG."""
         pl = self.plotter(size)
         try:
-            with CompileErrorCatcher():
+            with compile_errors_raised():
                 pl.ren_win.Render()
                 return np.ascontiguousarray(pl.screenshot(return_img=True)[..., :3])
         finally:

@@ -6,8 +6,13 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
+from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+from vtkmodules.vtkIOLegacy import vtkDataSetReader
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from pipeline.config import schema
+from pipeline.vtk_messages import captured_vtk_messages, message_text
 
 #: Mesh file extensions read, by PyVista's VTK readers.
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".vtk", ".vtp", ".off")
@@ -57,13 +62,35 @@ def read_mesh(path: Path) -> pv.PolyData:
         raise SourceError(f"unsupported mesh format {path.suffix!r}; expected one of {', '.join(MESH_EXTENSIONS)}")
     if not path.is_file():
         raise SourceError(f"mesh file not found: {path}")
-    try:
-        mesh = pv.read(path) if path.suffix.lower() != ".off" else _read_off(path)
-    except Exception as exc:  # VTK readers raise many kinds; all mean an unreadable file
-        raise SourceError(f"cannot read mesh file {path}: {exc}") from None
+    suffix = path.suffix.lower()
+    with captured_vtk_messages() as vtk_messages:
+        try:
+            mesh = _read_off(path) if suffix == ".off" else _read_vtk(path, suffix)
+        except Exception as exc:  # pymeshlab raises its own kinds; all mean an unreadable file
+            raise SourceError(f"cannot read mesh file {path}: {exc}") from None
     if not isinstance(mesh, pv.PolyData):
         mesh = mesh.extract_surface(algorithm=None)
+    if vtk_messages and mesh.n_points == 0:
+        # A VTK reader that failed leaves an empty output and an error message.
+        raise SourceError(f"cannot read mesh file {path}: {message_text(vtk_messages[0]).splitlines()[0]}")
     return mesh
+
+
+_VTK_READERS = {
+    ".ply": vtkPLYReader,
+    ".obj": vtkOBJReader,
+    ".stl": vtkSTLReader,
+    ".vtk": vtkDataSetReader,
+    ".vtp": vtkXMLPolyDataReader,
+}
+
+
+def _read_vtk(path: Path, suffix: str):
+    """Read with VTK's own reader, so that its messages come to us (PyVista's reader logs them)."""
+    reader = _VTK_READERS[suffix]()
+    reader.SetFileName(str(path))
+    reader.Update()
+    return pv.wrap(reader.GetOutput())
 
 
 def _read_off(path: Path) -> pv.PolyData:

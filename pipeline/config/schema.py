@@ -10,14 +10,15 @@ from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
 from pydantic import Discriminator, Field, Tag, field_validator, model_validator
+from pydantic.json_schema import GenerateJsonSchema
 
-from pipeline.colors import Color
+from pipeline.colors import Color, parse_color
 from pipeline.config.types import ColorField, Direction, StrictModel, Vec3
 from pipeline.lighting import MODELS
 from pipeline.lights import DirectionalLight, PointLight, SpotLight
 
-WHITE = Color.from_encoded((1.0, 1.0, 1.0))
-BLACK = Color.from_encoded((0.0, 0.0, 0.0))
+WHITE = parse_color("white")
+BLACK = parse_color("black")
 Resolution = Annotated[int, Field(ge=3, le=4096)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 
@@ -250,3 +251,20 @@ class CrossFieldError(ValueError):
     def __init__(self, problems: list[tuple[str, str]]):
         self.problems = problems
         super().__init__("; ".join(f"{path}: {message}" for path, message in problems))
+
+
+class _JsonSchema(GenerateJsonSchema):
+    """Writes colour defaults as a user would write them (``"white"``), not as parsed triples."""
+
+    def encode_default(self, dft):
+        if isinstance(dft, Color):
+            return dft.spec
+        return super().encode_default(dft)
+
+
+def json_schema() -> dict:
+    """JSON Schema of the version-1 pipeline file, for editors (``shadepipe schema``)."""
+    schema = PipelineConfig.model_json_schema(schema_generator=_JsonSchema)
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["title"] = "shadepipe pipeline file, version 1"
+    return schema

@@ -4,7 +4,7 @@ from __future__ import annotations
 import math
 from typing import Annotated
 
-from pydantic import BaseModel, ConfigDict, PlainValidator, WithJsonSchema, AfterValidator
+from pydantic import AfterValidator, BaseModel, ConfigDict, PlainValidator, WithJsonSchema
 
 from pipeline.colors import Color, parse_color
 
@@ -31,7 +31,9 @@ _COLOR_JSON_SCHEMA = {
 }
 
 #: A colour as written in a pipeline file, parsed to a :class:`~pipeline.colors.Color`.
-ColorField = Annotated[Color, PlainValidator(parse_color), WithJsonSchema(_COLOR_JSON_SCHEMA)]
+ColorField = Annotated[
+    Color, PlainValidator(parse_color), WithJsonSchema(_COLOR_JSON_SCHEMA)
+]
 
 
 def _finite_vec3(value) -> tuple[float, float, float]:

@@ -11,11 +11,11 @@ from typing import Literal
 
 import numpy as np
 
-from pipeline.colors import Color
+from pipeline.colors import parse_color
 from pipeline.config.types import ColorField, StrictModel
 from pipeline.lighting.base import LightingModel
 
-WHITE = Color.from_encoded((1.0, 1.0, 1.0))
+WHITE = parse_color("white")
 
 
 class UnlitParams(StrictModel):

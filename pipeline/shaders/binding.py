@@ -1,15 +1,17 @@
 """Install a composed shader on a VTK actor and keep its view-space uniforms current."""
 from __future__ import annotations
 
+from contextlib import contextmanager
+from typing import Iterator
+
 import numpy as np
 import pyvista as pv
-from vtkmodules.vtkCommonCore import VTK_STRING, vtkOutputWindow
-from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import vtkShader
 
 from pipeline.errors import ShaderCompileError
 from pipeline.shaders.compose import ComposedShader
+from pipeline.vtk_messages import captured_vtk_messages, message_text
 
 
 def set_uniforms(uniforms, values: dict) -> None:
@@ -51,29 +53,14 @@ class ShaderBinding:
         return renderer.AddObserver("StartEvent", lambda *_: self.update_view(renderer))
 
 
-class CompileErrorCatcher:
-    """Collect VTK's shader compile/link errors during a render and raise them as one error.
+@contextmanager
+def compile_errors_raised() -> Iterator[None]:
+    """Raise :class:`ShaderCompileError` with VTK's log if a shader fails during the block.
 
-    VTK logs a failed compile and still renders an image from the broken program (FACTS.md);
-    this turns that into :class:`ShaderCompileError` carrying VTK's log.
+    VTK logs a failed compile and still renders an image from the broken program (FACTS.md).
     """
-
-    def __init__(self):
-        self.messages: list[str] = []
-        self._window = vtkOutputWindow.GetInstance()
-        self._observer = None
-
-    def __enter__(self):
-        @calldata_type(VTK_STRING)
-        def on_error(_obj, _event, text):
-            self.messages.append(text)
-
-        self._observer = self._window.AddObserver("ErrorEvent", on_error)
-        return self
-
-    def __exit__(self, *exc):
-        self._window.RemoveObserver(self._observer)
-        failures = [m for m in self.messages if "Shader" in m or "shader" in m]
-        if exc[0] is None and failures:
-            raise ShaderCompileError("\n".join(failures))
-        return False
+    with captured_vtk_messages() as messages:
+        yield
+    failures = [message_text(m) for m in messages if "shader" in m.lower()]
+    if failures:
+        raise ShaderCompileError("\n".join(failures))

@@ -1,0 +1,109 @@
+"""The ``shadepipe`` command: render, validate, schema (SPEC §5).
+
+Exit status: 0 ok, 2 invalid input (one line per problem: file, field path, what was
+expected), 1 internal error.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+import time
+from pathlib import Path
+
+EXIT_OK, EXIT_INTERNAL, EXIT_INVALID = 0, 1, 2
+
+
+def _size(text: str) -> tuple[int, int]:
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
+    if not m or not (0 < int(m[1]) <= 16384 and 0 < int(m[2]) <= 16384):
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT in pixels (1..16384), e.g. 640x480; got {text!r}")
+    return int(m[1]), int(m[2])
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="shadepipe", description="Render pipeline files with classic local illumination.")
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("render", help="render a pipeline file to a PNG, off-screen")
+    r.add_argument("file", help="pipeline file (YAML or JSON)")
+    r.add_argument("-o", "--output", help="PNG to write (default: render.output, else FILE's name with .png)")
+    r.add_argument("--size", type=_size, help="WIDTHxHEIGHT, overrides render.size")
+    r.add_argument("-v", "--verbose", action="store_true", help="also print what the filters did")
+    v = sub.add_parser("validate", help="check a pipeline file and the meshes it names, without rendering")
+    v.add_argument("file")
+    sub.add_parser("schema", help="print the JSON Schema of the pipeline file")
+    return p
+
+
+def _output_path(args, scene) -> Path:
+    if args.output:
+        return Path(args.output)
+    if scene.config.render.output:
+        return scene.loaded.base_dir / scene.config.render.output
+    return Path(Path(args.file).stem + ".png")
+
+
+def _report_filters(scene) -> None:
+    for obj in scene.objects:
+        counts = {k: int(obj.mesh.field_data[k][0]) for k in obj.mesh.field_data.keys() if k.startswith("removed_")}
+        if counts:
+            print(f"{obj.label}: " + ", ".join(f"{k.removeprefix('removed_').replace('_', ' ')} removed: {v}" for k, v in counts.items()))
+        print(f"{obj.label}: {obj.mesh.n_points} points, {obj.mesh.n_cells} faces")
+
+
+def _render(args) -> int:
+    import pipeline
+    from pipeline.png import write_png
+
+    start = time.perf_counter()
+    scene = pipeline.load(args.file)
+    out = _output_path(args, scene)
+    if not out.parent.is_dir():
+        print(f"{out}: output folder {out.parent} does not exist", file=sys.stderr)
+        return EXIT_INVALID
+    image = scene.render(args.size)
+    try:
+        write_png(out, image)
+    except OSError as exc:
+        print(f"{out}: cannot write the image: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+    if args.verbose:
+        _report_filters(scene)
+    h, w = image.shape[:2]
+    print(f"wrote {out} ({w}x{h}) in {time.perf_counter() - start:.2f} s")
+    return EXIT_OK
+
+
+def _validate(args) -> int:
+    import pipeline
+
+    scene = pipeline.load(args.file)
+    print(f"{args.file}: ok ({len(scene.objects)} object(s), {len(scene.config.lights)} light(s))")
+    return EXIT_OK
+
+
+def _schema(args) -> int:
+    from pipeline.config.schema import json_schema
+
+    print(json.dumps(json_schema(), indent=2))
+    return EXIT_OK
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    import pipeline  # sets up the off-screen window before VTK loads
+
+    try:
+        return {"render": _render, "validate": _validate, "schema": _schema}[args.command](args)
+    except pipeline.PipelineError as exc:
+        for problem in exc.problems:
+            print(problem, file=sys.stderr)
+        return EXIT_INVALID
+    except pipeline.ShaderCompileError as exc:
+        print(f"internal error: {exc}", file=sys.stderr)
+        return EXIT_INTERNAL
+
+
+if __name__ == "__main__":
+    sys.exit(main())

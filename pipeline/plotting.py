@@ -1,0 +1,72 @@
+"""shadepipe materials on actors of ordinary PyVista/VTK plotting code (SPEC §5)."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pyvista as pv
+from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkRenderer
+
+from pipeline.config import load_config
+from pipeline.errors import PipelineError, Problem
+from pipeline.shaders.binding import ShaderBinding
+from pipeline.shaders.compose import compose
+
+
+def apply_material(
+    actor: vtkActor,
+    material: dict,
+    *,
+    lights: list[dict] | None = None,
+    ambient: dict | None = None,
+    renderer: vtkRenderer | pv.Plotter | None = None,
+    color_space: str = "linear",
+    two_sided: bool = False,
+) -> ShaderBinding:
+    """Shade ``actor`` with a shadepipe ``material`` (a pipeline file's ``material:`` mapping).
+
+    ``lights`` and ``ambient`` are written as in a pipeline file; without ``lights`` the actor
+    is lit by one camera-frame headlight. World-frame lights need ``renderer`` (a
+    ``vtkRenderer`` or ``pyvista.Plotter``), whose camera moves them into view space every
+    frame. Invalid values raise :class:`~pipeline.errors.PipelineError` naming the field.
+    """
+    spec: dict = {
+        "objects": [{"source": {"primitive": "sphere"}, "material": material, "two_sided": two_sided}],
+        "render": {"color_space": color_space},
+    }
+    if lights is not None:
+        spec["lights"] = lights
+    if ambient is not None:
+        spec["ambient"] = ambient
+    try:
+        cfg = load_config(spec).config
+    except PipelineError as exc:
+        raise PipelineError([_rename(p) for p in exc.problems]) from None
+    if isinstance(renderer, pv.Plotter):
+        renderer = renderer.renderer
+    if renderer is None and any(light.frame == "world" for light in cfg.lights):
+        message = "world-frame lights need renderer= (the plotter or vtkRenderer that shows the actor)"
+        raise PipelineError([Problem("apply_material", "lights", message)])
+    obj = cfg.objects[0]
+    amb = cfg.ambient.intensity * cfg.ambient.color.values(color_space)
+    binding = ShaderBinding(actor, compose(obj.material, cfg.lights, np.asarray(amb), two_sided, color_space))
+    if renderer is not None:
+        _ensure_normals_passed(renderer)
+        binding.attach(renderer)
+    return binding
+
+
+def _ensure_normals_passed(renderer: vtkRenderer) -> None:
+    """VTK hands normals to the fragment shader only when the renderer has a light on."""
+    lights = renderer.GetLights()
+    if not any(lights.GetItemAsObject(i).GetSwitch() for i in range(lights.GetNumberOfItems())):
+        light = vtkLight()
+        light.SetLightTypeToHeadlight()
+        light.SetIntensity(0.0)
+        renderer.AddLight(light)
+
+
+def _rename(problem):
+    path = problem.path.replace("objects[0].material", "material", 1).replace("render.color_space", "color_space", 1)
+    path = path.replace("objects[0].two_sided", "two_sided", 1)
+    return replace(problem, source="apply_material", path=path, line=None)

@@ -1,0 +1,44 @@
+"""Shared test helpers. Importing pipeline first selects VTK's EGL window (no display here)."""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy import ndimage
+
+import pipeline  # noqa: F401  (before VTK: chooses the off-screen window)
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = sorted((ROOT / "configs").glob("*.yaml"))
+
+
+def run_cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    """Run the installed ``shadepipe`` command as a user would, capturing its output."""
+    return subprocess.run(
+        [sys.executable, "-m", "pipeline.cli", *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=300
+    )
+
+
+def interior(mask: np.ndarray, margin: int = 2) -> np.ndarray:
+    """Pixels at least ``margin`` pixels inside ``mask`` (silhouettes excluded)."""
+    return ndimage.binary_erosion(mask, iterations=margin)
+
+
+@pytest.fixture
+def sphere_scene():
+    """A factory for a one-sphere scene dict with a given material and lights."""
+
+    def make(material: dict, lights: list[dict], size=(160, 120), **extra) -> dict:
+        scene = {
+            "render": {"size": list(size), "background": "black"},
+            "camera": {"position": [0, 0, 4.5], "focal_point": [0, 0, 0]},
+            "lights": lights,
+            "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": 160}, "material": material}],
+        }
+        scene.update(extra)
+        return scene
+
+    return make

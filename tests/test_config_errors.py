@@ -1,0 +1,135 @@
+"""Bad pipeline files: every problem reported at once, by file, line and field path."""
+import textwrap
+
+import numpy as np
+import pytest
+import pyvista as pv
+
+import pipeline
+from pipeline import PipelineError
+from pipeline.config.schema import json_schema
+
+
+def problems_of(spec) -> list[str]:
+    with pytest.raises(PipelineError) as info:
+        pipeline.load(spec)
+    return [str(p) for p in info.value.problems]
+
+
+def write(tmp_path, text: str, name="scene.yaml"):
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+def test_all_problems_with_lines_and_paths(tmp_path):
+    path = write(tmp_path, """\
+        version: 1
+        render:
+          size: [640, 0]
+        objects:
+          - source: {primitive: sphere}
+            material:
+              model: blinn_phong
+              shininess: -1
+              specularity: 2
+          - source: {primitive: teapot}
+        """)
+    found = problems_of(path)
+    assert f"{path}:3 render.size[1]: must be >= 1, got 0" in found
+    assert f"{path}:8 objects[0].material.shininess: must be >= 0.0, got -1" in found
+    assert any(p.startswith(f"{path}:9 objects[0].material.specularity: unknown key") and "shininess" in p for p in found)
+    assert any(p.startswith(f"{path}:10 objects[1].source:") and "sphere" in p for p in found)
+    assert len(found) == 4
+
+
+@pytest.mark.parametrize("patch, expected", [
+    ({"lights": [{"type": "laser"}]}, "lights[0]: unknown light type 'laser'; choose from directional, point, spot"),
+    ({"lights": [{"type": "point", "position": [0, 0, 1], "falloff": "cubic"}]}, "lights[0].falloff: expected 'none', 'inverse' or 'inverse_square'"),
+    ({"lights": [{"type": "directional", "direction": [0, 0, 0]}]}, "lights[0].direction: must not be the zero vector"),
+    ({"lights": [{"type": "directional", "direction": [0, 0, -1], "intensity": float("nan")}]}, "lights[0].intensity: must be a finite number"),
+    ({"render": {"color_space": "srgb"}}, "render.color_space: expected 'linear' or 'display'"),
+    ({"camera": {"view_angle": 0}}, "camera.view_angle: must be > 0"),
+    ({"objects": []}, "objects: a scene needs at least one object"),
+    ({"version": 2}, "version: expected 1"),
+    ({"colour": "red"}, "colour: unknown key 'colour'; expected one of: version, render, camera"),
+])
+def test_one_bad_field(patch, expected):
+    spec = {"objects": [{"source": {"primitive": "cube"}}]}
+    spec.update(patch)
+    found = problems_of(spec)
+    assert any(p.startswith(f"<dict> {expected}") for p in found), found
+
+
+@pytest.mark.parametrize("material, expected", [
+    ({"model": "gooch"}, "model 'gooch' is not implemented yet"),
+    ({"model": "toon"}, "unknown model 'toon'; choose from lambert, phong, blinn_phong, unlit"),
+    ({"color": "red"}, "a material needs 'model'"),
+    ({"model": "lambert", "color": "reddish"}, "unknown colour 'reddish'"),
+    ({"model": "phong", "metal": True, "specular_color": "red"}, "either metal: true or specular_color"),
+])
+def test_bad_materials(material, expected):
+    found = problems_of({"objects": [{"source": {"primitive": "cube"}, "material": material}]})
+    assert any(p.startswith("<dict> objects[0].material") and expected in p for p in found), found
+
+
+def test_unknown_and_duplicate_light_names():
+    found = problems_of({
+        "lights": [{"name": "a", "type": "directional", "direction": [0, 0, -1]},
+                   {"name": "a", "type": "directional", "direction": [0, 1, -1]}],
+        "objects": [{"source": {"primitive": "cube"}, "lights": ["a", "b"]}],
+    })
+    assert "<dict> lights[0].name: light name 'a' is used twice" in found
+    assert "<dict> objects[0].lights[1]: unknown light 'b'; lights named in this file: a, a" in found
+
+
+def test_yaml_syntax_error_has_line(tmp_path):
+    path = write(tmp_path, "objects:\n  - source: {primitive: sphere\n")
+    (found,) = problems_of(path)
+    assert found.startswith(f"{path}:") and "not valid YAML" in found
+
+
+def test_duplicate_key_is_an_error(tmp_path):
+    path = write(tmp_path, "objects: []\nobjects:\n  - source: {primitive: cube}\n")
+    (found,) = problems_of(path)
+    assert f"{path}:2" in found and "duplicate key 'objects'" in found
+
+
+def test_missing_pipeline_file(tmp_path):
+    assert problems_of(tmp_path / "nope.yaml") == [f"{tmp_path / 'nope.yaml'}: pipeline file not found"]
+
+
+def test_mesh_file_problems(tmp_path):
+    (tmp_path / "empty.ply").write_text("ply\nformat ascii 1.0\nelement vertex 0\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n")
+    (tmp_path / "garbage.stl").write_bytes(b"\x00\x01 not a mesh")
+    bad = pv.Sphere()
+    bad.points[3] = [np.nan, 0, 0]
+    bad.points[7] = [np.inf, 0, 0]
+    bad.save(tmp_path / "nan.vtp")
+    path = write(tmp_path, """\
+        objects:
+          - source: {file: missing.ply}
+          - source: {file: empty.ply}
+          - source: {file: garbage.stl}
+          - source: {file: nan.vtp}
+          - source: {file: notes.txt}
+        """)
+    found = problems_of(path)
+    assert found[0].startswith(f"{path}:2 objects[0].source: mesh file not found: ")
+    assert found[1].startswith(f"{path}:3 objects[1].source:")
+    assert "empty" in found[1] or "cannot read" in found[1]
+    assert found[2].startswith(f"{path}:4 objects[2].source:")
+    assert found[3] == f"{path}:5 objects[3].source: the mesh has 2 point(s) with non-finite coordinates"
+    assert found[4].startswith(f"{path}:6 objects[4].source: unsupported mesh format '.txt'")
+
+
+def test_json_is_accepted(tmp_path):
+    path = write(tmp_path, '{"objects": [{"source": {"primitive": "cube", "size": 2}}]}', "scene.json")
+    assert pipeline.load(path).objects[0].mesh.bounds[1] == pytest.approx(1.0)
+
+
+def test_json_schema_describes_the_file():
+    schema = json_schema()
+    assert set(schema["properties"]) == {"version", "render", "camera", "ambient", "lights", "objects"}
+    assert schema["$defs"]["AmbientConfig"]["properties"]["color"]["default"] == "white"
+    assert schema["$defs"]["RenderConfig"]["additionalProperties"] is False
