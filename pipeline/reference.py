@@ -29,6 +29,7 @@ class ReferenceImage:
     pixels: np.ndarray  # (H, W, 3) uint8, as the GPU image is stored
     shaded: np.ndarray  # (H, W, 3) float64, before clamping and encoding (NaN on background)
     object_index: np.ndarray  # (H, W) int, -1 for background
+    points: np.ndarray  # (H, W, 3) world-space hit points (NaN on background)
 
 
 def camera_rays(cam: Camera, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
@@ -139,18 +140,20 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
         closer = t < best_t
         best_t[closer], best_obj[closer], normals[closer] = t[closer], k, n[closer]
     shaded = np.full_like(dirs, np.nan)
+    points = np.full_like(dirs, np.nan)
     for k, obj in enumerate(scene.objects):
         sel = best_obj == k
         if not sel.any():
             continue
         p = origins[sel] + best_t[sel, None] * dirs[sel]
+        points[sel] = p
         v = -dirs[sel]
         shaded[sel] = shade(scene, obj, p, normals[sel], v, cam)
     pixels = np.empty((len(dirs), 3), dtype=np.uint8)
     pixels[:] = np.rint(np.asarray(scene.config.render.background.encoded) * 255.0).astype(np.uint8)
     hit = best_obj >= 0
     pixels[hit] = encode_output(shaded[hit], scene.color_space)
-    return ReferenceImage(pixels.reshape(h, w, 3), shaded.reshape(h, w, 3), best_obj.reshape(h, w))
+    return ReferenceImage(pixels.reshape(h, w, 3), shaded.reshape(h, w, 3), best_obj.reshape(h, w), points.reshape(h, w, 3))
 
 
 def delta_e(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -1,0 +1,114 @@
+"""Every model under every kind of light: GPU image vs the float64 ray-cast of the exact sphere.
+
+Tolerances (issue 3): mean CIEDE2000 <= 0.5 and 99th percentile <= 2 over interior pixels.
+Excluded, and only these: a 2-pixel band at the silhouette (tessellated vs exact outline) and,
+for spot lights, pixels within 1.5 degrees of the cone's hard edge (a step that falls either
+side of a pixel centre depending on the triangle it lands on).
+"""
+import numpy as np
+import pytest
+
+import pipeline
+from pipeline.reference import delta_e, render_reference
+from tests.conftest import interior
+
+KEY = {"name": "key", "type": "directional", "direction": [-1, -1, -1]}
+LIGHTS = {
+    "directional": [KEY],
+    "point_none": [{"type": "point", "position": [1.5, 1.5, 2.5], "falloff": "none", "color": "lightyellow"}],
+    "point_inverse": [{"type": "point", "position": [1.5, 1.5, 2.5], "falloff": "inverse", "intensity": 3}],
+    "point_inverse_square": [{"type": "point", "position": [1.5, 1.5, 2.5], "falloff": "inverse_square", "intensity": 9}],
+    "spot": [{"type": "spot", "position": [0.5, 1.0, 3.0], "direction": [-0.2, -0.35, -1], "cone_angle": 20, "exponent": 4, "intensity": 1.5}],
+    "negative": [KEY, {"type": "directional", "direction": [1, 0, -0.5], "intensity": -0.4, "color": "skyblue"}],
+    "camera_frame": [{"type": "point", "position": [1, 1, 0], "frame": "camera", "falloff": "inverse", "intensity": 4}],
+    "two_summed": [KEY, {"type": "directional", "direction": [1, 0.3, -0.6], "color": {"temperature": 3200}, "intensity": 0.6}],
+    "linked_subset": [KEY, {"name": "rim", "type": "directional", "direction": [0.8, 0, 1]},
+                      {"name": "fill", "type": "point", "position": [-2, 0, 2], "intensity": 0.5}],
+}
+MATERIALS = {
+    "lambert": {"model": "lambert", "color": "tan", "ambient": 1.0},
+    "phong": {"model": "phong", "color": "steelblue", "ambient": 1.0, "specular": 0.6, "shininess": 24},
+    "blinn_phong": {"model": "blinn_phong", "color": "indianred", "ambient": 1.0, "specular": 0.5, "shininess": 64},
+    "metal": {"model": "blinn_phong", "color": "goldenrod", "ambient": 1.0, "specular": 0.8, "shininess": 40, "metal": True},
+    "unlit": {"model": "unlit", "color": "seagreen"},
+}
+
+
+def compare(scene_dict, exclude=None):
+    scene = pipeline.load(scene_dict)
+    gpu = scene.render()
+    ref = render_reference(scene)
+    assert not np.isnan(ref.shaded[ref.object_index >= 0]).any()
+    mask = interior(ref.object_index >= 0)
+    if exclude is not None:
+        mask &= ~exclude(ref)
+    de = delta_e(gpu, ref.pixels)[mask]
+    return de, mask
+
+
+def spot_edge(light, half_width=1.5):
+    axis = np.asarray(light["direction"], float) / np.linalg.norm(light["direction"])
+
+    def excluded(ref):
+        to_point = ref.points - np.asarray(light["position"])
+        cos = (to_point @ axis) / np.linalg.norm(to_point, axis=2)
+        angle = np.degrees(np.arccos(np.clip(np.nan_to_num(cos), -1, 1)))
+        return np.abs(angle - light["cone_angle"]) < half_width
+
+    return excluded
+
+
+@pytest.mark.parametrize("lights", LIGHTS, ids=str)
+@pytest.mark.parametrize("material", MATERIALS, ids=str)
+def test_gpu_matches_reference(sphere_scene, material, lights):
+    spec = sphere_scene(MATERIALS[material], LIGHTS[lights], ambient={"intensity": 0.15, "color": "lavender"})
+    if lights == "linked_subset":
+        spec["objects"][0]["lights"] = ["rim", "key"]
+    exclude = spot_edge(LIGHTS["spot"][0]) if lights == "spot" else None
+    de, mask = compare(spec, exclude)
+    assert mask.sum() > 5000
+    assert de.mean() <= 0.5, f"mean dE {de.mean():.3f}"
+    assert np.percentile(de, 99) <= 2.0, f"p99 dE {np.percentile(de, 99):.3f}"
+
+
+def test_linking_excludes_unlinked_lights(sphere_scene):
+    lights = LIGHTS["linked_subset"]
+    linked = pipeline.load(dict(sphere_scene(MATERIALS["lambert"], lights), objects=[
+        dict(sphere_scene(MATERIALS["lambert"], lights)["objects"][0], lights=["key"])])).render()
+    only_key = pipeline.load(sphere_scene(MATERIALS["lambert"], [KEY])).render()
+    everything = pipeline.load(sphere_scene(MATERIALS["lambert"], lights)).render()
+    np.testing.assert_array_equal(linked, only_key)
+    assert np.abs(everything.astype(int) - only_key).max() > 50
+
+
+def test_two_sided_shades_back_faces_with_flipped_normal():
+    """A plane seen from behind: one-sided it shows only its ambient term, two-sided it is lit."""
+    def render(two_sided):
+        return pipeline.load({
+            "render": {"size": [48, 48], "background": "black"},
+            "camera": {"position": [0, 0, -3], "focal_point": [0, 0, 0], "projection": "parallel", "parallel_scale": 0.3},
+            "lights": [{"type": "directional", "direction": [0, 0, 1]}],
+            "ambient": {"intensity": 0.5},
+            "objects": [{"source": {"primitive": "plane", "size": 2}, "two_sided": two_sided,
+                         "material": {"model": "lambert", "color": [0.8, 0.8, 0.8], "ambient": 0.2}}],
+        }).render()[24, 24]
+
+    c = ((0.8 + 0.055) / 1.055) ** 2.4
+    enc = lambda x: round(255 * (1.055 * x ** (1 / 2.4) - 0.055))  # noqa: E731
+    assert np.abs(render(False).astype(int) - enc(0.2 * c * 0.5)).max() <= 1
+    assert np.abs(render(True).astype(int) - enc(0.2 * c * 0.5 + c)).max() <= 1
+
+
+def test_sixteen_lights_on_one_object(sphere_scene):
+    ring = [{"type": "point", "position": [2 * np.cos(a), 2 * np.sin(a), 2.0], "intensity": 0.12,
+             "color": ["red", "lime", "blue", "yellow"][i % 4]} for i, a in enumerate(np.linspace(0, 2 * np.pi, 16, endpoint=False))]
+    de, mask = compare(sphere_scene(MATERIALS["blinn_phong"], ring))
+    assert de.mean() <= 0.5 and np.percentile(de, 99) <= 2.0
+
+
+@pytest.mark.parametrize("color_space", ["display"])
+def test_display_colour_space_matches_reference(sphere_scene, color_space):
+    spec = sphere_scene(MATERIALS["phong"], LIGHTS["two_summed"])
+    spec["render"]["color_space"] = color_space
+    de, _ = compare(spec)
+    assert de.mean() <= 0.5 and np.percentile(de, 99) <= 2.0
