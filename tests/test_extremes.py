@@ -1,0 +1,75 @@
+"""Numerical stability at the extremes: grazing light, huge and zero exponents, a light on the
+surface, tiny and huge scenes. The output is never NaN-driven garbage and still matches the
+float64 reference."""
+import numpy as np
+import pytest
+
+import pipeline
+from pipeline.reference import delta_e, render_reference
+from tests.conftest import interior
+
+
+def scene(material, lights, scale=1.0, size=(120, 90)):
+    return pipeline.load({
+        "render": {"size": list(size), "background": "black"},
+        "camera": {"position": [0, 0, 4.5 * scale], "focal_point": [0, 0, 0]},
+        "ambient": {"intensity": 0.1},
+        "lights": lights,
+        "objects": [{"source": {"primitive": "sphere", "radius": scale, "resolution": 160}, "material": material}],
+    })
+
+
+def assert_matches_reference(s, mean=0.5, p99=2.0):
+    gpu = s.render()
+    ref = render_reference(s)
+    hit = ref.object_index >= 0
+    assert np.isfinite(ref.shaded[hit]).all()
+    de = delta_e(gpu, ref.pixels)[interior(hit)]
+    assert de.mean() <= mean and np.percentile(de, 99) <= p99, (de.mean(), np.percentile(de, 99))
+    return gpu
+
+
+BLINN = {"model": "blinn_phong", "color": "tan", "ambient": 1.0, "specular": 0.8}
+
+
+def test_grazing_light_at_the_terminator():
+    """Light perpendicular to the view: half the visible sphere is at n·l ≈ 0."""
+    assert_matches_reference(scene(BLINN, [{"type": "directional", "direction": [-1, 0, 0]}]))
+
+
+@pytest.mark.parametrize("shininess", [0, 0.01, 1e4, 1e6])
+def test_extreme_specular_exponents(shininess):
+    material = dict(BLINN, shininess=shininess)
+    gpu = assert_matches_reference(scene(material, [{"type": "directional", "direction": [-0.3, -0.3, -1]}]))
+    if shininess == 0:
+        # 0^0 = 1: the full specular colour wherever n·l > 0; never NaN (GLSL pow(0, 0) is undefined)
+        assert gpu[45, 60].min() == 255
+
+
+@pytest.mark.parametrize("height", [0.0, 1e-6])
+@pytest.mark.parametrize("falloff", ["none", "inverse", "inverse_square"])
+def test_point_light_on_the_surface(falloff, height):
+    """A point light on the sphere (r → 0 at one point) or just above it (1/r² ≈ 1e12).
+
+    On a convex surface a light lying on it is below every tangent plane (n·l <= 0): only the
+    ambient term remains, with no NaN at r = 0. Just above, it lights a cap far below a pixel.
+    """
+    s = scene(BLINN, [{"type": "point", "position": [0.0, 0.0, 1.0 + height], "falloff": falloff, "intensity": 0.5}])
+    gpu = s.render()
+    ref = render_reference(s)
+    hit = ref.object_index >= 0
+    assert np.isfinite(ref.shaded[hit]).all()
+    de = delta_e(gpu, ref.pixels)[interior(hit)]
+    assert np.percentile(de, 99) <= 2.0
+    centre = gpu[45, 60].tolist()
+    assert np.abs(np.array(centre) - ref.pixels[45, 60]).max() <= 1 and max(centre) < 100
+
+
+@pytest.mark.parametrize("scale", [1e-4, 1e4])
+def test_tiny_and_huge_scenes_look_like_the_unit_scene(scale):
+    lights = [{"type": "directional", "direction": [-1, -1, -1]},
+              {"type": "point", "position": [2 * scale, 2 * scale, 3 * scale], "intensity": 0.5}]
+    unit = scene(BLINN, [dict(lights[0]), dict(lights[1], position=[2, 2, 3])]).render()
+    scaled = scene(BLINN, lights, scale=scale)
+    img = assert_matches_reference(scaled)
+    assert np.abs(img.astype(int) - unit).max() <= 2

@@ -1,0 +1,100 @@
+"""The composed shader holds only what the scene uses, and frame-to-frame changes never rebuild it."""
+import numpy as np
+import pytest
+import pyvista as pv
+
+import pipeline
+
+
+def shader_of(material, scene_lights, ambient=None, **obj):
+    spec = {"lights": scene_lights, "objects": [{"source": {"primitive": "sphere"}, "material": material, **obj}]}
+    if ambient is not None:
+        spec["ambient"] = ambient
+    scene = pipeline.load(spec)
+    return scene.shader(scene.objects[0]).source
+
+
+DIRECTIONAL = {"name": "sun", "type": "directional", "direction": [0, -1, -1]}
+POINT = {"name": "bulb", "type": "point", "position": [0, 2, 2], "falloff": "inverse_square"}
+SPOT = {"name": "spot", "type": "spot", "position": [0, 2, 2], "direction": [0, -1, -1], "cone_angle": 25}
+
+
+def test_directional_lambert_has_no_point_spot_specular_or_ambient_code():
+    src = shader_of({"model": "lambert"}, [DIRECTIONAL])
+    print(src)
+    assert "sp_light(sp_n, sp_L0_l, sp_v, sp_L0_E)" in src
+    for absent in ("sp_specular", "sp_pow", "sp_L0_pos", "cos_cone", "sp_r", "sp_ambient", "sp_L1"):
+        assert absent not in src, absent
+
+
+def test_each_light_type_brings_only_its_own_code():
+    src = shader_of({"model": "blinn_phong"}, [DIRECTIONAL, POINT, SPOT], ambient={"intensity": 0.2})
+    print(src)
+    assert src.count("sp_color += sp_light(") == 3
+    assert "sp_L1_E / (sp_r * sp_r)" in src  # inverse-square falloff on the point light
+    assert "sp_L2_cos_cone" in src and "sp_L1_cos_cone" not in src
+    assert "sp_ka * sp_Cd * sp_ambient" in src and "sp_specular" in src and "sp_lobe" in src
+    none = shader_of({"model": "lambert"}, [dict(POINT, falloff="none")])
+    assert "sp_L0_E / sp_r" not in none and "sp_L0_E / (sp_r" not in none
+    assert "sp_light(sp_n, sp_l, sp_v, sp_L0_E);" in none
+
+
+def test_zero_specular_compiles_no_specular_code_and_unlinked_lights_are_absent():
+    src = shader_of({"model": "phong", "specular": 0}, [DIRECTIONAL, POINT, SPOT], lights=["bulb"])
+    assert "sp_specular" not in src and "sp_pow" not in src and "sp_lobe" not in src
+    assert src.count("sp_color += sp_light(") == 1 and "sp_L0_pos" in src
+    assert "cos_cone" not in src and "sp_L1" not in src
+
+
+def test_unlit_uses_no_lights_and_display_mode_no_encoding():
+    src = shader_of({"model": "unlit"}, [DIRECTIONAL, POINT])
+    assert "sp_light" not in src and "normalVCVSOutput" not in src
+    assert "sp_encode_srgb" in src
+    scene = pipeline.load({"render": {"color_space": "display"}, "objects": [{"source": {"primitive": "cube"}}]})
+    assert "sp_encode_srgb" not in scene.shader(scene.objects[0]).source
+
+
+def test_camera_moves_and_value_changes_do_not_rebuild_the_shader():
+    """VTK rebuilds when the shader property's shader MTime (replacements, uniform *list*) moves."""
+    pl = pv.Plotter(off_screen=True, window_size=(64, 48))
+    actor = pl.add_mesh(pv.Sphere(), smooth_shading=True)
+    binding = pipeline.apply_material(
+        actor, {"model": "blinn_phong", "color": "tan"}, renderer=pl,
+        lights=[{"type": "point", "position": [1, 1, 2]}, {"type": "spot", "position": [0, 0, 3], "direction": [0, 0, -1]}],
+    )
+    pl.ren_win.Render()
+    prop = actor.GetShaderProperty()
+    built = prop.GetShaderMTime()
+    first = pl.screenshot(return_img=True)
+    for _ in range(3):
+        pl.camera.Azimuth(20)
+        pl.ren_win.Render()
+    binding.uniforms.SetUniform3f("sp_Cd", (0.1, 0.2, 0.9))
+    pl.ren_win.Render()
+    assert prop.GetShaderMTime() == built
+    assert np.abs(pl.screenshot(return_img=True).astype(int) - first).max() > 30  # the changes did show
+    binding.uniforms.SetUniformf("sp_new_thing", 1.0)  # a careless new uniform does rebuild
+    assert prop.GetShaderMTime() > built
+    pl.close()
+
+
+def test_world_lights_follow_the_camera_but_camera_lights_do_not():
+    """Orbiting the camera around a sphere lit by a world light shows a different side; a camera light looks the same."""
+    def images(frame):
+        pl = pv.Plotter(off_screen=True, window_size=(64, 64))
+        pl.ren_win.SetMultiSamples(0)
+        actor = pl.add_mesh(pv.Sphere(theta_resolution=60, phi_resolution=60), smooth_shading=True)
+        pipeline.apply_material(actor, {"model": "lambert"}, renderer=pl,
+                                lights=[{"type": "directional", "direction": [-1, 0, -1], "frame": frame}])
+        pl.camera_position = [(0, 0, 3), (0, 0, 0), (0, 1, 0)]
+        a = pl.screenshot(return_img=True).astype(int)
+        pl.camera.Azimuth(90)
+        pl.ren_win.Render()
+        b = pl.screenshot(return_img=True).astype(int)
+        pl.close()
+        return a, b
+
+    a, b = images("camera")
+    assert np.abs(a - b).max() <= 2
+    a, b = images("world")
+    assert np.abs(a - b).max() > 60
