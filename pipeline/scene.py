@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
+from vtkmodules.vtkCommonDataModel import vtkDataObject
 from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper
 
 import filters
@@ -16,7 +17,7 @@ from pipeline.errors import PipelineError
 from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
-from pipeline.shaders.compose import ComposedShader, compose
+from pipeline.shaders.compose import CENTROID_ATTRIBUTE, ComposedShader, compose
 from pipeline.sources import SourceError, load_source
 from pipeline.transforms import is_identity, object_matrix
 
@@ -70,7 +71,8 @@ class Scene:
 
     def shader(self, obj: SceneObject) -> ComposedShader:
         """The composed shader of one object (what :meth:`plotter` installs on its actor)."""
-        return compose(obj.config.material, obj.lights, self.ambient_rgb(), obj.config.two_sided, self.color_space)
+        c = obj.config
+        return compose(c.material, obj.lights, self.ambient_rgb(), c.two_sided, self.color_space, c.interpolation, c.interpolation_space)
 
     def plotter(self, size: tuple[int, int] | None = None) -> pv.Plotter:
         """An off-screen ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot."""
@@ -88,8 +90,10 @@ class Scene:
             mapper = vtkPolyDataMapper()
             mapper.SetInputData(obj.mesh)
             mapper.ScalarVisibilityOff()
+            if obj.config.interpolation == "flat":
+                mapper.MapDataArrayToVertexAttribute(CENTROID_ATTRIBUTE, "Centroid", vtkDataObject.FIELD_ASSOCIATION_POINTS, -1)
             actor = pv.Actor(mapper=mapper, name=obj.label)
-            actor.prop.interpolation = "phong"
+            actor.prop.interpolation = "phong"  # VTK passes normals to the vertex shader only when smooth
             pl.add_actor(actor, reset_camera=False, name=obj.label)
             ShaderBinding(actor, self.shader(obj)).attach(pl.renderer)
         self._set_camera(pl, self.camera((w, h)))
@@ -143,7 +147,10 @@ def load(spec: str | Path | dict) -> Scene:
 
 
 def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
-    """Source → transform (normals by the inverse transpose) → the object's filters → normals if shading needs them.
+    """Source → transform (normals by the inverse transpose) → the object's filters → what shading needs.
+
+    Smooth (gouraud, phong) lit objects get vertex normals if their filters left none; flat
+    objects get exploded faces carrying face normals and centroids instead.
 
     Filters run in world space, so ``clean``'s tolerance is in world units and creases are
     judged on the shape the user sees.
@@ -153,6 +160,8 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
         mesh = filters.transform(mesh, object_matrix(obj.transform))
     for step in obj.filters:
         mesh = getattr(filters, step.name)(mesh, **step.params.model_dump())
+    if obj.interpolation == "flat":
+        return filters.explode_faces(mesh)  # face normals only: no vertex normals needed
     if get_model(obj.material.model).uses_lights and "Normals" not in mesh.point_data:
         mesh = filters.normals(mesh)
     if "Normals" in mesh.point_data:

@@ -91,7 +91,7 @@ def test_broken_shader_raises_with_the_compile_log():
     scene = pipeline.load({"render": {"size": [32, 32]}, "objects": [{"source": {"primitive": "cube"}}]})
     pl = scene.plotter()
     actor = pl.renderer.GetActors().GetLastActor()
-    ShaderBinding(actor, ComposedShader(declarations="", light_impl="fragOutput0 = vec4(undefined_thing, 1.0);\n"))
+    ShaderBinding(actor, ComposedShader(fragment_dec="", fragment_impl="fragOutput0 = vec4(undefined_thing, 1.0);\n"))
     with pytest.raises(pipeline.ShaderCompileError, match="undefined_thing"):
         with compile_errors_raised():
             pl.ren_win.Render()

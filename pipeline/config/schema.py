@@ -91,7 +91,7 @@ class Torus(StrictModel):
 class Plane(StrictModel):
     primitive: Literal["plane"]
     size: Positive = 1.0
-    resolution: Resolution = 10
+    resolution: Annotated[int, Field(ge=1, le=4096)] = 10
 
 
 class MeshFile(StrictModel):
@@ -198,18 +198,16 @@ class ObjectConfig(StrictModel):
     source: Source
     transform: TransformConfig = TransformConfig()
     filters: list[FilterStep] = Field(default_factory=list, description="run in order")
-    interpolation: Literal["flat", "gouraud", "phong"] = "phong"
+    interpolation: Literal["flat", "gouraud", "phong"] = Field(
+        "phong", description="flat: one colour per face; gouraud: lit per vertex; phong: lit per pixel"
+    )
+    interpolation_space: Literal["perspective", "screen"] = Field(
+        "perspective", description="screen: interpolate without perspective correction (GLSL noperspective)"
+    )
     two_sided: bool = False
     lights: list[str] | None = Field(None, description="names of the lights that reach this object; omitted = all")
     material: Material = Field(default_factory=lambda: MODELS["lambert"].Params(model="lambert"))
     edges: EdgesConfig = EdgesConfig()
-
-    @field_validator("interpolation")
-    @classmethod
-    def _not_yet(cls, v):
-        if v != "phong":
-            raise ValueError(f"interpolation {v!r} is not implemented yet; use phong")
-        return v
 
 
 #: The light a scene gets when it names no ``lights`` at all: a headlight, as in VTK.

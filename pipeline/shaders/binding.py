@@ -32,21 +32,30 @@ class ShaderBinding:
         self.actor = actor
         self.shader = shader
         prop = actor.GetShaderProperty()
-        prop.ClearAllFragmentShaderReplacements()
-        # replace-first: ours runs before VTK's own substitutions. Light::Dec keeps its tag so
-        # VTK still declares its light uniforms in front of our functions; Light::Impl loses
-        # it, so VTK's lighting code is never inserted.
-        prop.AddShaderReplacement(vtkShader.Fragment, "//VTK::Light::Dec", True, "//VTK::Light::Dec\n" + shader.declarations, False)
-        prop.AddShaderReplacement(vtkShader.Fragment, "//VTK::Light::Impl", True, shader.light_impl, False)
-        self.uniforms = prop.GetFragmentCustomUniforms()
-        self.uniforms.RemoveAllUniforms()
+        prop.ClearAllShaderReplacements()
+        # replace-first: ours runs before VTK's own substitutions. Dec tags and CustomEnd keep
+        # their tag (VTK's text then lands in front of ours); Light::Impl loses it, so VTK's
+        # lighting code is never inserted.
+        Vertex, Fragment = vtkShader.Vertex, vtkShader.Fragment
+        for stage, tag, text, keep in (
+            (Vertex, "//VTK::Light::Dec", shader.vertex_dec, True),
+            (Vertex, "//VTK::CustomEnd::Impl", shader.vertex_impl, True),
+            (Fragment, "//VTK::Light::Dec", shader.fragment_dec, True),
+            (Fragment, "//VTK::Light::Impl", shader.fragment_impl, False),
+        ):
+            if text or not keep:
+                prop.AddShaderReplacement(stage, tag, True, (tag + "\n" if keep else "") + text, False)
+        for uniforms in (prop.GetVertexCustomUniforms(), prop.GetFragmentCustomUniforms()):
+            uniforms.RemoveAllUniforms()
+        self.uniforms = prop.GetVertexCustomUniforms() if shader.shading_stage == "vertex" else prop.GetFragmentCustomUniforms()
         set_uniforms(self.uniforms, shader.uniforms)
         # Declare the view-space uniforms now, so later updates change values, never the list.
-        set_uniforms(self.uniforms, shader.view_uniforms(np.eye(4)))
+        set_uniforms(self.uniforms, shader.view_uniforms(np.eye(4), parallel=False))
 
     def update_view(self, renderer: vtkRenderer) -> None:
-        view = pv.array_from_vtkmatrix(renderer.GetActiveCamera().GetViewTransformMatrix())
-        set_uniforms(self.uniforms, self.shader.view_uniforms(view))
+        camera = renderer.GetActiveCamera()
+        view = pv.array_from_vtkmatrix(camera.GetViewTransformMatrix())
+        set_uniforms(self.uniforms, self.shader.view_uniforms(view, bool(camera.GetParallelProjection())))
 
     def attach(self, renderer: vtkRenderer) -> int:
         """Update the view uniforms at the start of every render of ``renderer``; returns the observer id."""

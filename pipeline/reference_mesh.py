@@ -1,0 +1,152 @@
+"""Float64 references of per-vertex (Gouraud) and per-face (flat) shading on the actual mesh.
+
+The exact-geometry reference (:mod:`pipeline.reference`) says what a surface should look
+like; this one says what the seeds' Gouraud and flat shading of *this tessellation* look
+like: the model's NumPy reference evaluated at the mesh's vertices (Gouraud) or at each face's
+centroid with its right-handed normal (flat), then interpolated across each triangle with
+perspective-correct or screen-space barycentric weights. Rays are cast through the same pixel
+centres as :func:`pipeline.reference.camera_rays`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from filters import face_normals
+from pipeline.camera import Camera
+from pipeline.colors import encode_output
+from pipeline.reference import camera_rays, shade
+from pipeline.scene import Scene, SceneObject
+
+_CHUNK = 4096  # rays per block in the ray-triangle test (memory: chunk × triangles × 3 floats)
+
+
+@dataclass
+class Raster:
+    """Which triangle each pixel sees, and where on it."""
+
+    face: np.ndarray  # (H, W) int, -1 where no triangle
+    bary: np.ndarray  # (H, W, 3) perspective-correct barycentric weights (world space)
+    bary_screen: np.ndarray  # (H, W, 3) screen-space (noperspective) weights
+    front: np.ndarray  # (H, W) bool, the ray meets the face's front (its normal faces the viewer)
+
+
+def rasterize(points: np.ndarray, triangles: np.ndarray, cam: Camera, width: int, height: int) -> Raster:
+    """Ray-cast a triangle mesh (Möller–Trumbore, nearest hit) through every pixel centre."""
+    origins, dirs = camera_rays(cam, width, height)
+    tri = np.asarray(points, dtype=np.float64)[triangles]
+    p0, e1, e2 = tri[:, 0], tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
+    n_rays = len(dirs)
+    face = np.full(n_rays, -1)
+    bary = np.zeros((n_rays, 3))
+    for start in range(0, n_rays, _CHUNK):
+        o, d = origins[start:start + _CHUNK, None, :], dirs[start:start + _CHUNK, None, :]
+        pvec = np.cross(d, e2)
+        det = np.einsum("rtk,tk->rt", pvec, e1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv = 1.0 / det
+            tvec = o - p0
+            u = np.einsum("rtk,rtk->rt", tvec, pvec) * inv
+            qvec = np.cross(tvec, e1)
+            v = np.einsum("rk,rtk->rt", d[:, 0], qvec) * inv
+            t = np.einsum("tk,rtk->rt", e2, qvec) * inv
+            ok = (np.abs(det) > 0) & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0)
+        t = np.where(ok, t, np.inf)
+        best = np.argmin(t, axis=1)
+        rows = np.arange(len(best))
+        hit = np.isfinite(t[rows, best])
+        idx = np.arange(start, start + len(best))
+        face[idx[hit]] = best[hit]
+        uu, vv = u[rows, best][hit], v[rows, best][hit]
+        bary[idx[hit]] = np.stack([1 - uu - vv, uu, vv], axis=1)
+    hit = face >= 0
+    normals = face_normals(points, triangles)
+    front = np.zeros(n_rays, dtype=bool)
+    front[hit] = np.einsum("ij,ij->i", normals[face[hit]], -dirs[hit]) > 0
+    screen = np.zeros_like(bary)
+    screen[hit] = _screen_weights(bary[hit], tri[face[hit]], cam)
+    return Raster(face.reshape(height, width), bary.reshape(height, width, 3),
+                  screen.reshape(height, width, 3), front.reshape(height, width))
+
+
+def _screen_weights(bary: np.ndarray, tri: np.ndarray, cam: Camera) -> np.ndarray:
+    """Convert perspective-correct weights to screen-space ones: w_i ∝ b_i · depth_i (divided back)."""
+    if cam.parallel:
+        return bary
+    view = cam.view_matrix()
+    depth = -(tri @ view[:3, :3].T + view[:3, 3])[..., 2]  # distance along the view axis, per corner
+    w = bary * depth
+    # a point with perspective-correct weights b has screen weights s_i = b_i z_i / Σ b_j z_j ...
+    # inverted: GL interpolates noperspective values with s, perspective ones with b = (s_i/z_i)/Σ(s_j/z_j).
+    return w / w.sum(axis=1, keepdims=True)
+
+
+def _triangles(mesh) -> np.ndarray:
+    return mesh.regular_faces if mesh.is_all_triangles else mesh.triangulate().regular_faces
+
+
+def render_interpolated(scene: Scene, size: tuple[int, int] | None = None) -> tuple[np.ndarray, Raster]:
+    """The float64 Gouraud / flat reference image of ``scene`` (objects with other
+    interpolations are left as background), and the raster of the first such object."""
+    w, h = scene.size(size)
+    cam = scene.camera((w, h))
+    pixels = np.empty((h, w, 3), dtype=np.uint8)
+    pixels[:] = np.rint(np.asarray(scene.config.render.background.encoded) * 255.0).astype(np.uint8)
+    raster = None
+    for obj in scene.objects:
+        if obj.config.interpolation == "phong":
+            continue
+        triangles = _triangles(obj.mesh)
+        points = np.asarray(obj.mesh.points, dtype=np.float64)
+        r = rasterize(points, triangles, cam, w, h)
+        raster = raster or r
+        colour = _shaded_pixels(scene, obj, points, triangles, r, cam)
+        hit = r.face >= 0
+        pixels[hit] = encode_output(colour[hit], scene.color_space)
+    return pixels, raster
+
+
+def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster, cam: Camera) -> np.ndarray:
+    """Per-pixel unclamped shaded values from per-vertex or per-face evaluations."""
+    two_sided = obj.config.two_sided
+    if obj.config.interpolation == "flat":
+        p = points[triangles].mean(axis=1)
+        n = face_normals(points, triangles)
+    else:
+        p = points
+        n = np.asarray(obj.mesh.point_data["Normals"], dtype=np.float64)
+        n = n / np.linalg.norm(n, axis=1, keepdims=True)
+    v = _view_vectors(p, cam)
+    front = _shade_one_sided(scene, obj, p, n, v, cam)
+    back = _shade_one_sided(scene, obj, p, -n, v, cam) if two_sided else front
+    out = np.zeros(r.face.shape + (3,))
+    hit = r.face >= 0
+    faces = r.face[hit]
+    use_back = ~r.front[hit] if two_sided else np.zeros(len(faces), dtype=bool)
+    if obj.config.interpolation == "flat":
+        values = np.where(use_back[:, None], back[faces], front[faces])
+    else:
+        weights = r.bary_screen[hit] if obj.config.interpolation_space == "screen" else r.bary[hit]
+        corners = triangles[faces]
+        vf = np.einsum("ik,ikc->ic", weights, front[corners])
+        vb = np.einsum("ik,ikc->ic", weights, back[corners])
+        values = np.where(use_back[:, None], vb, vf)
+    out[hit] = values
+    return out
+
+
+def _view_vectors(p: np.ndarray, cam: Camera) -> np.ndarray:
+    if cam.parallel:
+        d = cam.position - cam.focal_point
+        return np.broadcast_to(d / np.linalg.norm(d), p.shape).copy()
+    d = cam.position - p
+    return d / np.linalg.norm(d, axis=1, keepdims=True)
+
+
+def _shade_one_sided(scene, obj, p, n, v, cam):
+    """The model's reference with ``n`` taken as given (no facing flip): what a vertex shader does."""
+    one_sided = obj.config.model_copy(update={"two_sided": False})
+    facing = SceneObject(obj.index, one_sided, obj.mesh, obj.lights, obj.matrix)
+    # shade() flips n only for two-sided objects; vertex shading has no notion of facing.
+    return shade(scene, facing, p, n, v, cam)
