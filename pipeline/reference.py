@@ -53,6 +53,19 @@ def camera_rays(cam: Camera, width: int, height: int) -> tuple[np.ndarray, np.nd
     return origins, dirs
 
 
+def project_points(cam: Camera, width: int, height: int, points: np.ndarray) -> np.ndarray:
+    """Pixel coordinates ``(column, row)`` of world points, row 0 at the top (inverse of :func:`camera_rays`)."""
+    view = cam.view_matrix()
+    q = np.asarray(points, dtype=np.float64) @ view[:3, :3].T + view[:3, 3]
+    aspect = width / height
+    if cam.parallel:
+        ndc_x, ndc_y = q[:, 0] / (cam.parallel_scale * aspect), q[:, 1] / cam.parallel_scale
+    else:
+        t = np.tan(np.radians(cam.view_angle) / 2)
+        ndc_x, ndc_y = q[:, 0] / (-q[:, 2] * t * aspect), q[:, 1] / (-q[:, 2] * t)
+    return np.stack([(ndc_x + 1) * width / 2 - 0.5, (1 - ndc_y) * height / 2 - 0.5], axis=1)
+
+
 def intersect(obj: SceneObject, origins: np.ndarray, dirs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Ray parameter ``t`` (inf where missed) and world normals of one object's exact surface."""
     inv = np.linalg.inv(obj.matrix)

@@ -13,6 +13,7 @@ import filters
 from pipeline.camera import Camera, fit_camera
 from pipeline.config import LoadedConfig, load_config
 from pipeline.config.schema import ObjectConfig
+from pipeline.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError
 from pipeline.lighting import get_model
 from pipeline.lights import Light
@@ -96,7 +97,15 @@ class Scene:
             actor.prop.interpolation = "phong"  # VTK passes normals to the vertex shader only when smooth
             pl.add_actor(actor, reset_camera=False, name=obj.label)
             ShaderBinding(actor, self.shader(obj)).attach(pl.renderer)
+            if obj.config.edges.silhouette or obj.config.edges.crease:
+                # push the surface back by its depth slope, so edge lines lying on it (steepest
+                # at silhouettes) win the depth test
+                mapper.SetRelativeCoincidentTopologyPolygonOffsetParameters(*SURFACE_OFFSET)
+            for edge_actor in edge_actors(obj.config, obj.mesh, pl.renderer.GetActiveCamera()):
+                pl.add_actor(edge_actor, reset_camera=False)
         self._set_camera(pl, self.camera((w, h)))
+        # Keep the whole scene between the clipping planes however the camera is moved later.
+        pl.renderer.AddObserver("StartEvent", lambda ren, _event: ren.ResetCameraClippingRange())
         with compile_errors_raised():
             pl.ren_win.Render()
         return pl

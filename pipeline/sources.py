@@ -27,7 +27,8 @@ def build_primitive(src) -> pv.PolyData:
     if isinstance(src, schema.Sphere):
         return pv.Sphere(radius=src.radius, theta_resolution=src.resolution, phi_resolution=src.resolution)
     if isinstance(src, schema.Cube):
-        return pv.Cube(x_length=src.size, y_length=src.size, z_length=src.size).triangulate()
+        # clean=False keeps 24 points with exact face normals (clean merges them into 8 corners)
+        return pv.Cube(x_length=src.size, y_length=src.size, z_length=src.size, clean=False).triangulate()
     if isinstance(src, schema.Cylinder):
         return pv.Cylinder(
             radius=src.radius, height=src.height, resolution=src.resolution, direction=src.direction, capping=src.capping
@@ -118,4 +119,7 @@ def load_source(src, base_dir: Path) -> pv.PolyData:
     """The mesh of an object's ``source``, checked; raise :class:`SourceError` for bad input."""
     mesh = read_mesh(resolve_mesh_path(src, base_dir)) if isinstance(src, schema.MeshFile) else build_primitive(src)
     check_mesh(mesh)
+    if mesh.n_lines or mesh.n_verts or mesh.n_strips or not mesh.is_all_triangles:
+        # Only faces are shaded: lines and vertices would otherwise get the lighting shader too.
+        mesh = mesh.triangulate()
     return mesh

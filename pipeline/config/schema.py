@@ -178,16 +178,10 @@ class FilterStep(StrictModel):
 
 
 class EdgesConfig(StrictModel):
-    silhouette: bool = False
-    crease: bool = False
-    color: ColorField = BLACK
-    width: Positive = 1.0
-
-    @model_validator(mode="after")
-    def _not_yet(self):
-        if self.silhouette or self.crease:
-            raise ValueError("edge lines are not implemented yet")
-        return self
+    silhouette: bool = Field(False, description="outline where the surface turns away (follows the camera)")
+    crease: bool = Field(False, description="edges whose dihedral angle exceeds the object's crease angle")
+    color: ColorField = Field(BLACK, description="not lit; written as given")
+    width: float = Field(1.0, gt=0, le=32, allow_inf_nan=False, description="line width, pixels")
 
 
 Material = Annotated[Union[tuple(m.Params for m in MODELS.values())], Field(discriminator="model")]
