@@ -1,9 +1,10 @@
 """Every model under every kind of light: GPU image vs the float64 ray-cast of the exact sphere.
 
 Tolerances (issue 3): mean CIEDE2000 <= 0.5 and 99th percentile <= 2 over interior pixels.
-Excluded, and only these: a 2-pixel band at the silhouette (tessellated vs exact outline) and,
-for spot lights, pixels within 1.5 degrees of the cone's hard edge (a step that falls either
-side of a pixel centre depending on the triangle it lands on).
+Excluded, and only these: a 2-pixel band at the silhouette (tessellated vs exact outline),
+for spot lights pixels within 1.5 degrees of the cone's hard edge (a step that falls either
+side of a pixel centre depending on the triangle it lands on), and for the cube the pixels
+next to its edges (the same kind of step, between faces).
 """
 import numpy as np
 import pytest
@@ -112,3 +113,31 @@ def test_display_colour_space_matches_reference(sphere_scene, color_space):
     spec["render"]["color_space"] = color_space
     de, _ = compare(spec)
     assert de.mean() <= 0.5 and np.percentile(de, 99) <= 2.0
+
+
+@pytest.mark.parametrize("source, transform", [
+    ({"primitive": "cube", "size": 1.2}, {"rotate": [30, 40, 10]}),
+    ({"primitive": "plane", "size": 2, "resolution": 4}, {"rotate": [-50, 0, 20], "scale": [1, 1.5, 1]}),
+    ({"primitive": "sphere", "radius": 1, "resolution": 160}, {"scale": [1.3, 0.8, 1.0], "rotate": [0, 0, 35]}),
+])
+def test_transformed_primitives_match_reference(source, transform):
+    """Object transforms with normals by the inverse transpose (non-uniform scale included)."""
+    spec = {
+        "render": {"size": [160, 120], "background": "black"},
+        "camera": {"position": [0.5, 0.8, 4.5], "focal_point": [0, 0, 0]},
+        "ambient": {"intensity": 0.1},
+        "lights": LIGHTS["two_summed"] + LIGHTS["point_inverse"],
+        "objects": [{"source": source, "transform": transform, "material": MATERIALS["phong"], "two_sided": True}],
+    }
+    de, mask = compare(spec, exclude=_edges_of_faces if source["primitive"] == "cube" else None)
+    assert mask.sum() > 2000
+    assert de.mean() <= 0.5 and np.percentile(de, 99) <= 2.0, (de.mean(), np.percentile(de, 99))
+
+
+def _edges_of_faces(ref):
+    """The cube's edges, like the silhouette: pixels next to a change of face (a normal discontinuity)."""
+    from scipy import ndimage
+
+    shaded = np.nan_to_num(ref.shaded)
+    jump = np.abs(np.diff(shaded, axis=0, prepend=shaded[:1])).sum(axis=2) + np.abs(np.diff(shaded, axis=1, prepend=shaded[:, :1])).sum(axis=2)
+    return ndimage.binary_dilation(jump > 0.05, iterations=1)
