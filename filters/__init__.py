@@ -1,4 +1,7 @@
 """Mesh filters: each takes a ``pyvista.PolyData`` and returns a new one, never mutating its input."""
+from filters.clean import clean
+from filters.curvature import curvature_directions
+from filters.normals import normals
 from filters.transform import transform
 
-__all__ = ["transform"]
+__all__ = ["clean", "curvature_directions", "normals", "transform"]

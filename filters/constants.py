@@ -2,3 +2,13 @@
 
 #: A 3x3 transform whose |determinant| is below this (relative to its largest entry cubed) is singular.
 SINGULAR_DETERMINANT = 1e-12
+
+#: A triangle whose height over its longest edge is at most this fraction of that edge is
+#: degenerate (collinear or zero-area): its normal is not resolved in float32 arithmetic
+#: (direction error ~ float32 eps / this ~ 0.1 rad), so ``clean`` drops it and ``normals``
+#: gives it no weight.
+DEGENERATE_FACE = 1e-6
+
+#: Normal of a vertex with no non-degenerate face anywhere in its connected neighbourhood
+#: (an unreferenced point, or a component made only of degenerate faces).
+FALLBACK_NORMAL = (0.0, 0.0, 1.0)

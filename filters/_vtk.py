@@ -1,0 +1,44 @@
+"""Small VTK helpers shared by the filters."""
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkDataSetAttributes
+from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+
+
+def triangles(mesh: pv.PolyData) -> pv.PolyData:
+    """``mesh`` itself if it holds only triangles, else a triangulated copy without lines and vertices."""
+    polys = mesh.GetPolys()
+    if mesh.n_cells == polys.GetNumberOfCells() and polys.IsHomogeneous() == 3:
+        return mesh
+    tri = vtkTriangleFilter()
+    tri.SetInputData(mesh)
+    tri.PassVertsOff()
+    tri.PassLinesOff()
+    tri.Update()
+    return pv.wrap(tri.GetOutput())
+
+
+def faces(mesh: pv.PolyData) -> np.ndarray:
+    """``(n, 3) int`` triangle connectivity of an all-triangle ``mesh`` (a view, not a copy)."""
+    return vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+
+
+def check_finite(points: np.ndarray) -> None:
+    """Raise ``ValueError`` naming how many of ``points`` have a NaN or infinite coordinate."""
+    bad = int(np.count_nonzero(~np.isfinite(points).all(axis=1)))
+    if bad:
+        raise ValueError(f"{bad} of {len(points)} points have non-finite (NaN or infinite) coordinates")
+
+
+def copy_attributes(source: pv.DataSetAttributes, target: pv.DataSetAttributes, index: np.ndarray) -> None:
+    """Copy every array of ``source`` (point or cell data) taken at ``index`` into ``target``,
+    keeping which arrays are the active scalars, normals, texture coordinates and so on."""
+    for name, array in source.items():
+        target[name] = np.asarray(array)[index]
+    for kind in range(vtkDataSetAttributes.NUM_ATTRIBUTES):
+        active = source.GetAttribute(kind)
+        if active is not None and active.GetName():
+            target.SetActiveAttribute(active.GetName(), kind)

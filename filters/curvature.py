@@ -1,0 +1,2 @@
+"""placeholder"""
+def curvature_directions(mesh): raise NotImplementedError
