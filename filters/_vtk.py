@@ -11,7 +11,8 @@ from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 def triangles(mesh: pv.PolyData) -> pv.PolyData:
     """``mesh`` itself if it holds only triangles, else a triangulated copy without lines and vertices."""
     polys = mesh.GetPolys()
-    if mesh.n_cells == polys.GetNumberOfCells() and polys.IsHomogeneous() == 3:
+    # polygons have at least three points, so three ids per polygon means all are triangles
+    if mesh.n_cells == polys.GetNumberOfCells() and polys.GetNumberOfConnectivityIds() == 3 * polys.GetNumberOfCells():
         return mesh
     tri = vtkTriangleFilter()
     tri.SetInputData(mesh)
@@ -28,9 +29,10 @@ def faces(mesh: pv.PolyData) -> np.ndarray:
 
 def check_finite(points: np.ndarray) -> None:
     """Raise ``ValueError`` naming how many of ``points`` have a NaN or infinite coordinate."""
+    if np.isfinite(points).all():
+        return
     bad = int(np.count_nonzero(~np.isfinite(points).all(axis=1)))
-    if bad:
-        raise ValueError(f"{bad} of {len(points)} points have non-finite (NaN or infinite) coordinates")
+    raise ValueError(f"{bad} of {len(points)} points have non-finite (NaN or infinite) coordinates")
 
 
 def copy_attributes(source: pv.DataSetAttributes, target: pv.DataSetAttributes, index: np.ndarray) -> None:

@@ -12,3 +12,7 @@ DEGENERATE_FACE = 1e-6
 #: Normal of a vertex with no non-degenerate face anywhere in its connected neighbourhood
 #: (an unreferenced point, or a component made only of degenerate faces).
 FALLBACK_NORMAL = (0.0, 0.0, 1.0)
+
+#: Faces per block in ``weighted_vertex_normals``: its buffers (about 40 bytes a face) stay
+#: in cache and are reused, instead of full-size temporaries that each cost fresh pages.
+NORMALS_BLOCK = 1 << 16

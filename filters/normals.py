@@ -12,13 +12,15 @@ import pyvista as pv
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 
 from filters import _vtk
-from filters.constants import DEGENERATE_FACE, FALLBACK_NORMAL
+from filters.constants import DEGENERATE_FACE, FALLBACK_NORMAL, NORMALS_BLOCK
 
 #: Face weightings of a vertex normal, as accepted by :func:`normals`.
 WEIGHTINGS = ("uniform", "area", "angle", "max")
 
 
-def weighted_vertex_normals(points: np.ndarray, faces: np.ndarray, weighting: str = "angle") -> np.ndarray:
+def weighted_vertex_normals(
+    points: np.ndarray, faces: np.ndarray, weighting: str = "angle", out: np.ndarray | None = None
+) -> np.ndarray:
     """Unit vertex normals as the weighted sum of the adjacent face normals.
 
     points : (n, 3) float
@@ -26,56 +28,88 @@ def weighted_vertex_normals(points: np.ndarray, faces: np.ndarray, weighting: st
     weighting : ``area`` (face area), ``angle`` (the face's angle at the vertex; Thürmer &
         Wüthrich 1998) or ``max`` (``(e1 x e2) / (|e1|² |e2|²)`` for the two edges at the
         vertex; Max 1999, exact for vertices on a sphere)
+    out : (n, 3) float32, optional; written in place and returned
 
     Returns ``(n, 3) float32``. Degenerate faces (see ``constants.DEGENERATE_FACE``) get no
-    weight; a vertex with no other face gets a zero row. Edges are formed in the points'
-    precision, the rest in float32 and the sums in float64.
+    weight; a vertex with no other face gets a zero row. Faces are taken in blocks of
+    ``NORMALS_BLOCK`` with reused buffers, so the work stays in cache and no full-size
+    temporaries are allocated. Edges are formed in the points' precision, the rest in float32;
+    each block's sums are float64.
     """
     if weighting not in WEIGHTINGS[1:]:
         raise ValueError(f"weighting must be one of area, angle, max; got {weighting!r}")
-    n_points = len(points)
-    corners = np.ascontiguousarray(faces.T)  # (3, m): corner k of every face
-    # edge k runs from corner k to corner k+1: E[k] = p[k+1] - p[k]
-    edges = []
-    for axis in range(3):
-        coordinate = np.ascontiguousarray(points[:, axis])[corners]
-        edges.append((coordinate[[1, 2, 0]] - coordinate).astype(np.float32, copy=False))
-    ex, ey, ez = edges
-    nx = ey[0] * ez[1] - ez[0] * ey[1]  # E[0] x E[1] = (b - a) x (c - a)
-    ny = ez[0] * ex[1] - ex[0] * ez[1]
-    nz = ex[0] * ey[1] - ey[0] * ex[1]
-    twice_area = np.sqrt(nx * nx + ny * ny + nz * nz)
-    squared = ex * ex
-    squared += ey * ey
-    squared += ez * ez  # (3, m): |E[k]|²
-    keep = twice_area > DEGENERATE_FACE * squared.max(axis=0)
-    degenerate = not keep.all()
-    if degenerate:
-        for n in (nx, ny, nz):
-            n[~keep] = 0.0
+    if out is None:
+        out = np.empty((len(points), 3), dtype=np.float32)
+    out[:] = 0.0
+    block = min(NORMALS_BLOCK, max(len(faces), 1))
+    coords = np.empty((3, block), dtype=points.dtype)  # one coordinate of the three corners
+    edges = np.empty((3, 3, block), dtype=np.float32)  # axis, k: E[k] = p[k+1] - p[k]
+    squared = np.empty((3, block), dtype=np.float32)  # |E[k]|²
+    weights = np.empty((3, block), dtype=np.float32)
+    scratch = np.empty((3, block), dtype=np.float32)
+    normal = np.empty((3, block), dtype=np.float32)  # face normal (b - a) x (c - a), per axis
+    area = np.empty(block, dtype=np.float32)  # twice the face area, |normal|
+    spare = np.empty(block, dtype=np.float32)
+    contribution = np.empty((3, block), dtype=np.float64)
+    corners = np.empty((3, block), dtype=np.intp)
 
-    previous = [2, 0, 1]  # the edge arriving at corner k is E[k-1]
-    if weighting == "area":
-        weights = np.ones(3, dtype=np.float32)[:, None]
-    elif weighting == "angle":
-        dot = ex * ex[previous]
-        dot += ey * ey[previous]
-        dot += ez * ez[previous]  # E[k]·E[k-1] = -|E[k]||E[k-1]| cos(angle at k)
-        sine_scale = np.where(keep, twice_area, 1.0) if degenerate else twice_area
-        weights = np.arctan2(twice_area, -dot)
-        weights /= sine_scale  # angle / |n|: the unit face normal times the angle
-    else:
-        weights = squared * squared[previous]
-        if degenerate:
-            weights[:, ~keep] = 1.0
-        np.divide(1.0, weights, out=weights)
+    for start in range(0, len(faces), block):
+        m = min(block, len(faces) - start)
+        ids, co, ed, sq, w, tmp, nrm = corners[:, :m], coords[:, :m], edges[:, :, :m], squared[:, :m], weights[:, :m], scratch[:, :m], normal[:, :m]
+        ar, sp, con = area[:m], spare[:m], contribution[:, :m]
+        np.copyto(ids, faces[start : start + m].T)
+        for axis in range(3):
+            np.take(points[:, axis], ids, out=co)
+            for k in range(3):
+                np.subtract(co[(k + 1) % 3], co[k], out=ed[axis, k], casting="unsafe")
+        for axis in range(3):  # normal = E[0] x E[1]
+            a, b = (axis + 1) % 3, (axis + 2) % 3
+            np.multiply(ed[a, 0], ed[b, 1], out=nrm[axis])
+            np.multiply(ed[b, 0], ed[a, 1], out=sp)
+            nrm[axis] -= sp
+        np.multiply(nrm, nrm, out=tmp)
+        np.sum(tmp, axis=0, out=ar)
+        np.sqrt(ar, out=ar)
+        np.multiply(ed[0], ed[0], out=sq)
+        for axis in (1, 2):
+            np.multiply(ed[axis], ed[axis], out=tmp)
+            sq += tmp
+        np.max(sq, axis=0, out=sp)
+        sp *= DEGENERATE_FACE
+        degenerate = ar <= sp
+        any_degenerate = degenerate.any()
+        if any_degenerate:
+            nrm[:, degenerate] = 0.0
 
-    index = corners.ravel()
-    sums = [np.bincount(index, weights=(weights * n).ravel(), minlength=n_points) for n in (nx, ny, nz)]
-    length = np.sqrt(sums[0] ** 2 + sums[1] ** 2 + sums[2] ** 2)
-    out = np.zeros((n_points, 3), dtype=np.float32)
-    for axis, total in enumerate(sums):
-        np.divide(total, length, out=out[:, axis], where=length > 0, casting="unsafe")
+        if weighting == "area":
+            w[:] = 1.0
+        elif weighting == "angle":
+            for k in range(3):  # E[k]·E[k-1] = -|E[k]||E[k-1]| cos(angle at corner k)
+                np.multiply(ed[0, k], ed[0, k - 1], out=tmp[k])
+                for axis in (1, 2):
+                    np.multiply(ed[axis, k], ed[axis, k - 1], out=sp)
+                    tmp[k] += sp
+            np.negative(tmp, out=tmp)
+            np.arctan2(ar, tmp, out=w)
+            if any_degenerate:
+                ar[degenerate] = 1.0
+            w /= ar  # angle / |normal|: the unit face normal times the angle
+        else:
+            for k in range(3):
+                np.multiply(sq[k], sq[k - 1], out=w[k])
+            if any_degenerate:
+                w[:, degenerate] = 1.0
+            np.divide(1.0, w, out=w)
+
+        low, high = int(ids.min()), int(ids.max()) + 1
+        ids -= low
+        index = ids.ravel()  # a view for a full block, a copy for the last
+        for axis in range(3):
+            np.multiply(w, nrm[axis], out=con)
+            out[low:high, axis] += np.bincount(index, weights=con.ravel(), minlength=high - low)
+
+    length = np.sqrt(np.einsum("ij,ij->i", out, out))
+    np.divide(out, length[:, None], out=out, where=length[:, None] > 0)
     return out
 
 
@@ -92,10 +126,12 @@ def fill_missing_normals(normals: np.ndarray, faces: np.ndarray, points: np.ndar
     unreferenced point, a component of degenerate faces only) gets
     ``constants.FALLBACK_NORMAL``. Returns how many rows were zero.
     """
-    missing = ~normals.any(axis=1)
-    count = int(missing.sum())
-    if count == 0:
+    zero = np.flatnonzero(normals[:, 0] == 0)  # cheaper than a norm of every row
+    zero = zero[(normals[zero, 1] == 0) & (normals[zero, 2] == 0)]
+    if len(zero) == 0:
         return 0
+    missing = np.zeros(len(normals), dtype=bool)
+    missing[zero] = True
     touching = faces[missing[faces].any(axis=1)]
     target = touching[:, [0, 0, 1, 1, 2, 2]].ravel()
     source = touching[:, [1, 2, 0, 2, 0, 1]].ravel()
@@ -118,7 +154,7 @@ def fill_missing_normals(normals: np.ndarray, faces: np.ndarray, points: np.ndar
         normals[found] = total[found] / length[found, None]
         missing &= ~found
     normals[missing] = FALLBACK_NORMAL
-    return count
+    return len(zero)
 
 
 def normals(mesh: pv.PolyData, crease_angle: float = 30.0, weighting: str = "angle") -> pv.PolyData:
@@ -162,13 +198,9 @@ def normals(mesh: pv.PolyData, crease_angle: float = 30.0, weighting: str = "ang
 
     faces = _vtk.faces(out)
     points = np.asarray(out.points)
-    if weighting == "uniform":
-        result = np.asarray(out.point_data["Normals"])  # a view: filled in place
-    else:
-        result = weighted_vertex_normals(points, faces, weighting)
-    filled = fill_missing_normals(result, faces, points)
+    result = np.asarray(out.point_data["Normals"])  # VTK's float32 uniform normals, a view
     if weighting != "uniform":
-        out.point_data["Normals"] = result
-        out.point_data.active_normals_name = "Normals"
+        weighted_vertex_normals(points, faces, weighting, out=result)
+    filled = fill_missing_normals(result, faces, points)
     out.field_data["fallback_normals"] = np.array([filled], dtype=np.int64)
     return out
