@@ -16,3 +16,7 @@ FALLBACK_NORMAL = (0.0, 0.0, 1.0)
 #: Faces per block in ``weighted_vertex_normals``: its buffers (about 40 bytes a face) stay
 #: in cache and are reused, instead of full-size temporaries that each cost fresh pages.
 NORMALS_BLOCK = 1 << 16
+
+#: A vertex normal whose cosine with a face's normal is at most this counts as flipped
+#: against that face when curvature rotates the vertex frame into the face plane.
+FLIPPED_NORMALS = -1.0 + 1e-6
