@@ -1,0 +1,66 @@
+import numpy as np
+import pyvista as pv
+
+import filters
+
+from _meshes import NUT, angle_error
+
+
+def torus(ring: float = 1.0, tube: float = 0.3) -> pv.PolyData:
+    mesh = pv.ParametricTorus(ringradius=ring, crosssectionradius=tube, u_res=60, v_res=30).triangulate().clean()
+    mesh.point_data.clear()
+    return mesh
+
+
+def check_frame(out: pv.PolyData, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    big, small = out.point_data["MaxCurvatureDirection"], out.point_data["MinCurvatureDirection"]
+    assert big.dtype == np.float32 and small.dtype == np.float32
+    assert np.isfinite(big).all() and np.isfinite(small).all()
+    for d in (big, small):
+        assert np.abs(np.linalg.norm(d, axis=1) - 1).max() < 1e-6
+        assert np.abs((d * normals).sum(1)).max() < 1e-6  # tangent
+    assert angle_error(np.cross(big, small), normals).max() < 1e-3  # max x min = n
+    return big, small
+
+
+def test_torus_directions_against_the_analytic_ones():
+    mesh = torus()
+    out = filters.curvature_directions(mesh)
+    p = out.points.astype(float)
+    around = np.c_[-p[:, 1], p[:, 0], np.zeros(len(p))]  # along the ring: the smaller curvature
+    centre = np.c_[p[:, :2] / np.linalg.norm(p[:, :2], axis=1, keepdims=True), np.zeros(len(p))]
+    normal = p - centre
+    big, small = check_frame(out, filters.normals(mesh, 180).point_data["Normals"])
+    across = np.cross(normal, around)  # around the tube: curvature 1/0.3
+    error_big = np.minimum(angle_error(big, across), angle_error(-big, across))
+    error_small = np.minimum(angle_error(small, around), angle_error(-small, around))
+    assert np.median(error_big) < 0.2 and error_big.max() < 0.25
+    assert np.median(error_small) < 0.2 and error_small.max() < 0.25
+
+
+def test_cylinder_directions_and_split_normals_are_used():
+    cylinder = filters.normals(filters.clean(pv.Cylinder(resolution=48, height=2.0).triangulate()), 30)
+    out = filters.curvature_directions(cylinder)
+    big, small = check_frame(out, cylinder.point_data["Normals"])
+    side = np.abs(cylinder.point_data["Normals"][:, 0]) < 1e-6  # the cylinder's axis is x
+    assert np.abs(big[side, 0]).max() < 1e-5  # around the axis
+    assert np.abs(np.abs(small[side, 0]) - 1).max() < 1e-5  # along it
+
+
+def test_flat_and_unreferenced_points_get_deterministic_directions():
+    plane = pv.Plane(i_resolution=4, j_resolution=4).triangulate()
+    points = np.vstack([plane.points, [[5.0, 5.0, 5.0]]])
+    mesh = pv.PolyData(points, plane.faces)
+    mesh.point_data.clear()
+    out = filters.curvature_directions(mesh)
+    assert np.array_equal(out.point_data["MaxCurvatureDirection"], np.tile(np.float32([0, 1, 0]), (26, 1)))
+    assert np.array_equal(out.point_data["MinCurvatureDirection"], np.tile(np.float32([-1, 0, 0]), (26, 1)))
+
+
+def test_nut_and_input_not_mutated():
+    nut = filters.normals(pv.read(NUT), 30)
+    keys, points = set(nut.point_data.keys()), nut.points.copy()
+    out = filters.curvature_directions(nut)
+    check_frame(out, nut.point_data["Normals"])
+    assert set(nut.point_data.keys()) == keys and np.array_equal(nut.points, points)
+    assert {"MaxCurvatureDirection", "MinCurvatureDirection", "Normals"} <= set(out.point_data.keys())
