@@ -100,7 +100,8 @@ def error_degrees(normals: np.ndarray, exact: np.ndarray) -> np.ndarray:
 
 def peak_rss_during(call) -> tuple[object, float]:
     """Run ``call()``; return its result and the process's peak resident memory above what it
-    used before, in MiB (Linux: /proc/self/clear_refs resets the high-water mark)."""
+    used before (input mesh loaded), in MiB; output included. Linux: /proc/self/clear_refs
+    resets the high-water mark."""
 
     def read(field: str) -> int:
         with open("/proc/self/status") as status:
@@ -136,26 +137,42 @@ def accuracy(quick: bool) -> list[str]:
     return rows
 
 
+def speed_mesh(key: str) -> tuple[pv.PolyData, np.ndarray | None]:
+    """The speed meshes by name: ``sphere:RESOLUTION`` or ``nut`` (subdivided, creased)."""
+    if key == "nut":
+        nut = pv.read(os.path.join(os.path.dirname(pv.__file__), "examples", "nut.ply"))
+        return nut.subdivide(5, "linear"), None
+    return sphere_regular(int(key.split(":")[1]))
+
+
+def speed_methods(mesh: pv.PolyData) -> dict[str, object]:
+    methods = {"VTK vtkPolyDataNormals": lambda: vtk_normals(mesh, 30)}
+    methods.update({f"ours {w}": (lambda w=w: filters.normals(mesh, 30, w)) for w in WEIGHTINGS})
+    return methods
+
+
+def peak_in_fresh_process(key: str, name: str) -> float:
+    """Peak memory of one call in a fresh process, so no method reuses another's freed pages."""
+    child = subprocess.run([sys.executable, __file__, "--peak", key, name], capture_output=True, text=True, check=True)
+    return float(child.stdout.strip())
+
+
 def speed(quick: bool) -> list[str]:
-    sizes = [(224, 15)] if quick else [(224, 15), (708, 7), (1415, 3)]  # ~100k, 1M, 4M triangles
+    sizes = [("sphere:224", 15)] if quick else [("sphere:224", 15), ("sphere:708", 7), ("sphere:1415", 3), ("nut", 7)]
     rows = [
         "| mesh | triangles | method | median ms | min ms | × VTK | peak MiB | mean / max error ° |",
         "|---|---|---|---|---|---|---|---|",
     ]
-    meshes = [(f"sphere {r}", r, repeats, *sphere_regular(r)) for r, repeats in sizes]
-    if not quick:
-        nut = pv.read(os.path.join(os.path.dirname(pv.__file__), "examples", "nut.ply")).subdivide(5, "linear")
-        meshes.append(("nut, subdivided (creased)", None, 7, nut, None))
-    for label, _, repeats, mesh, exact in meshes:
-        methods = {"VTK vtkPolyDataNormals": lambda m=mesh: vtk_normals(m, 30)}
-        methods.update({f"ours {w}": (lambda m=mesh, w=w: filters.normals(m, 30, w)) for w in WEIGHTINGS})
+    for key, repeats in sizes:
+        mesh, exact = speed_mesh(key)
+        methods = speed_methods(mesh)
         times = {name: [] for name in methods}
-        peaks, errors = {}, {}
-        for name, method in methods.items():  # warm-up, memory and accuracy, once each
-            out, peaks[name] = peak_rss_during(method)
+        errors = {}
+        for name, method in methods.items():  # warm-up and accuracy
+            out = method()
             if exact is not None:
-                e = error_degrees(out.point_data["Normals"], exact[: out.n_points]) if out.n_points == mesh.n_points else None
-                errors[name] = f"{e.mean():.5f} / {e.max():.4f}" if e is not None else "split"
+                e = error_degrees(out.point_data["Normals"], exact[: out.n_points])
+                errors[name] = f"{e.mean():.5f} / {e.max():.4f}"
             del out
         for _ in range(repeats):  # interleaved, so drifts in the machine hit every method alike
             for name, method in methods.items():
@@ -164,11 +181,12 @@ def speed(quick: bool) -> list[str]:
                 times[name].append(time.perf_counter() - start)
                 del out
         reference = statistics.median(times["VTK vtkPolyDataNormals"])
+        label = "nut.ply subdivided 5× (creased)" if key == "nut" else f"UV sphere {key.split(':')[1]}"
         for name in methods:
             median = statistics.median(times[name])
             rows.append(
                 f"| {label} | {mesh.n_cells:,} | {name} | {median * 1e3:.0f} | {min(times[name]) * 1e3:.0f} | "
-                f"{median / reference:.2f} | {peaks[name]:.0f} | {errors.get(name, '–')} |"
+                f"{median / reference:.2f} | {peak_in_fresh_process(key, name):.0f} | {errors.get(name, '–')} |"
             )
     return rows
 
@@ -186,7 +204,14 @@ def machine() -> list[str]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes only")
-    quick = parser.parse_args().quick
+    parser.add_argument("--peak", nargs=2, metavar=("MESH", "METHOD"), help="print one call's peak MiB (internal)")
+    args = parser.parse_args()
+    if args.peak:
+        key, name = args.peak
+        method = speed_methods(speed_mesh(key)[0])[name]
+        print(peak_rss_during(method)[1])
+        return
+    quick = args.quick
     lines = ["## Vertex normals", "", *machine(), ""]
     lines += ["### Time and peak memory (crease angle 30°, same run, interleaved)", "", *speed(quick), ""]
     lines += ["### Angular error against analytic normals, mean / max degrees (crease angle 180°)", "", *accuracy(quick)]

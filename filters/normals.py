@@ -31,7 +31,8 @@ def weighted_vertex_normals(
     out : (n, 3) float32, optional; written in place and returned
 
     Returns ``(n, 3) float32``. Degenerate faces (see ``constants.DEGENERATE_FACE``) get no
-    weight; a vertex with no other face gets a zero row. Faces are taken in blocks of
+    weight; a vertex with no other face gets a zero row.
+    Edges are measured in units of the mesh's extent, so its scale does not matter. Faces are taken in blocks of
     ``NORMALS_BLOCK`` with reused buffers, so the work stays in cache and no full-size
     temporaries are allocated. Edges are formed in the points' precision, the rest in float32;
     each block's sums are float64.
@@ -42,6 +43,9 @@ def weighted_vertex_normals(
         out = np.empty((len(points), 3), dtype=np.float32)
     out[:] = 0.0
     block = min(NORMALS_BLOCK, max(len(faces), 1))
+    extent = float(np.ptp(points, axis=0).max()) if len(points) else 0.0
+    # edges in units of the mesh's extent keep |normal|² and max's |e|⁴ inside float32's range
+    unit = 1.0 / extent if extent > 0 else 1.0
     coords = np.empty((3, block), dtype=points.dtype)  # one coordinate of the three corners
     edges = np.empty((3, 3, block), dtype=np.float32)  # axis, k: E[k] = p[k+1] - p[k]
     squared = np.empty((3, block), dtype=np.float32)  # |E[k]|²
@@ -55,13 +59,14 @@ def weighted_vertex_normals(
 
     for start in range(0, len(faces), block):
         m = min(block, len(faces) - start)
-        ids, co, ed, sq, w, tmp, nrm = corners[:, :m], coords[:, :m], edges[:, :, :m], squared[:, :m], weights[:, :m], scratch[:, :m], normal[:, :m]
-        ar, sp, con = area[:m], spare[:m], contribution[:, :m]
+        ids, co, ed, sq, w = corners[:, :m], coords[:, :m], edges[:, :, :m], squared[:, :m], weights[:, :m]
+        tmp, nrm, ar, sp, con = scratch[:, :m], normal[:, :m], area[:m], spare[:m], contribution[:, :m]
         np.copyto(ids, faces[start : start + m].T)
         for axis in range(3):
             np.take(points[:, axis], ids, out=co)
             for k in range(3):
                 np.subtract(co[(k + 1) % 3], co[k], out=ed[axis, k], casting="unsafe")
+        ed *= unit
         for axis in range(3):  # normal = E[0] x E[1]
             a, b = (axis + 1) % 3, (axis + 2) % 3
             np.multiply(ed[a, 0], ed[b, 1], out=nrm[axis])
@@ -108,7 +113,7 @@ def weighted_vertex_normals(
             np.multiply(w, nrm[axis], out=con)
             out[low:high, axis] += np.bincount(index, weights=con.ravel(), minlength=high - low)
 
-    length = np.sqrt(np.einsum("ij,ij->i", out, out))
+    length = np.sqrt(np.einsum("ij,ij->i", out, out, dtype=np.float64))  # |out|² can leave float32's range
     np.divide(out, length[:, None], out=out, where=length[:, None] > 0)
     return out
 

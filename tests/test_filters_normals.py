@@ -153,3 +153,13 @@ def test_bad_arguments():
     nan.points[0] = np.nan
     with pytest.raises(ValueError, match="1 of 8 points have non-finite"):
         filters.normals(nan)
+
+
+@pytest.mark.parametrize("weighting", ["area", "angle", "max"])
+def test_normals_do_not_depend_on_the_scale(weighting):
+    mesh = random_sphere(300, seed=3)
+    faces = _vtk.faces(mesh)
+    unit = weighted_vertex_normals(np.asarray(mesh.points, dtype=np.float64), faces, weighting)
+    for scale in (1e-30, 1e30):
+        scaled = weighted_vertex_normals(np.asarray(mesh.points, dtype=np.float64) * scale, faces, weighting)
+        assert np.abs(scaled - unit).max() < 1e-6
