@@ -32,8 +32,8 @@ def weighted_vertex_normals(
 
     Returns ``(n, 3) float32``. Degenerate faces (see ``constants.DEGENERATE_FACE``) get no
     weight; a vertex with no other face gets a zero row. Edges are formed in the points'
-    precision and measured in units of the largest coordinate (so the mesh's scale does not
-    matter), the rest is float32 and each block's sums float64. Faces are taken in blocks of
+    precision and measured in units of the first block's longest edge (so neither the mesh's
+    scale nor its distance from the origin matters), the rest is float32 and each block's sums float64. Faces are taken in blocks of
     ``NORMALS_BLOCK`` with reused buffers, so the work stays in cache and no full-size
     temporaries are allocated.
     """
@@ -43,10 +43,7 @@ def weighted_vertex_normals(
         out = np.empty((len(points), 3), dtype=np.float32)
     out[:] = 0.0
     block = min(NORMALS_BLOCK, max(len(faces), 1))
-    # edges in units of the largest coordinate keep |normal|² and max's |e|⁴ inside float32's
-    # range (a reduction over all coordinates at once: one per axis is 30× slower)
-    extent = float(max(points.max(), -points.min())) if len(points) else 0.0
-    unit = 1.0 / extent if extent > 0 else 1.0
+    unit = None  # the longest edge component of the first block, the length unit of all blocks
     coords = np.empty((3, block), dtype=points.dtype)  # one coordinate of the three corners
     edges = np.empty((3, 3, block), dtype=np.float32)  # axis, k: E[k] = p[k+1] - p[k]
     squared = np.empty((3, block), dtype=np.float32)  # |E[k]|²
@@ -67,6 +64,9 @@ def weighted_vertex_normals(
             np.take(points[:, axis], ids, out=co)
             for k in range(3):
                 np.subtract(co[(k + 1) % 3], co[k], out=ed[axis, k], casting="unsafe")
+        if unit is None:  # in this unit |normal|² and max's |e|⁴ stay inside float32's range
+            longest = float(max(ed.max(), -ed.min()))
+            unit = np.float32(1.0 / longest if longest > 0 else 1.0)
         ed *= unit
         for axis in range(3):  # normal = E[0] x E[1]
             a, b = (axis + 1) % 3, (axis + 2) % 3

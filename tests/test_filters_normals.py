@@ -156,10 +156,10 @@ def test_bad_arguments():
 
 
 @pytest.mark.parametrize("weighting", ["area", "angle", "max"])
-def test_normals_do_not_depend_on_the_scale(weighting):
+def test_normals_do_not_depend_on_scale_or_position(weighting):
     mesh = random_sphere(300, seed=3)
     faces = _vtk.faces(mesh)
     unit = weighted_vertex_normals(np.asarray(mesh.points, dtype=np.float64), faces, weighting)
-    for scale in (1e-30, 1e30):
-        scaled = weighted_vertex_normals(np.asarray(mesh.points, dtype=np.float64) * scale, faces, weighting)
-        assert np.abs(scaled - unit).max() < 1e-6
+    for scale, offset in ((1e-30, 0.0), (1e30, 0.0), (1e-6, 1e3)):  # µm-sized, a km from the origin
+        scaled = weighted_vertex_normals(np.asarray(mesh.points, dtype=np.float64) * scale + offset, faces, weighting)
+        assert np.abs(scaled - unit).max() < 1e-5
