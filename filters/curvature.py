@@ -123,9 +123,13 @@ def curvature_directions(mesh: pv.PolyData) -> pv.PolyData:
     computed here; zero normals are filled as in ``normals``. The directions are never NaN:
     where curvature does not single one out (planes, umbilics, unreferenced points) they are
     arbitrary but deterministic. The mesh is triangulated if needed.
+
+    Raises ``ValueError`` for non-finite point coordinates or a mesh without polygons.
     """
     _vtk.check_finite(np.asarray(mesh.points))
     out = _vtk.triangles(mesh).copy(deep=False)
+    if out.n_cells == 0:
+        raise ValueError("curvature directions need a mesh with at least one polygon; this one has none")
     points = np.asarray(out.points)
     faces = _vtk.faces(out)
     if "Normals" in out.point_data:

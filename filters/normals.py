@@ -33,9 +33,9 @@ def weighted_vertex_normals(
     Returns ``(n, 3) float32``. Degenerate faces (see ``constants.DEGENERATE_FACE``) get no
     weight; a vertex with no other face gets a zero row. Edges are formed in the points'
     precision and measured in units of the first block's longest edge (so neither the mesh's
-    scale nor its distance from the origin matters), the rest is float32 and each block's sums float64. Faces are taken in blocks of
-    ``NORMALS_BLOCK`` with reused buffers, so the work stays in cache and no full-size
-    temporaries are allocated.
+    scale nor its distance from the origin matters), the rest is float32 and each block's sums
+    float64. Faces are taken in blocks of ``NORMALS_BLOCK`` with reused buffers, so the work
+    stays in cache and no full-size temporaries are allocated.
     """
     if weighting not in WEIGHTINGS[1:]:
         raise ValueError(f"weighting must be one of area, angle, max; got {weighting!r}")
@@ -150,9 +150,10 @@ def fill_missing_normals(normals: np.ndarray, faces: np.ndarray, points: np.ndar
         from_faces = known[source]
         from_points = known[candidates]
         for axis in range(3):
-            total[:, axis] = np.bincount(target[from_faces], weights=normals[source[from_faces], axis], minlength=len(normals))
-            per_group = np.bincount(group[from_points], weights=normals[candidates[from_points], axis], minlength=group.max() + 1)
-            total[candidates, axis] += per_group[group]
+            by_face = normals[source[from_faces], axis]
+            total[:, axis] = np.bincount(target[from_faces], weights=by_face, minlength=len(normals))
+            by_point = normals[candidates[from_points], axis]
+            total[candidates, axis] += np.bincount(group[from_points], weights=by_point, minlength=group.max() + 1)[group]
         length = np.linalg.norm(total, axis=1)
         found = missing & (length > 0)
         if not found.any():
@@ -179,8 +180,8 @@ def normals(mesh: pv.PolyData, crease_angle: float = 30.0, weighting: str = "ang
     is NaN or zero: a vertex whose faces are all degenerate, or that has none, gets one from
     :func:`fill_missing_normals`; how many did is in ``field_data["fallback_normals"]``.
 
-    Raises ``ValueError`` for an unknown weighting, a crease angle outside [0, 180], or
-    non-finite point coordinates.
+    Raises ``ValueError`` for an unknown weighting, a crease angle outside [0, 180],
+    non-finite point coordinates, or a mesh without polygons.
     """
     if weighting not in WEIGHTINGS:
         raise ValueError(f"normals weighting must be one of {', '.join(WEIGHTINGS)}; got {weighting!r}")
@@ -189,6 +190,8 @@ def normals(mesh: pv.PolyData, crease_angle: float = 30.0, weighting: str = "ang
     _vtk.check_finite(np.asarray(mesh.points))
 
     source = _vtk.triangles(mesh).copy(deep=False)
+    if source.n_cells == 0:
+        raise ValueError("normals need a mesh with at least one polygon; this one has none")
     for data in (source.point_data, source.cell_data):  # else VTK may hand back the old ones
         for name in {data.active_normals_name, "Normals"} & set(data.keys()):
             data.remove(name)

@@ -1,4 +1,5 @@
 import numpy as np
+import pytest
 import pyvista as pv
 
 import filters
@@ -64,3 +65,8 @@ def test_nut_and_input_not_mutated():
     check_frame(out, nut.point_data["Normals"])
     assert set(nut.point_data.keys()) == keys and np.array_equal(nut.points, points)
     assert {"MaxCurvatureDirection", "MinCurvatureDirection", "Normals"} <= set(out.point_data.keys())
+
+
+def test_mesh_without_polygons_raises():
+    with pytest.raises(ValueError, match="at least one polygon"):
+        filters.curvature_directions(pv.PolyData(np.eye(3)))

@@ -153,6 +153,8 @@ def test_bad_arguments():
     nan.points[0] = np.nan
     with pytest.raises(ValueError, match="1 of 8 points have non-finite"):
         filters.normals(nan)
+    with pytest.raises(ValueError, match="at least one polygon"):
+        filters.normals(pv.PolyData(np.eye(3)))
 
 
 @pytest.mark.parametrize("weighting", ["area", "angle", "max"])
