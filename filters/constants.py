@@ -2,3 +2,21 @@
 
 #: A 3x3 transform whose |determinant| is below this (relative to its largest entry cubed) is singular.
 SINGULAR_DETERMINANT = 1e-12
+
+#: A triangle whose height over its longest edge is at most this fraction of that edge is
+#: degenerate (collinear or zero-area): its normal is not resolved in float32 arithmetic
+#: (direction error ~ float32 eps / this ~ 0.1 rad), so ``clean`` drops it and ``normals``
+#: gives it no weight.
+DEGENERATE_FACE = 1e-6
+
+#: Normal of a vertex with no non-degenerate face anywhere in its connected neighbourhood
+#: (an unreferenced point, or a component made only of degenerate faces).
+FALLBACK_NORMAL = (0.0, 0.0, 1.0)
+
+#: Faces per block in ``weighted_vertex_normals``: its buffers (about 40 bytes a face) stay
+#: in cache and are reused, instead of full-size temporaries that each cost fresh pages.
+NORMALS_BLOCK = 1 << 16
+
+#: A vertex normal whose cosine with a face's normal is at most this counts as flipped
+#: against that face when curvature rotates the vertex frame into the face plane.
+FLIPPED_NORMALS = -1.0 + 1e-6
