@@ -4,7 +4,7 @@ import pyvista as pv
 
 import filters
 
-from _meshes import NUT, angle_error
+from tests._meshes import NUT, angle_error
 
 
 def torus(ring: float = 1.0, tube: float = 0.3) -> pv.PolyData:

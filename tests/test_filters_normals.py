@@ -9,7 +9,7 @@ import filters
 from filters import _vtk
 from filters.normals import WEIGHTINGS, weighted_vertex_normals
 
-from _meshes import NUT, angle_error, random_sphere
+from tests._meshes import NUT, angle_error, random_sphere
 
 CUBE = filters.clean(pv.Cube())  # 8 shared corners, 12 triangles
 

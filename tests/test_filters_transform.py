@@ -5,7 +5,7 @@ import pyvista as pv
 import filters
 from filters import _vtk
 
-from _meshes import angle_error
+from tests._meshes import angle_error
 
 
 def unit_sphere() -> pv.PolyData:
