@@ -1,5 +1,5 @@
 # A machined part (pyvista's nut.ply): cleaned, normals split at its 30-degree creases,
-# plastic Blinn-Phong highlights.
+# plastic Blinn-Phong highlights, with crease edges and silhouettes as in a technical drawing.
 version: 1
 render:
   size: [640, 480]
@@ -21,3 +21,4 @@ objects:
       ambient: 1.0
       specular: 0.6
       shininess: 64
+    edges: {crease: true, silhouette: true, color: "#202020", width: 1.5}
