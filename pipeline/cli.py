@@ -45,11 +45,11 @@ def _output_path(args, scene) -> Path:
 
 
 def _report_filters(scene) -> None:
+    """What the filters reported in the meshes' field data (counts of removed items, fallbacks)."""
     for obj in scene.objects:
-        counts = {k: int(obj.mesh.field_data[k][0]) for k in obj.mesh.field_data.keys() if k.startswith("removed_")}
-        if counts:
-            print(f"{obj.label}: " + ", ".join(f"{k.removeprefix('removed_').replace('_', ' ')} removed: {v}" for k, v in counts.items()))
-        print(f"{obj.label}: {obj.mesh.n_points} points, {obj.mesh.n_cells} faces")
+        data = obj.mesh.field_data
+        counts = [f"{name.replace('_', ' ')}: {int(data[name][0])}" for name in data.keys() if data[name].size == 1]
+        print(f"{obj.label}: {obj.mesh.n_points} points, {obj.mesh.n_cells} faces" + "".join(f"; {c}" for c in counts))
 
 
 def _render(args) -> int:

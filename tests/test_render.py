@@ -126,3 +126,17 @@ def test_cli_schema_is_json():
     result = run_cli("schema")
     assert result.returncode == 0
     assert json.loads(result.stdout)["title"].startswith("shadepipe")
+
+
+def test_verbose_render_reports_what_clean_removed(tmp_path):
+    import pyvista as pv
+
+    sphere = pv.Sphere(theta_resolution=12, phi_resolution=12)
+    faces = sphere.regular_faces
+    doubled = pv.PolyData(sphere.points, np.hstack([np.full((2 * len(faces), 1), 3), np.vstack([faces, faces])]).ravel())
+    doubled.save(tmp_path / "doubled.vtp")
+    config = tmp_path / "scene.yaml"
+    config.write_text("objects:\n  - name: ball\n    source: {file: doubled.vtp}\n    filters: [{clean: {}}]\n")
+    result = run_cli("render", config, "-o", tmp_path / "out.png", "-v")
+    assert result.returncode == 0, result.stderr
+    assert f"removed duplicate faces: {len(faces)}" in result.stdout
