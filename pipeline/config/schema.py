@@ -63,22 +63,23 @@ class Cube(StrictModel):
     size: Positive = 1.0
 
 
-class Cylinder(StrictModel):
+class _Axial(StrictModel):
+    """Fields of the primitives built around an axis (PyVista's defaults: along x)."""
+
+    radius: Positive = 0.5
+    height: Positive = 1.0
+    direction: Direction = (1.0, 0.0, 0.0)
+    capping: bool = True
+
+
+class Cylinder(_Axial):
     primitive: Literal["cylinder"]
-    radius: Positive = 0.5
-    height: Positive = 1.0
     resolution: Resolution = 100
-    direction: Direction = (1.0, 0.0, 0.0)
-    capping: bool = True
 
 
-class Cone(StrictModel):
+class Cone(_Axial):
     primitive: Literal["cone"]
-    radius: Positive = 0.5
-    height: Positive = 1.0
     resolution: Resolution = 6
-    direction: Direction = (1.0, 0.0, 0.0)
-    capping: bool = True
 
 
 class Torus(StrictModel):
