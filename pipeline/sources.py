@@ -122,4 +122,19 @@ def load_source(src, base_dir: Path) -> pv.PolyData:
     if mesh.n_lines or mesh.n_verts or mesh.n_strips or not mesh.is_all_triangles:
         # Only faces are shaded: lines and vertices would otherwise get the lighting shader too.
         mesh = mesh.triangulate()
+    return _unit_normals(mesh)
+
+
+def _unit_normals(mesh: pv.PolyData) -> pv.PolyData:
+    """Normals a source brings, made unit length (ParametricTorus's are not); unusable ones
+    (zero or non-finite) are dropped, so that the normals filter computes them instead."""
+    if "Normals" not in mesh.point_data:
+        return mesh
+    n = np.asarray(mesh.point_data["Normals"], dtype=np.float64)
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    if n.ndim != 2 or n.shape[1] != 3 or not np.all(np.isfinite(length) & (length > 0)):
+        mesh.point_data.remove("Normals")
+        return mesh
+    mesh.point_data["Normals"] = (n / length).astype(np.float32)
+    mesh.point_data.active_normals_name = "Normals"
     return mesh
