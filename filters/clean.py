@@ -56,12 +56,17 @@ def clean(mesh: pv.PolyData, tolerance: float = 0.0) -> pv.PolyData:
     ``removed_degenerate_faces``, ``removed_duplicate_faces``,
     ``removed_unreferenced_points``.
 
-    Raises ``ValueError`` if ``tolerance`` is negative or not finite, or if any point has a
-    non-finite coordinate (the message says how many).
+    Raises ``ValueError`` if ``tolerance`` is negative or not finite, if any point has a
+    non-finite coordinate (the message says how many), if ``tolerance`` is at least the size
+    of the mesh (its bounding-box diagonal: every point would merge into one, and VTK's merge
+    slows down with the cube of the tolerance).
     """
     if not np.isfinite(tolerance) or tolerance < 0:
         raise ValueError(f"clean tolerance must be a finite number >= 0, got {tolerance!r}")
     _vtk.check_finite(np.asarray(mesh.points))
+    size = float(np.linalg.norm(np.ptp(np.asarray(mesh.points, dtype=np.float64), axis=0))) if mesh.n_points else 0.0
+    if tolerance > 0 and tolerance >= size:
+        raise ValueError(f"clean tolerance {tolerance:g} is not smaller than the mesh itself (diagonal {size:g}): every point would merge")
 
     tri = _vtk.triangles(mesh)
     merge = vtkStaticCleanPolyData()

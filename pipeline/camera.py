@@ -40,7 +40,8 @@ def fit_camera(cfg: CameraConfig, bounds: np.ndarray, aspect: float) -> Camera:
 
     Omitted fields are fitted as ``vtkRenderer.ResetCamera`` does: the focal point at the
     centre of the bounds, the camera on +z of it at the distance where the bounding sphere
-    fills the view angle (narrowed for portrait windows), ``parallel_scale`` the radius.
+    fills the view angle (narrowed for portrait windows), ``parallel_scale`` the radius
+    (divided by the aspect ratio for portrait windows, so the sphere fits across).
     """
     b = np.asarray(bounds, dtype=np.float64).reshape(3, 2)
     centre = b.mean(axis=1)
@@ -65,5 +66,6 @@ def fit_camera(cfg: CameraConfig, bounds: np.ndarray, aspect: float) -> Camera:
         view_up=up / np.linalg.norm(up),
         parallel=cfg.projection == "parallel",
         view_angle=cfg.view_angle,
-        parallel_scale=cfg.parallel_scale if cfg.parallel_scale is not None else radius,
+        # a portrait window is narrower than tall: fit the bounding sphere's width instead
+        parallel_scale=cfg.parallel_scale if cfg.parallel_scale is not None else radius / min(aspect, 1.0),
     )

@@ -60,7 +60,8 @@ def _render(args) -> int:
     scene = pipeline.load(args.file)
     out = _output_path(args, scene)
     if not out.parent.is_dir():
-        print(f"{out}: output folder {out.parent} does not exist", file=sys.stderr)
+        where = f"-o {args.output}" if args.output else str(scene.loaded.problem(("render", "output"), "")).rstrip(": ")
+        print(f"{where}: the output folder {out.parent} does not exist", file=sys.stderr)
         return EXIT_INVALID
     image = scene.render(args.size)
     try:
@@ -79,6 +80,7 @@ def _validate(args) -> int:
     import pipeline
 
     scene = pipeline.load(args.file)
+    scene.camera()  # a camera that cannot be resolved is an input error too
     print(f"{args.file}: ok ({len(scene.objects)} object(s), {len(scene.config.lights)} light(s))")
     return EXIT_OK
 

@@ -55,6 +55,16 @@ class Color:
         lin = blackbody_linear(float(kelvin))
         return cls(linear=lin, encoded=tuple(float(c) for c in linear_to_srgb(np.clip(lin, 0.0, None))))
 
+    @property
+    def written(self) -> tuple[float, float, float]:
+        """The colour as written straight to the image (backgrounds, edge lines): encoded and
+        clamped to [0, 1] (a blackbody of luminance 1 can have encoded channels above 1)."""
+        return tuple(float(np.clip(c, 0.0, 1.0)) for c in self.encoded)
+
+    def pixel(self) -> np.ndarray:
+        """:attr:`written` as the 8-bit pixel it becomes."""
+        return np.rint(np.asarray(self.written) * 255.0).astype(np.uint8)
+
     def values(self, color_space: str) -> np.ndarray:
         """The triple that shading uses: linear for ``linear``, encoded for ``display``."""
         return np.array(self.linear if color_space == "linear" else self.encoded, dtype=np.float64)

@@ -42,7 +42,7 @@ def _line_actor(mapper: vtkPolyDataMapper, edges: EdgesConfig) -> vtkActor:
     actor = vtkActor()
     actor.SetMapper(mapper)
     prop = actor.GetProperty()
-    prop.SetColor(*edges.color.encoded)
+    prop.SetColor(*edges.color.written)
     prop.SetLineWidth(edges.width)
     prop.LightingOff()
     return actor

@@ -163,7 +163,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
         v = -dirs[sel]
         shaded[sel] = shade(scene, obj, p, normals[sel], v, cam)
     pixels = np.empty((len(dirs), 3), dtype=np.uint8)
-    pixels[:] = np.rint(np.asarray(scene.config.render.background.encoded) * 255.0).astype(np.uint8)
+    pixels[:] = scene.config.render.background.pixel()
     hit = best_obj >= 0
     pixels[hit] = encode_output(shaded[hit], scene.color_space)
     return ReferenceImage(pixels.reshape(h, w, 3), shaded.reshape(h, w, 3), best_obj.reshape(h, w), points.reshape(h, w, 3))

@@ -92,7 +92,7 @@ def render_interpolated(scene: Scene, size: tuple[int, int] | None = None) -> tu
     w, h = scene.size(size)
     cam = scene.camera((w, h))
     pixels = np.empty((h, w, 3), dtype=np.uint8)
-    pixels[:] = np.rint(np.asarray(scene.config.render.background.encoded) * 255.0).astype(np.uint8)
+    pixels[:] = scene.config.render.background.pixel()
     raster = None
     for obj in scene.objects:
         if obj.config.interpolation == "phong":
@@ -116,7 +116,9 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
     else:
         p = points
         n = np.asarray(obj.mesh.point_data["Normals"], dtype=np.float64)
-        n = n / np.linalg.norm(n, axis=1, keepdims=True)
+        length = np.linalg.norm(n, axis=1, keepdims=True)
+        # the shader's sp_unit_normal: a zero normal becomes the view axis
+        n = np.where(length > 0, n / np.where(length > 0, length, 1.0), _view_axis(cam))
     v = _view_vectors(p, cam)
     front = _shade_one_sided(scene, obj, p, n, v, cam)
     back = _shade_one_sided(scene, obj, p, -n, v, cam) if two_sided else front
@@ -134,6 +136,11 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         values = np.where(use_back[:, None], vb, vf)
     out[hit] = values
     return out
+
+
+def _view_axis(cam: Camera) -> np.ndarray:
+    """View space's +z (towards the viewer) in world coordinates."""
+    return cam.view_matrix()[2, :3]
 
 
 def _view_vectors(p: np.ndarray, cam: Camera) -> np.ndarray:

@@ -80,7 +80,7 @@ class Scene:
         w, h = self.size(size)
         pl = pv.Plotter(off_screen=True, window_size=(w, h), lighting=None)
         pl.ren_win.SetMultiSamples(self.config.render.samples)
-        pl.set_background(self.config.render.background.encoded)
+        pl.set_background(self.config.render.background.written)
         # VTK passes normals and view positions to the fragment shader only when the renderer
         # has a light; this one contributes nothing (our shaders replace VTK's lighting).
         keep_normals = vtkLight()
@@ -93,9 +93,9 @@ class Scene:
             mapper.ScalarVisibilityOff()
             if obj.config.interpolation == "flat":
                 mapper.MapDataArrayToVertexAttribute(CENTROID_ATTRIBUTE, "Centroid", vtkDataObject.FIELD_ASSOCIATION_POINTS, -1)
-            actor = pv.Actor(mapper=mapper, name=obj.label)
+            actor = pv.Actor(mapper=mapper)
             actor.prop.interpolation = "phong"  # VTK passes normals to the vertex shader only when smooth
-            pl.add_actor(actor, reset_camera=False, name=obj.label)
+            pl.add_actor(actor, reset_camera=False, name=f"shadepipe-object-{obj.index}")  # names may repeat
             ShaderBinding(actor, self.shader(obj)).attach(pl.renderer)
             if obj.config.edges.silhouette or obj.config.edges.crease:
                 # push the surface back by its depth slope, so edge lines lying on it (steepest
@@ -145,14 +145,22 @@ def load(spec: str | Path | dict) -> Scene:
         except SourceError as exc:
             problems.append(loaded.problem(("objects", i, "source"), str(exc)))
             continue
-        except ValueError as exc:  # a filter refusing its input
-            problems.append(loaded.problem(("objects", i, "filters"), str(exc)))
+        except FilterError as exc:
+            problems.append(loaded.problem(("objects", i, "filters", exc.index, exc.name), str(exc)))
             continue
         linked = [l for l in cfg.lights if obj_cfg.lights is None or l.name in obj_cfg.lights]
         objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform)))
     if problems:
         raise PipelineError(problems)
     return Scene(loaded, objects)
+
+
+class FilterError(ValueError):
+    """A filter of an object refused its input; knows which ``filters:`` entry it was."""
+
+    def __init__(self, index: int, name: str, message: str):
+        self.index, self.name = index, name
+        super().__init__(message)
 
 
 def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
@@ -167,8 +175,13 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
     mesh = load_source(obj.source, base_dir)
     if not is_identity(obj.transform):
         mesh = filters.transform(mesh, object_matrix(obj.transform))
-    for step in obj.filters:
-        mesh = getattr(filters, step.name)(mesh, **step.params.model_dump())
+    for j, step in enumerate(obj.filters):
+        try:
+            mesh = getattr(filters, step.name)(mesh, **step.params.model_dump())
+        except ValueError as exc:  # the filter refusing its input
+            raise FilterError(j, step.name, str(exc)) from None
+        if mesh.n_cells == 0:
+            raise FilterError(j, step.name, f"{step.name} left no faces (all were degenerate, repeated or merged away)")
     if obj.interpolation == "flat":
         return filters.explode_faces(mesh)  # face normals only: no vertex normals needed
     if get_model(obj.material.model).uses_lights and "Normals" not in mesh.point_data:

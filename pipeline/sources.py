@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOLegacy import vtkDataSetReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
@@ -51,9 +52,12 @@ def resolve_mesh_path(src: schema.MeshFile, base_dir: Path) -> Path:
     """The mesh file a source names: relative to the pipeline file, or inside a package."""
     if src.package is None:
         return (base_dir / src.file).resolve()
-    spec = importlib.util.find_spec(src.package)
+    try:
+        spec = importlib.util.find_spec(src.package)
+    except (ImportError, ValueError):
+        spec = None
     if spec is None or not spec.submodule_search_locations:
-        raise SourceError(f"package {src.package!r} is not installed")
+        raise SourceError(f"package {src.package!r} is not installed (or is not a package)")
     return Path(next(iter(spec.submodule_search_locations))) / src.file
 
 
@@ -107,12 +111,25 @@ def _read_off(path: Path) -> pv.PolyData:
 
 
 def check_mesh(mesh: pv.PolyData) -> None:
-    """Refuse meshes that cannot be shaded: no faces, or non-finite coordinates."""
+    """Refuse meshes that cannot be shaded: no faces, faces naming points that do not exist
+    (VTK filters would read past the point array and crash), non-finite coordinates."""
     if mesh.n_points == 0 or len(mesh.faces) == 0:
         raise SourceError("the mesh is empty (no faces)")
+    for kind, cells in (("face", mesh.GetPolys()), ("strip", mesh.GetStrips()), ("line", mesh.GetLines()), ("vertex", mesh.GetVerts())):
+        ids = vtk_to_numpy(cells.GetConnectivityArray()) if cells.GetNumberOfCells() else np.empty(0, dtype=np.int64)
+        if ids.size and (ids.min() < 0 or ids.max() >= mesh.n_points):
+            bad = int(np.count_nonzero((ids < 0) | (ids >= mesh.n_points)))
+            raise SourceError(f"{bad} {kind} corner(s) refer to points that do not exist (the mesh has {mesh.n_points} points)")
     bad = int(np.count_nonzero(~np.isfinite(np.asarray(mesh.points)).all(axis=1)))
     if bad:
         raise SourceError(f"the mesh has {bad} point(s) with non-finite coordinates")
+
+
+def check_faces_have_area(mesh: pv.PolyData) -> None:
+    """Refuse a triangle mesh whose every face has zero area: it would render as nothing."""
+    p = np.asarray(mesh.points, dtype=np.float64)[mesh.regular_faces]
+    if not np.any(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]).any(axis=1)):
+        raise SourceError(f"all {len(p)} faces of the mesh have zero area")
 
 
 def load_source(src, base_dir: Path) -> pv.PolyData:
@@ -122,6 +139,7 @@ def load_source(src, base_dir: Path) -> pv.PolyData:
     if mesh.n_lines or mesh.n_verts or mesh.n_strips or not mesh.is_all_triangles:
         # Only faces are shaded: lines and vertices would otherwise get the lighting shader too.
         mesh = mesh.triangulate()
+    check_faces_have_area(mesh)
     return _unit_normals(mesh)
 
 

@@ -80,7 +80,7 @@ def test_unknown_and_duplicate_light_names():
         "objects": [{"source": {"primitive": "cube"}, "lights": ["a", "b"]}],
     })
     assert "<dict> lights[0].name: light name 'a' is used twice" in found
-    assert "<dict> objects[0].lights[1]: unknown light 'b'; lights named in this file: a, a" in found
+    assert "<dict> objects[0].lights[1]: unknown light 'b'; lights named in this file: a" in found
 
 
 def test_yaml_syntax_error_has_line(tmp_path):
@@ -133,3 +133,67 @@ def test_json_schema_describes_the_file():
     assert set(schema["properties"]) == {"version", "render", "camera", "ambient", "lights", "objects"}
     assert schema["$defs"]["AmbientConfig"]["properties"]["color"]["default"] == "white"
     assert schema["$defs"]["RenderConfig"]["additionalProperties"] is False
+
+
+def test_link_errors_are_reported_beside_field_errors():
+    found = problems_of({
+        "lights": [{"name": "key", "type": "directional", "direction": [0, 0, -1]}],
+        "objects": [{"source": {"primitive": "cube"}, "lights": ["nothere"], "material": {"model": "lambert", "diffuse": -1}}],
+    })
+    assert "<dict> objects[0].material.diffuse: must be >= 0.0, got -1" in found
+    assert "<dict> objects[0].lights[0]: unknown light 'nothere'; lights named in this file: key" in found
+
+
+def test_strict_values_and_yaml_exponents(tmp_path):
+    path = write(tmp_path, """\
+        version: true
+        camera: {position: [0, 0, 5e0]}
+        objects:
+          - source: {primitive: sphere, radius: "0.5"}
+            two_sided: "yes"
+            filters: [{clean: {tolerance: 1e-6}}]
+        """)
+    found = problems_of(path)
+    assert any(p.startswith(f"{path}:1 version: expected 1") for p in found)
+    assert f"{path}:4 objects[0].source.radius: must be a valid number, got '0.5'" in found
+    assert f"{path}:5 objects[0].two_sided: must be a valid boolean, got 'yes'" in found
+    assert len(found) == 3  # 5e0 and 1e-6 are numbers, as in YAML 1.2 and JSON
+
+
+def test_source_with_file_and_primitive_says_which_key_is_extra():
+    found = problems_of({"objects": [{"source": {"file": "x.ply", "primitive": "sphere"}}]})
+    assert found == ["<dict> objects[0].source.primitive: unknown key 'primitive'; expected one of: file, package"]
+
+
+def test_recursive_yaml_alias_is_an_error_not_a_crash(tmp_path):
+    path = write(tmp_path, "a: &a [*a]\nobjects:\n  - source: {primitive: sphere}\n")
+    assert problems_of(path) == [f"{path}:1 a: unknown key 'a'; expected one of: version, render, camera, ambient, lights, objects"]
+
+
+def test_filter_errors_name_the_filter_entry(tmp_path):
+    path = write(tmp_path, """\
+        objects:
+          - source: {primitive: sphere}
+            filters:
+              - normals: {}
+              - clean: {tolerance: 1000}
+        """)
+    (found,) = problems_of(path)
+    assert found.startswith(f"{path}:5 objects[0].filters[1].clean: clean tolerance 1000 is not smaller than the mesh")
+
+
+def test_bad_face_indices_and_all_degenerate_faces_are_input_errors(tmp_path):
+    (tmp_path / "badidx.ply").write_text(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n")
+    (tmp_path / "flat.obj").write_text("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n")
+    path = write(tmp_path, "objects:\n  - source: {file: badidx.ply}\n  - source: {file: flat.obj}\n")
+    assert problems_of(path) == [
+        f"{path}:2 objects[0].source: 1 face corner(s) refer to points that do not exist (the mesh has 3 points)",
+        f"{path}:3 objects[1].source: all 1 faces of the mesh have zero area",
+    ]
+
+
+def test_missing_package_is_an_input_error():
+    (found,) = problems_of({"objects": [{"source": {"file": "x.ply", "package": "no_such_pkg.sub"}}]})
+    assert found == "<dict> objects[0].source: package 'no_such_pkg.sub' is not installed (or is not a package)"

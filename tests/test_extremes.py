@@ -73,3 +73,15 @@ def test_tiny_and_huge_scenes_look_like_the_unit_scene(scale):
     scaled = scene(BLINN, lights, scale=scale)
     img = assert_matches_reference(scaled)
     assert np.abs(img.astype(int) - unit).max() <= 2
+
+
+def test_largest_accepted_values_stay_finite():
+    """At the schema's limits (intensity 1e12, coefficients 1e6) nothing overflows float32 into NaN."""
+    material = {"model": "phong", "color": "white", "ambient": 1e6, "diffuse": 1e6, "specular": 1e6, "shininess": 1e6}
+    s = scene(material, [{"type": "point", "position": [0, 0, 1.0], "falloff": "inverse_square", "intensity": 1e12},
+                         {"type": "directional", "direction": [1, 0, 0], "intensity": -1e12}])
+    ref = render_reference(s)
+    assert np.isfinite(ref.shaded[ref.object_index >= 0]).all()
+    gpu = s.render()
+    hit = interior(ref.object_index >= 0)
+    assert np.abs(gpu.astype(int) - ref.pixels)[hit].max() <= 1

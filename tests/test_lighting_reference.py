@@ -107,10 +107,9 @@ def test_sixteen_lights_on_one_object(sphere_scene):
     assert de.mean() <= 0.5 and np.percentile(de, 99) <= 2.0
 
 
-@pytest.mark.parametrize("color_space", ["display"])
-def test_display_colour_space_matches_reference(sphere_scene, color_space):
+def test_display_colour_space_matches_reference(sphere_scene):
     spec = sphere_scene(MATERIALS["phong"], LIGHTS["two_summed"])
-    spec["render"]["color_space"] = color_space
+    spec["render"]["color_space"] = "display"
     de, _ = compare(spec)
     assert de.mean() <= 0.5 and np.percentile(de, 99) <= 2.0
 

@@ -52,6 +52,7 @@ def test_lambert_matches_float64_ray_cast(sphere_scene):
     mask = interior(ref.object_index >= 0)
     de = delta_e(gpu, ref.pixels)[mask]
     assert mask.sum() > 3000
+    # the pipeline issue's bound; the per-model matrix in test_lighting_reference holds 0.5
     assert de.mean() <= 1.0, de.mean()
     assert np.percentile(de, 99) <= 2.0
 
@@ -140,3 +141,37 @@ def test_verbose_render_reports_what_clean_removed(tmp_path):
     result = run_cli("render", config, "-o", tmp_path / "out.png", "-v")
     assert result.returncode == 0, result.stderr
     assert f"removed duplicate faces: {len(faces)}" in result.stdout
+
+
+def test_objects_with_the_same_name_are_all_drawn():
+    objects = [{"name": "part", "source": {"primitive": "sphere"}, "transform": {"translate": [x, 0, 0]},
+                "material": {"model": "unlit", "color": c}} for x, c in ((-1, "red"), (1, "blue"))]
+    img = pipeline.load({"render": {"size": [120, 60], "background": "black"}, "objects": objects}).render()
+    assert np.all(img == [255, 0, 0], axis=2).sum() > 100 and np.all(img == [0, 0, 255], axis=2).sum() > 100
+
+
+def test_out_of_gamut_background_and_edge_colours_are_clamped():
+    scene = pipeline.load({"render": {"size": [40, 30], "background": {"temperature": 1500}},
+                           "objects": [{"source": {"primitive": "cube"}, "edges": {"crease": True, "color": {"temperature": 2000}}}]})
+    img = scene.render()
+    assert img[0, 0].tolist() == scene.config.render.background.pixel().tolist()
+    assert img[0, 0, 0] == 255  # a 1500 K blackbody at luminance 1 is brighter than sRGB red
+
+
+def test_fitted_parallel_camera_fits_portrait_windows():
+    img = pipeline.load({"render": {"size": [60, 180], "background": "black"}, "camera": {"projection": "parallel"},
+                         "objects": [{"source": {"primitive": "sphere", "radius": 1}, "material": {"model": "unlit"}}]}).render()
+    cols = np.nonzero(np.any(img > 0, axis=(0, 2)))[0]
+    assert cols.min() > 0 and cols.max() < 59
+
+
+def test_validate_resolves_the_camera_and_output_errors_name_the_field(tmp_path):
+    bad = tmp_path / "cam.yaml"
+    bad.write_text("camera: {position: [0, 0, 0], focal_point: [0, 0, 0]}\nobjects:\n  - source: {primitive: cube}\n")
+    result = run_cli("validate", bad)
+    assert result.returncode == 2 and "camera: camera.position and camera.focal_point coincide" in result.stderr
+    out = tmp_path / "out.yaml"
+    out.write_text("render: {output: nowhere/x.png}\nobjects:\n  - source: {primitive: cube}\n")
+    result = run_cli("render", out)
+    assert result.returncode == 2
+    assert result.stderr.startswith(f"{out}:1 render.output: the output folder ")

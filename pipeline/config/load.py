@@ -13,7 +13,7 @@ import pydantic
 import yaml
 
 from pipeline.config.lines import line_of, load_yaml_with_lines
-from pipeline.config.schema import CrossFieldError, PipelineConfig
+from pipeline.config.schema import PipelineConfig, light_link_problems
 from pipeline.errors import PipelineError, Problem
 from pipeline.lighting import MODELS, get_model
 from pipeline.lights import LIGHT_TYPES
@@ -49,24 +49,28 @@ def load_config(spec: str | Path | dict) -> LoadedConfig:
         raise PipelineError([Problem(source, "", "pipeline file not found")]) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise PipelineError([Problem(source, "", f"cannot read pipeline file: {exc}")]) from None
+    kind = "JSON" if path.suffix.lower() == ".json" else "YAML"  # JSON is read as the YAML it also is
     try:
         data, lines = load_yaml_with_lines(text)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark else None
-        raise PipelineError([Problem(source, "", f"not valid YAML: {exc.problem or exc}", line)]) from None
+        raise PipelineError([Problem(source, "", f"not valid {kind}: {exc.problem or exc}", line)]) from None
     except yaml.YAMLError as exc:
-        raise PipelineError([Problem(source, "", f"not valid YAML: {exc}")]) from None
+        raise PipelineError([Problem(source, "", f"not valid {kind}: {exc}")]) from None
     return _validate(data, lines, source, path.resolve().parent)
 
 
 def _validate(data: Any, lines: dict, source: str, base_dir: Path) -> LoadedConfig:
     if not isinstance(data, dict):
         raise PipelineError([Problem(source, "", "a pipeline file is a mapping with at least 'objects'", 1)])
+    links = [Problem(source, format_path(path), message, line_of(lines, path)) for path, message in light_link_problems(data)]
     try:
         config = PipelineConfig.model_validate(data)
     except pydantic.ValidationError as exc:
-        raise PipelineError(_problems(exc, data, lines, source)) from None
+        raise PipelineError(_problems(exc, data, lines, source) + links) from None
+    if links:
+        raise PipelineError(links)
     return LoadedConfig(config, source, base_dir, lines)
 
 
@@ -74,11 +78,6 @@ def _problems(exc: pydantic.ValidationError, data: Any, lines: dict, source: str
     problems = []
     for err in exc.errors():
         loc = _user_loc(err["loc"])
-        cause = err.get("ctx", {}).get("error")
-        if isinstance(cause, CrossFieldError):
-            for path, message in cause.problems:
-                problems.append(Problem(source, path, message, line_of(lines, _parse_path(path))))
-            continue
         problems.append(Problem(source, format_path(loc), _message(err, loc, data), line_of(lines, loc)))
     return problems
 
@@ -108,14 +107,6 @@ def format_path(loc: tuple) -> str:
     for part in loc:
         text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
     return text
-
-
-def _parse_path(path: str) -> tuple:
-    parts: list = []
-    for token in path.replace("]", "").replace("[", ".").split("."):
-        if token:
-            parts.append(int(token) if token.isdigit() else token)
-    return tuple(parts)
 
 
 def _message(err: dict, loc: tuple, data: Any) -> str:
@@ -215,11 +206,11 @@ def _resolve_union(tp, value):
     if len(models) == 1:
         return models[0]
     if isinstance(value, dict):
+        if "file" in value:  # as the source discriminator decides: a file wins over a primitive
+            return next((m for m in models if "file" in m.model_fields), None)
         for model in models:
             for key in ("model", "type", "primitive"):
                 field = model.model_fields.get(key)
                 if field is not None and value.get(key) in typing.get_args(field.annotation):
                     return model
-            if "file" in value and "file" in model.model_fields:
-                return model
     return None

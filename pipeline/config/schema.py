@@ -9,23 +9,24 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import Discriminator, Field, Tag, field_validator, model_validator
+from pydantic import Discriminator, Field, Strict, Tag, field_validator, model_validator
 from pydantic.json_schema import GenerateJsonSchema
 
 from pipeline.colors import Color, parse_color
-from pipeline.config.types import ColorField, Direction, StrictModel, Vec3
+from pipeline.config.types import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
 from pipeline.lighting import MODELS
 from pipeline.lights import DirectionalLight, PointLight, SpotLight
 
 WHITE = parse_color("white")
 BLACK = parse_color("black")
 Resolution = Annotated[int, Field(ge=3, le=4096)]
+Pixels = Annotated[int, Strict(), Field(ge=1, le=16384)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 
 
 class RenderConfig(StrictModel):
-    size: tuple[Annotated[int, Field(ge=1, le=16384)], Annotated[int, Field(ge=1, le=16384)]] = Field(
-        (640, 480), description="width, height in pixels"
+    size: tuple[Pixels, Pixels] = Field(
+        (640, 480), strict=False, description="width, height in pixels"  # lax: a list becomes the tuple
     )
     background: ColorField = Field(WHITE, description="not lit; written as given")
     color_space: Literal["linear", "display"] = Field(
@@ -46,7 +47,7 @@ class CameraConfig(StrictModel):
 
 class AmbientConfig(StrictModel):
     color: ColorField = WHITE
-    intensity: float = Field(0.0, ge=0, allow_inf_nan=False)
+    intensity: float = Field(0.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False)
 
 
 LightConfig = Annotated[Union[DirectionalLight, PointLight, SpotLight], Field(discriminator="type")]
@@ -211,6 +212,13 @@ HEADLIGHT = DirectionalLight(type="directional", name="headlight", direction=(0.
 
 class PipelineConfig(StrictModel):
     version: Literal[1] = 1
+
+    @field_validator("version", mode="before")
+    @classmethod
+    def _not_a_bool(cls, v):
+        if isinstance(v, bool):  # True == 1 would pass the literal
+            raise ValueError(f"expected 1, got {v!r}")
+        return v
     render: RenderConfig = RenderConfig()
     camera: CameraConfig = CameraConfig()
     ambient: AmbientConfig = AmbientConfig()
@@ -220,30 +228,26 @@ class PipelineConfig(StrictModel):
     )
     objects: list[ObjectConfig] = Field(min_length=1)
 
-    @model_validator(mode="after")
-    def _light_links(self):
-        names = [light.name for light in self.lights if light.name is not None]
-        problems = [
-            (f"lights[{i}].name", f"light name {light.name!r} is used twice")
-            for i, light in enumerate(self.lights)
-            if light.name is not None and names.count(light.name) > 1
-        ]
-        known = ", ".join(names) or "none"
-        for i, obj in enumerate(self.objects):
-            for j, name in enumerate(obj.lights or []):
-                if name not in names:
-                    problems.append((f"objects[{i}].lights[{j}]", f"unknown light {name!r}; lights named in this file: {known}"))
-        if problems:
-            raise CrossFieldError(problems)
-        return self
 
+def light_link_problems(data: dict) -> list[tuple[tuple, str]]:
+    """Light names used twice and object ``lights:`` entries naming no light, as (path, message).
 
-class CrossFieldError(ValueError):
-    """Errors found across fields (light links), each with its own field path."""
-
-    def __init__(self, problems: list[tuple[str, str]]):
-        self.problems = problems
-        super().__init__("; ".join(f"{path}: {message}" for path, message in problems))
+    Works on the raw mapping, so these are reported even when other fields are invalid.
+    """
+    lights = data.get("lights", [{"name": HEADLIGHT.name}])
+    lights = lights if isinstance(lights, list) else []
+    names = [l.get("name") if isinstance(l, dict) else None for l in lights]
+    named = [n for n in names if isinstance(n, str)]
+    problems = [(("lights", i, "name"), f"light name {n!r} is used twice") for i, n in enumerate(names)
+                if isinstance(n, str) and named.count(n) > 1]
+    known = ", ".join(dict.fromkeys(named)) or "none"
+    objects = data.get("objects")
+    for i, obj in enumerate(objects if isinstance(objects, list) else []):
+        links = obj.get("lights") if isinstance(obj, dict) else None
+        for j, name in enumerate(links if isinstance(links, list) else []):
+            if isinstance(name, str) and name not in named:
+                problems.append((("objects", i, "lights", j), f"unknown light {name!r}; lights named in this file: {known}"))
+    return problems
 
 
 class _JsonSchema(GenerateJsonSchema):

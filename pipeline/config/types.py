@@ -9,10 +9,18 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, PlainValidator, With
 from pipeline.colors import Color, parse_color
 
 
+#: Largest material coefficient, exponent or ambient intensity, and largest |light intensity|
+#: (lights far away in a big scene need large ones). The shaders compute in float32 (max
+#: 3.4e38): with 1/r² at most 1e16 (lights.base.MIN_LIGHT_DISTANCE) no product of bounded
+#: inputs can overflow to inf, and inf·0 (a light at grazing incidence) to NaN.
+MAX_MAGNITUDE = 1e6
+MAX_INTENSITY = 1e12
+
+
 class StrictModel(BaseModel):
     """Base of every schema node: unknown keys are errors, values are immutable once loaded."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True, strict=True)
 
 
 _COLOR_JSON_SCHEMA = {
@@ -41,9 +49,13 @@ def _finite_vec3(value) -> tuple[float, float, float]:
         raise ValueError(f"expected a list of three numbers, got {value!r}")
     if any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value):
         raise ValueError(f"expected a list of three numbers, got {value!r}")
-    if not all(math.isfinite(c) for c in value):
+    try:
+        floats = tuple(float(c) for c in value)
+    except OverflowError:  # an integer too large for a float
+        raise ValueError("expected finite numbers; a component is too large") from None
+    if not all(math.isfinite(c) for c in floats):
         raise ValueError(f"expected finite numbers, got {list(value)}")
-    return tuple(float(c) for c in value)
+    return floats
 
 
 def _nonzero(v: tuple[float, float, float]) -> tuple[float, float, float]:

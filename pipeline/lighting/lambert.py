@@ -18,7 +18,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.config.types import ColorField, StrictModel
+from pipeline.config.types import MAX_MAGNITUDE, ColorField, StrictModel
 from pipeline.lighting.base import LightingModel, dot
 from pipeline.lighting.unlit import WHITE
 
@@ -32,8 +32,8 @@ DIFFUSE_GLSL = "vec3 sp_diffuse(vec3 n, vec3 l, vec3 E) { return E * sp_kd * sp_
 class LambertParams(StrictModel):
     model: Literal["lambert"]
     color: ColorField = WHITE
-    ambient: float = Field(0.1, ge=0, allow_inf_nan=False, description="k_a")
-    diffuse: float = Field(1.0, ge=0, allow_inf_nan=False, description="k_d")
+    ambient: float = Field(0.1, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_a")
+    diffuse: float = Field(1.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_d")
 
 
 def ambient_glsl(params, ambient_on: bool) -> str:

@@ -14,7 +14,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from pipeline.colors import Color
-from pipeline.config.types import ColorField
+from pipeline.config.types import MAX_MAGNITUDE, ColorField
 from pipeline.lighting.base import LightingModel, dot
 from pipeline.lighting.lambert import (
     DIFFUSE_GLSL,
@@ -38,9 +38,9 @@ DIFFUSE_ONLY_GLSL = "vec3 sp_light(vec3 n, vec3 l, vec3 v, vec3 E) { return sp_d
 
 
 class SpecularParams(LambertParams):
-    specular: float = Field(0.5, ge=0, allow_inf_nan=False, description="k_s (0 compiles no specular code)")
+    specular: float = Field(0.5, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_s (0 compiles no specular code)")
     specular_color: ColorField | None = Field(None, description="C_s; default white (plastic)")
-    shininess: float = Field(32.0, ge=0, allow_inf_nan=False, description="p, the specular exponent")
+    shininess: float = Field(32.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="p, the specular exponent")
     metal: bool = Field(False, description="shorthand: specular_color = color (a metal highlight)")
 
     @model_validator(mode="after")

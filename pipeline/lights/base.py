@@ -13,12 +13,12 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.config.types import ColorField, StrictModel
+from pipeline.config.types import MAX_INTENSITY, ColorField, StrictModel
 from pipeline.lighting.unlit import WHITE
 
-#: Distance below which a point light is treated as at this distance (keeps 1/r finite for a
-#: light lying on the surface; float32 still holds 1/r² = 1e30).
-MIN_LIGHT_DISTANCE = 1e-15
+#: Distance below which a point light is treated as at this distance: keeps 1/r finite for a
+#: light lying on the surface (1/r² <= 1e16; see config.types.MAX_INTENSITY).
+MIN_LIGHT_DISTANCE = 1e-8
 
 
 class Light(StrictModel):
@@ -27,7 +27,9 @@ class Light(StrictModel):
     kind: ClassVar[str]
     name: str | None = Field(None, description="used by light linking (objects[].lights)")
     color: ColorField = WHITE
-    intensity: float = Field(1.0, allow_inf_nan=False, description="negative = a negative light")
+    intensity: float = Field(
+        1.0, ge=-MAX_INTENSITY, le=MAX_INTENSITY, allow_inf_nan=False, description="negative = a negative light"
+    )
     frame: Literal["world", "camera"] = Field("world", description="camera: moves with the camera")
 
     def radiance(self, color_space: str) -> tuple[float, float, float]:

@@ -11,7 +11,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.config.types import Direction
+from pipeline.config.types import MAX_MAGNITUDE, Direction
 from pipeline.lights.base import to_frame, vec3
 from pipeline.lights.point import PointLight
 from pipeline.shaders.snippets import SAFE_POW_GLSL
@@ -22,7 +22,7 @@ class SpotLight(PointLight):
     type: Literal["spot"]
     direction: Direction
     cone_angle: float = Field(30.0, gt=0, le=180, allow_inf_nan=False, description="half-angle of the cone, degrees")
-    exponent: float = Field(1.0, ge=0, allow_inf_nan=False, description="cos^exponent inside the cone")
+    exponent: float = Field(1.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="cos^exponent inside the cone")
 
     def glsl_helpers(self) -> str:
         return SAFE_POW_GLSL
