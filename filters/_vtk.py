@@ -39,7 +39,10 @@ def copy_attributes(source: pv.DataSetAttributes, target: pv.DataSetAttributes, 
     """Copy every array of ``source`` (point or cell data) taken at ``index`` into ``target``,
     keeping which arrays are the active scalars, normals, texture coordinates and so on."""
     for name, array in source.items():
-        target[name] = np.asarray(array)[index]
+        picked = np.asarray(array)[index]
+        if len(picked) == 0:  # PyVista refuses empty arrays; an empty result has no data anyway
+            return
+        target[name] = picked
     for kind in range(vtkDataSetAttributes.NUM_ATTRIBUTES):
         active = source.GetAttribute(kind)
         if active is not None and active.GetName():

@@ -102,3 +102,8 @@ def test_clean_mesh_untouched():
     assert np.array_equal(out.points, sphere.points) and np.array_equal(out.faces, sphere.faces)
     assert sum(counts(out).values()) == 0
     assert out.point_data.active_normals_name == "Normals"
+
+
+def test_a_tolerance_that_merges_everything_gives_an_empty_mesh():
+    out = filters.clean(pv.Sphere(radius=0.5), tolerance=1.6)
+    assert out.n_cells == 0 and counts(out)["removed_degenerate_faces"] > 0
