@@ -22,14 +22,22 @@ def apply_material(
     renderer: vtkRenderer | pv.Plotter | None = None,
     color_space: str = "linear",
     two_sided: bool = False,
+    interpolation: str = "phong",
 ) -> ShaderBinding:
     """Shade ``actor`` with a shadepipe ``material`` (a pipeline file's ``material:`` mapping).
 
     ``lights`` and ``ambient`` are written as in a pipeline file; without ``lights`` the actor
     is lit by one camera-frame headlight. World-frame lights need ``renderer`` (a
     ``vtkRenderer`` or ``pyvista.Plotter``), whose camera moves them into view space every
-    frame. Invalid values raise :class:`~pipeline.errors.PipelineError` naming the field.
+    frame. ``interpolation`` is ``phong`` (per pixel) or ``gouraud`` (per vertex; the actor
+    must be smooth-shaded, e.g. ``add_mesh(..., smooth_shading=True)``, for VTK to hand the
+    vertex shader its normals). ``flat`` needs faces that carry their own normal and centroid,
+    which only :class:`~pipeline.Scene` builds. Invalid values raise
+    :class:`~pipeline.errors.PipelineError` naming the field.
     """
+    if interpolation not in ("phong", "gouraud"):
+        message = f"expected 'phong' or 'gouraud', got {interpolation!r} (flat shading needs a Scene's exploded faces)"
+        raise PipelineError([Problem("apply_material", "interpolation", message)])
     spec: dict = {
         "objects": [{"source": {"primitive": "sphere"}, "material": material, "two_sided": two_sided}],
         "render": {"color_space": color_space},
@@ -49,7 +57,8 @@ def apply_material(
         raise PipelineError([Problem("apply_material", "lights", message)])
     obj = cfg.objects[0]
     amb = cfg.ambient.intensity * cfg.ambient.color.values(color_space)
-    binding = ShaderBinding(actor, compose(obj.material, cfg.lights, np.asarray(amb), two_sided, color_space))
+    shader = compose(obj.material, cfg.lights, np.asarray(amb), two_sided, color_space, interpolation)
+    binding = ShaderBinding(actor, shader)
     if renderer is not None:
         _ensure_normals_passed(renderer)
         binding.attach(renderer)

@@ -98,3 +98,25 @@ def test_world_lights_follow_the_camera_but_camera_lights_do_not():
     assert np.abs(a - b).max() <= 2
     a, b = images("world")
     assert np.abs(a - b).max() > 60
+
+
+def test_apply_material_gouraud_on_a_pyvista_actor_matches_the_scene_pixels():
+    """The same material through apply_material and through a Scene gives the same pixels."""
+    import pipeline as sp
+
+    scene = sp.load({"render": {"size": [64, 64], "background": "black"},
+                     "camera": {"position": [0, 0, 3], "focal_point": [0, 0, 0]},
+                     "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": 24},
+                                  "interpolation": "gouraud", "material": {"model": "blinn_phong", "color": "tan"}}]})
+    expected = scene.render()
+    pl = pv.Plotter(off_screen=True, window_size=(64, 64))
+    pl.ren_win.SetMultiSamples(0)
+    pl.set_background("black")
+    actor = pl.add_mesh(pv.Sphere(radius=1, theta_resolution=24, phi_resolution=24), smooth_shading=True)
+    sp.apply_material(actor, {"model": "blinn_phong", "color": "tan"}, renderer=pl, interpolation="gouraud")
+    pl.camera_position = [(0, 0, 3), (0, 0, 0), (0, 1, 0)]
+    got = pl.screenshot(return_img=True)
+    pl.close()
+    assert np.abs(got.astype(int) - expected).max() <= 1
+    with pytest.raises(sp.PipelineError, match="interpolation: expected 'phong' or 'gouraud'"):
+        sp.apply_material(actor, {"model": "lambert"}, interpolation="flat")
