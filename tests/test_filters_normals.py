@@ -1,3 +1,4 @@
+import os
 import sys
 
 import numpy as np
@@ -165,3 +166,19 @@ def test_normals_do_not_depend_on_scale_or_position(weighting):
     for scale, offset in ((1e-30, 0.0), (1e30, 0.0), (1e-6, 1e3)):  # µm-sized, a km from the origin
         scaled = weighted_vertex_normals(np.asarray(mesh.points, dtype=np.float64) * scale + offset, faces, weighting)
         assert np.abs(scaled - unit).max() < 1e-5
+
+
+@pytest.mark.parametrize("weighting, mode", [("uniform", "Simple Average"), ("area", "By Area"), ("angle", "By Angle"), ("max", "As defined by N. Max")])
+def test_weightings_match_pymeshlab(weighting, mode):
+    """Peer check: without splitting, each weighting gives pymeshlab's compute_normal_per_vertex."""
+    import pymeshlab
+
+    for mesh in (random_sphere(3000, seed=3), pv.read(os.path.join(os.path.dirname(pymeshlab.__file__), "tests", "sample_meshes", "bunny.obj"))):
+        mesh = filters.clean(mesh)
+        ours = filters.normals(mesh, crease_angle=180, weighting=weighting)
+        ms = pymeshlab.MeshSet()
+        ms.add_mesh(pymeshlab.Mesh(np.asarray(mesh.points, dtype=np.float64), mesh.regular_faces))
+        ms.compute_normal_per_vertex(weightmode=mode)
+        theirs = ms.current_mesh().vertex_normal_matrix()
+        assert ours.n_points == mesh.n_points
+        assert angle_error(ours.point_data["Normals"], theirs).max() < 0.01
