@@ -6,7 +6,6 @@ Run ``python benchmarks/normals_bench.py``; it prints the ``## Vertex normals`` 
 from __future__ import annotations
 
 import argparse
-import datetime
 import os
 import platform
 import statistics

@@ -13,7 +13,7 @@ import colour
 import numpy as np
 
 from pipeline.camera import Camera
-from pipeline.colors import encode_output, srgb_to_linear
+from pipeline.colors import encode_output
 from pipeline.config import schema
 from pipeline.lighting import get_model
 from pipeline.scene import Scene, SceneObject

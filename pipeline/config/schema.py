@@ -6,7 +6,6 @@ parameter class, :mod:`pipeline.lighting`), lights a union tagged by ``type``
 """
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
 from pydantic import Discriminator, Field, Strict, Tag, field_validator, model_validator
