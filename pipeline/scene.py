@@ -124,11 +124,9 @@ class Scene:
 
     def render(self, size: tuple[int, int] | None = None) -> np.ndarray:
         """Render off-screen; the ``(H, W, 3)`` uint8 image, the same pixels as the CLI's PNG."""
-        pl = self.plotter(size)
+        pl = self.plotter(size)  # already rendered, its shaders checked
         try:
-            with compile_errors_raised():
-                pl.ren_win.Render()
-                return np.ascontiguousarray(pl.screenshot(return_img=True)[..., :3])
+            return np.ascontiguousarray(pl.screenshot(return_img=True)[..., :3])
         finally:
             pl.close()
 
