@@ -75,10 +75,11 @@ class Scene:
         c = obj.config
         return compose(c.material, obj.lights, self.ambient_rgb(), c.two_sided, self.color_space, c.interpolation, c.interpolation_space)
 
-    def plotter(self, size: tuple[int, int] | None = None) -> pv.Plotter:
-        """An off-screen ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot."""
+    def plotter(self, size: tuple[int, int] | None = None, off_screen: bool = True) -> pv.Plotter:
+        """A ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot
+        (``off_screen=False`` for an interactive window where there is a display)."""
         w, h = self.size(size)
-        pl = pv.Plotter(off_screen=True, window_size=(w, h), lighting=None)
+        pl = pv.Plotter(off_screen=off_screen, window_size=(w, h), lighting=None)
         pl.ren_win.SetMultiSamples(self.config.render.samples)
         pl.set_background(self.config.render.background.written)
         # VTK passes normals and view positions to the fragment shader only when the renderer
