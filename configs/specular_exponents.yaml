@@ -1,7 +1,7 @@
 # The seeds' specular exponent series: Phong highlights for n = 1, 2, 4 ... 256.
 version: 1
 render: {size: [900, 300], background: white}
-camera: {position: [0, 0, 21], focal_point: [0, 0, 0], view_angle: 20}
+camera: {position: [0, 0, 40], focal_point: [0, 0, 0], view_angle: 10.5}
 ambient: {intensity: 0.2}
 lights:
   - {name: key, type: directional, direction: [-0.6, -0.6, -1]}

@@ -1,7 +1,7 @@
 # The seeds' "Summing the Parts": ambient + diffuse + specular = the full model, left to right.
 version: 1
 render: {size: [960, 280], background: "#101014"}
-camera: {position: [0, 0, 8.6], focal_point: [0, 0, 0], view_angle: 24}
+camera: {position: [0, 0, 15], focal_point: [0, 0, 0], view_angle: 12}
 ambient: {color: white, intensity: 0.35}
 lights:
   - {name: key, type: directional, direction: [-1, -1, -1.5]}
