@@ -69,3 +69,23 @@ def test_wrong_types_say_what_was_expected():
     assert "render.size: must be a valid tuple" in text or "render.size: must be a valid list" in text
     assert "objects[0].source.radius: must be a valid number" in text
     assert "objects[0].two_sided: must be a valid boolean" in text
+
+
+@pytest.mark.parametrize("size", [(640, 480), (200, 400)])
+@pytest.mark.parametrize("projection", ["perspective", "parallel"])
+def test_fitted_camera_is_vtks_reset_camera(size, projection):
+    scene = pipeline.load({"render": {"size": list(size)}, "camera": {"projection": projection},
+                           "objects": [{"source": {"primitive": "cube", "size": 2},
+                                        "transform": {"translate": [3, 1, -2], "scale": [1, 2, 0.5]}}]})
+    ours = scene.camera()
+    pl = pv.Plotter(off_screen=True, window_size=size)
+    pl.add_mesh(scene.objects[0].mesh)
+    vtk_cam = pl.renderer.GetActiveCamera()
+    vtk_cam.SetParallelProjection(projection == "parallel")
+    vtk_cam.SetPosition(0, 0, 1)
+    vtk_cam.SetFocalPoint(0, 0, 0)
+    vtk_cam.SetViewUp(0, 1, 0)
+    pl.renderer.ResetCamera()
+    assert np.allclose(ours.position, vtk_cam.GetPosition()) and np.allclose(ours.focal_point, vtk_cam.GetFocalPoint())
+    assert ours.parallel_scale == pytest.approx(vtk_cam.GetParallelScale())
+    pl.close()
