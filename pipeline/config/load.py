@@ -13,7 +13,7 @@ import pydantic
 import yaml
 
 from pipeline.config.lines import line_of, load_yaml_with_lines
-from pipeline.config.schema import PipelineConfig, light_link_problems
+from pipeline.config.schema import SOURCE_TAGS, PipelineConfig, light_link_problems
 from pipeline.errors import PipelineError, Problem
 from pipeline.lighting import MODELS, get_model
 from pipeline.lights import LIGHT_TYPES
@@ -98,7 +98,7 @@ def _user_loc(loc: tuple) -> tuple:
 
 
 def _is_source_tag(part: str) -> bool:
-    return part in {"sphere", "cube", "cylinder", "cone", "torus", "plane", "file"}
+    return part in SOURCE_TAGS
 
 
 def format_path(loc: tuple) -> str:

@@ -102,6 +102,10 @@ class MeshFile(StrictModel):
     )
 
 
+#: Tags of the ``source`` union: the primitives' names and ``file``.
+SOURCE_TAGS = ("sphere", "cube", "cylinder", "cone", "torus", "plane", "file")
+
+
 def _source_tag(value: Any) -> str | None:
     if isinstance(value, dict):
         return "file" if "file" in value else value.get("primitive")

@@ -48,6 +48,15 @@ class Light(StrictModel):
             return np.asarray(point if point is not None else direction, dtype=np.float64)
         return to_frame(camera_to_world, point=point, direction=direction)
 
+    def in_view(self, view: np.ndarray, point=None, direction=None) -> np.ndarray:
+        """A position or unit direction of this light in view coordinates (camera-frame lights
+        are given there already), for the world-to-view matrix ``view``."""
+        if direction is not None:
+            direction = np.asarray(direction, dtype=np.float64) / np.linalg.norm(direction)
+        if self.frame == "camera":
+            return np.asarray(point if point is not None else direction, dtype=np.float64)
+        return to_frame(view, point=point, direction=direction)
+
     def glsl(self, i: int) -> str:
         """GLSL statements adding light ``i``'s term to ``sp_color`` (uses ``sp_n, sp_p, sp_v``)."""
         raise NotImplementedError

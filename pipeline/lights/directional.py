@@ -6,7 +6,7 @@ from typing import Literal
 import numpy as np
 
 from pipeline.config.types import Direction
-from pipeline.lights.base import Light, to_frame, vec3
+from pipeline.lights.base import Light, vec3
 
 
 class DirectionalLight(Light):
@@ -18,8 +18,7 @@ class DirectionalLight(Light):
         return f"sp_color += sp_light(sp_n, sp_L{i}_l, sp_v, sp_L{i}_E);\n"
 
     def view_uniforms(self, i: int, view: np.ndarray) -> dict:
-        world = self.in_world(np.linalg.inv(view), direction=self.direction)
-        return {f"sp_L{i}_l": vec3(-to_frame(view, direction=world))}
+        return {f"sp_L{i}_l": vec3(-self.in_view(view, direction=self.direction))}
 
     def sample(self, p, color_space, camera_to_world):
         l = np.broadcast_to(-self.in_world(camera_to_world, direction=self.direction), p.shape)

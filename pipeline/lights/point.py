@@ -12,7 +12,7 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.config.types import Vec3
-from pipeline.lights.base import MIN_LIGHT_DISTANCE, Light, to_frame, vec3
+from pipeline.lights.base import MIN_LIGHT_DISTANCE, Light, vec3
 
 Falloff = Literal["none", "inverse", "inverse_square"]
 _FALLOFF_GLSL = {"none": "", "inverse": " / sp_r", "inverse_square": " / (sp_r * sp_r)"}
@@ -38,8 +38,7 @@ class PointLight(Light):
         return "{\n" + self._glsl_geometry(i) + f"sp_color += sp_light(sp_n, sp_l, sp_v, {self._glsl_irradiance(i)});\n}}\n"
 
     def view_uniforms(self, i: int, view: np.ndarray) -> dict:
-        world = self.in_world(np.linalg.inv(view), point=self.position)
-        return {f"sp_L{i}_pos": vec3(to_frame(view, point=world))}
+        return {f"sp_L{i}_pos": vec3(self.in_view(view, point=self.position))}
 
     def _reference_geometry(self, p, camera_to_world):
         d = self.in_world(camera_to_world, point=self.position) - p

@@ -12,7 +12,7 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.config.types import MAX_MAGNITUDE, Direction
-from pipeline.lights.base import to_frame, vec3
+from pipeline.lights.base import vec3
 from pipeline.lights.point import PointLight
 from pipeline.shaders.snippets import SAFE_POW_GLSL
 
@@ -44,8 +44,7 @@ class SpotLight(PointLight):
         }
 
     def view_uniforms(self, i: int, view: np.ndarray) -> dict:
-        axis = self.in_world(np.linalg.inv(view), direction=self.direction)
-        return super().view_uniforms(i, view) | {f"sp_L{i}_axis": vec3(to_frame(view, direction=axis))}
+        return super().view_uniforms(i, view) | {f"sp_L{i}_axis": vec3(self.in_view(view, direction=self.direction))}
 
     def sample(self, p, color_space, camera_to_world):
         l, r = self._reference_geometry(p, camera_to_world)
