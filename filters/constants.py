@@ -20,3 +20,7 @@ NORMALS_BLOCK = 1 << 16
 #: A vertex normal whose cosine with a face's normal is at most this counts as flipped
 #: against that face when curvature rotates the vertex frame into the face plane.
 FLIPPED_NORMALS = -1.0 + 1e-6
+
+#: Point arrays that hold tangent directions: mapped by an object transform's matrix itself
+#: (normals take its inverse transpose) and renormalised.
+TANGENT_ARRAYS = ("Tangent", "curvature_max", "curvature_min")

@@ -1,4 +1,4 @@
-"""Principal curvature directions per vertex (Rusinkiewicz 2004), for tangent-field shading.
+"""Principal curvatures and their directions per vertex (Rusinkiewicz 2004), for colouring and tangent fields.
 
 pymeshlab's ``compute_curvature_principal_directions_per_vertex`` was measured first and
 not used: its default (quadric fitting) aborts the process on meshes with boundaries (a
@@ -32,8 +32,10 @@ def tangent_frames(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return u, np.cross(normals, u)
 
 
-def principal_directions(points: np.ndarray, faces: np.ndarray, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Directions of largest and smallest curvature magnitude per vertex.
+def principal_curvatures(
+    points: np.ndarray, faces: np.ndarray, normals: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Principal curvatures ``k1 >= k2`` and their directions per vertex.
 
     points : (n, 3) float
     faces : (m, 3) int
@@ -43,9 +45,12 @@ def principal_directions(points: np.ndarray, faces: np.ndarray, normals: np.ndar
     vertex normals along its three edges, turned into each corner's tangent frame and
     averaged with a third of the face area as weight (Rusinkiewicz 2004, "Estimating
     curvatures and their derivatives on triangle meshes"). Degenerate faces get no weight.
-    Returns two ``(n, 3) float64`` arrays of unit tangents, ``max x min = n``. Where the
-    curvature is the same in every direction (a plane, an exact sphere, a vertex without
-    faces) the directions are arbitrary: ``max`` is then the ``u`` of :func:`tangent_frames`.
+    Curvature is positive where the surface bends away from its normal (a sphere with outward
+    normals has ``k1 = k2 = 1/r``). Returns ``k1, k2`` ``(n,) float64`` and the unit tangents
+    ``maximum`` (direction of ``k1``) and ``minimum`` (of ``k2``), ``(n, 3) float64``, with
+    ``maximum x minimum = n``. Directions are line fields (``d`` and ``−d`` are the same
+    direction); :func:`orient` gives them one sign. Where the curvature is the same in every
+    direction (a plane, an exact sphere, a vertex without faces) they are arbitrary.
     """
     p = np.asarray(points, dtype=np.float64)
     n = np.asarray(normals, dtype=np.float64)
@@ -106,19 +111,30 @@ def principal_directions(points: np.ndarray, faces: np.ndarray, normals: np.ndar
     theta = 0.5 * np.arctan2(2.0 * kuv, ku - kv)
     radius = np.hypot(0.5 * (ku - kv), kuv)
     mean = 0.5 * (ku + kv)
-    larger_first = np.abs(mean + radius) >= np.abs(mean - radius)
-    theta = np.where(larger_first, theta, theta + 0.5 * np.pi)
     maximum = np.cos(theta)[:, None] * u + np.sin(theta)[:, None] * v
-    return maximum, np.cross(n, maximum)
+    return mean + radius, mean - radius, maximum, np.cross(n, maximum)
 
 
-def curvature_directions(mesh: pv.PolyData) -> pv.PolyData:
-    """Return a copy of ``mesh`` with principal curvature directions per vertex.
+def orient(minimum: np.ndarray, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One sign for a principal direction field, so that interpolating it between vertices
+    never cancels: ``minimum`` is flipped to agree with its dominant direction (the leading
+    eigenvector of ``Σ d dᵀ``, its largest component made positive), and ``maximum`` is
+    ``minimum x n`` (so ``maximum x minimum = n`` still holds). Returns ``(maximum, minimum)``."""
+    moments = minimum.T @ minimum
+    dominant = np.linalg.eigh(moments)[1][:, -1]
+    dominant *= np.sign(dominant[np.argmax(np.abs(dominant))])
+    minimum = np.where((minimum @ dominant)[:, None] < 0, -minimum, minimum)
+    return np.cross(minimum, normals), minimum
 
-    Adds ``point_data["MaxCurvatureDirection"]`` and ``point_data["MinCurvatureDirection"]``:
-    float32 unit tangents (perpendicular to the vertex normal), the directions of largest
-    and smallest curvature magnitude, with ``max x min = normal``; see
-    :func:`principal_directions`. The vertex normals are ``point_data["Normals"]`` when
+
+def curvature(mesh: pv.PolyData) -> pv.PolyData:
+    """Return a copy of ``mesh`` with principal curvatures and directions per vertex.
+
+    Adds point arrays ``k1`` and ``k2`` (the principal curvatures, ``k1 >= k2``),
+    ``mean_curvature`` (``(k1 + k2)/2``), ``gaussian_curvature`` (``k1·k2``), all float64, and
+    ``curvature_max``, ``curvature_min``: float32 unit tangents (perpendicular to the vertex
+    normal) along ``k1`` and ``k2``, oriented by :func:`orient`, with ``max x min = normal``;
+    see :func:`principal_curvatures`. The vertex normals are ``point_data["Normals"]`` when
     present (so the directions are tangent to what is shaded), else angle-weighted normals
     computed here; zero normals are filled as in ``normals``. The directions are never NaN:
     where curvature does not single one out (planes, umbilics, unreferenced points) they are
@@ -129,7 +145,7 @@ def curvature_directions(mesh: pv.PolyData) -> pv.PolyData:
     _vtk.check_finite(np.asarray(mesh.points))
     out = _vtk.triangles(mesh).copy(deep=False)
     if out.n_cells == 0:
-        raise ValueError("curvature directions need a mesh with at least one polygon; this one has none")
+        raise ValueError("curvature needs a mesh with at least one polygon; this one has none")
     points = np.asarray(out.points)
     faces = _vtk.faces(out)
     if "Normals" in out.point_data:
@@ -139,7 +155,11 @@ def curvature_directions(mesh: pv.PolyData) -> pv.PolyData:
     else:
         normals = weighted_vertex_normals(points, faces, "angle")
     fill_missing_normals(normals, faces, points)
-    maximum, minimum = principal_directions(points, faces, normals)
-    out.point_data["MaxCurvatureDirection"] = maximum.astype(np.float32)
-    out.point_data["MinCurvatureDirection"] = minimum.astype(np.float32)
+    k1, k2, _, minimum = principal_curvatures(points, faces, normals)
+    maximum, minimum = orient(minimum, normals.astype(np.float64))
+    out.point_data["k1"], out.point_data["k2"] = k1, k2
+    out.point_data["mean_curvature"] = 0.5 * (k1 + k2)
+    out.point_data["gaussian_curvature"] = k1 * k2
+    out.point_data["curvature_max"] = maximum.astype(np.float32)
+    out.point_data["curvature_min"] = minimum.astype(np.float32)
     return out

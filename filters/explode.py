@@ -4,6 +4,13 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
+from filters.constants import TANGENT_ARRAYS
+
+
+def _unit_rows(a: np.ndarray) -> np.ndarray:
+    length = np.linalg.norm(a, axis=1, keepdims=True)
+    return np.divide(a, length, out=np.zeros_like(a, dtype=np.float64), where=length > 0)
+
 
 def face_normals(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     """Unit right-handed normals ``(p1 − p0) × (p2 − p0)`` of ``(n, 3)`` triangles; zero where degenerate."""
@@ -14,11 +21,14 @@ def face_normals(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
 
 
 def explode_faces(mesh: pv.PolyData) -> pv.PolyData:
-    """Return a copy of ``mesh`` in which no two triangles share a point.
+    """Return a copy of ``mesh`` in which no two triangles share a point, for flat shading.
 
     Every point gets ``point_data["Normals"]`` (its face's unit normal, float32) and
-    ``point_data["Centroid"]`` (its face's centroid), so a vertex shader sees the face's own
-    values at each of its corners. Polygons are triangulated first; lines and vertices dropped.
+    ``point_data["Centroid"]`` (its face's centroid); every other point array of ``mesh``
+    carries its value at the face's centroid (the mean of the three corners; tangent arrays
+    renormalised), so a vertex shader sees the face's own values at each of its corners and
+    evaluates the face once. Cell arrays are kept per triangle. Polygons are triangulated
+    first; lines and vertices dropped.
     """
     tri = mesh.triangulate() if not mesh.is_all_triangles else mesh
     triangles = tri.regular_faces if tri.n_cells else np.empty((0, 3), dtype=np.int64)
@@ -28,6 +38,19 @@ def explode_faces(mesh: pv.PolyData) -> pv.PolyData:
     normals = np.repeat(face_normals(points, triangles), 3, axis=0)
     faces = np.arange(len(corners)).reshape(-1, 3)
     out = pv.PolyData(corners, np.hstack([np.full((len(faces), 1), 3), faces]).ravel())
+    for name in tri.point_data.keys():
+        if name == "Normals":
+            continue
+        values = np.asarray(tri.point_data[name])
+        if values.dtype.kind not in "fiu":  # strings and other non-numeric arrays have no mean
+            continue
+        at_centroid = values[triangles].mean(axis=1)
+        if name in TANGENT_ARRAYS:
+            at_centroid = _unit_rows(at_centroid)
+        out.point_data[name] = np.repeat(at_centroid, 3, axis=0).astype(values.dtype if values.dtype.kind == "f" else np.float64)
+    for name in tri.cell_data.keys():
+        if name != "Normals":
+            out.cell_data[name] = np.asarray(tri.cell_data[name])
     out.point_data["Normals"] = normals.astype(np.float32)
     out.point_data["Centroid"] = centroids.astype(np.float32)
     out.point_data.active_normals_name = "Normals"

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
-from filters.constants import SINGULAR_DETERMINANT
+from filters.constants import SINGULAR_DETERMINANT, TANGENT_ARRAYS
 
 
 def transform(mesh: pv.PolyData, matrix: np.ndarray) -> pv.PolyData:
@@ -12,7 +12,8 @@ def transform(mesh: pv.PolyData, matrix: np.ndarray) -> pv.PolyData:
 
     Point normals (``point_data["Normals"]``) and cell normals are mapped by the inverse
     transpose of the upper-left 3x3 block and renormalised (the seeds' "Transforming
-    Normals": ``n_new = T^-T n``). A mirroring matrix (negative determinant) also reverses
+    Normals": ``n_new = T^-T n``); tangent arrays (:data:`~filters.constants.TANGENT_ARRAYS`)
+    lie in the surface and are mapped by the block itself, then renormalised. A mirroring matrix (negative determinant) also reverses
     the face winding so that the right-handed face normals keep pointing outwards.
 
     Raises ``ValueError`` for a singular or non-finite matrix.
@@ -31,11 +32,18 @@ def transform(mesh: pv.PolyData, matrix: np.ndarray) -> pv.PolyData:
     normal_matrix = np.linalg.inv(linear).T
     for data in (out.point_data, out.cell_data):
         if "Normals" in data:
-            n = np.asarray(data["Normals"], dtype=np.float64) @ normal_matrix.T
-            length = np.linalg.norm(n, axis=1, keepdims=True)
-            n = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
-            data["Normals"] = n.astype(np.float32)
+            data["Normals"] = _mapped_directions(data["Normals"], normal_matrix)
             data.active_normals_name = "Normals"
+        for name in TANGENT_ARRAYS:
+            if name in data:
+                data[name] = _mapped_directions(data[name], linear)
     if det < 0 and out.n_cells > 0:
         out.flip_faces(inplace=True)  # keeps the (already transformed) normals as they are
     return out
+
+
+def _mapped_directions(directions, matrix: np.ndarray) -> np.ndarray:
+    """Rows mapped by a 3x3 ``matrix`` and made unit length again (zero rows stay zero), float32."""
+    d = np.asarray(directions, dtype=np.float64) @ matrix.T
+    length = np.linalg.norm(d, axis=1, keepdims=True)
+    return np.divide(d, length, out=np.zeros_like(d), where=length > 0).astype(np.float32)

@@ -16,6 +16,8 @@ from pipeline.camera import Camera
 from pipeline.colors import encode_output
 from pipeline.config import schema
 from pipeline.lighting import get_model
+from pipeline.lighting.surface import Surface, unit
+from pipeline.shaders.compose import handed_lights
 from pipeline.scene import Scene, SceneObject
 
 #: Intersections closer than this (relative to the ray parameter scale) are ignored.
@@ -78,8 +80,12 @@ def intersect(obj: SceneObject, origins: np.ndarray, dirs: np.ndarray) -> tuple[
         t, n_obj = _box(o, d, src.size / 2)
     elif isinstance(src, schema.Plane):
         t, n_obj = _plane(o, d, src.size / 2)
+    elif isinstance(src, schema.Cylinder):
+        t, n_obj = _cylinder(o, d, src)
     else:
-        raise NotImplementedError(f"the reference renderer has no exact {type(src).__name__.lower()} (sphere, cube, plane)")
+        raise NotImplementedError(
+            f"the reference renderer has no exact {type(src).__name__.lower()} (sphere, cube, plane, cylinder)"
+        )
     n = n_obj @ inv[:3, :3]  # inverse transpose: n_world = M^-T n_obj
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
     return t, n
@@ -114,6 +120,60 @@ def _box(o, d, half):
     return t, n
 
 
+def _cylinder(o, d, src):
+    """PyVista's cylinder: axis ``direction`` through the origin, ``height`` long, caps if ``capping``."""
+    axis = np.asarray(src.direction, dtype=np.float64) / np.linalg.norm(src.direction)
+    half = src.height / 2
+    oa, da = o @ axis, d @ axis
+    o_r, d_r = o - oa[:, None] * axis, d - da[:, None] * axis
+    a = np.einsum("ij,ij->i", d_r, d_r)
+    b = np.einsum("ij,ij->i", o_r, d_r)
+    c = np.einsum("ij,ij->i", o_r, o_r) - src.radius**2
+    disc = b * b - a * c
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sq = np.sqrt(np.where(disc >= 0, disc, 0.0))
+        candidates = [(-b - sq) / a, (-b + sq) / a]
+        sides = [np.where((disc >= 0) & (a > 0) & (np.abs(oa + t * da) <= half) & (t > _T_MIN), t, np.inf) for t in candidates]
+        caps = []
+        if src.capping:
+            for h in (-half, half):
+                t = (h - oa) / da
+                q = o_r + np.where(np.isfinite(t), t, 0.0)[:, None] * d_r
+                caps.append(np.where((np.einsum("ij,ij->i", q, q) <= src.radius**2) & (t > _T_MIN), t, np.inf))
+    hits = np.stack(sides + caps, axis=1)
+    which = np.argmin(hits, axis=1)
+    t = hits[np.arange(len(hits)), which]
+    p = o + np.where(np.isfinite(t), t, 0.0)[:, None] * d
+    radial = p - (p @ axis)[:, None] * axis
+    n = np.where((which < 2)[:, None], radial / np.maximum(np.linalg.norm(radial, axis=1, keepdims=True), 1e-300),
+                 np.sign(p @ axis)[:, None] * axis)
+    return t, n
+
+
+def exact_tangents(obj: SceneObject, p: np.ndarray, n: np.ndarray) -> np.ndarray | None:
+    """The exact direction field of ``obj``'s model at world points ``p`` with normals ``n``, or
+    None when the model reads none. Curvature directions are known exactly on a cylinder's
+    side (minimum: the axis, oriented as :func:`filters.curvature.orient` does; maximum:
+    ``min × n``), texture directions on a plane (``u`` along its x, ``v`` along its y)."""
+    params = obj.config.material
+    model = get_model(params.model)
+    if "tangent" not in model.needs(params):
+        return None
+    field = model.tangent(params)
+    linear = obj.matrix[:3, :3]
+    src = obj.config.source
+    if field.kind == "vector":
+        return np.broadcast_to(unit((linear @ np.asarray(field.vector))[None]), p.shape).copy()
+    if field.kind in ("u", "v") and isinstance(src, schema.Plane):
+        return np.broadcast_to(unit((linear @ np.eye(3)[0 if field.kind == "u" else 1])[None]), p.shape).copy()
+    if field.kind.startswith("curvature") and isinstance(src, schema.Cylinder):
+        axis = unit((linear @ np.asarray(src.direction))[None])[0]
+        axis *= np.sign(axis[np.argmax(np.abs(axis))])
+        minimum = np.broadcast_to(axis, p.shape)
+        return minimum.copy() if field.kind == "curvature_min" else np.cross(minimum, n)
+    raise NotImplementedError(f"the reference renderer has no exact {field.kind} field on a {type(src).__name__.lower()}")
+
+
 def _plane(o, d, half):
     with np.errstate(divide="ignore", invalid="ignore"):
         t = -o[:, 2] / d[:, 2]
@@ -124,20 +184,28 @@ def _plane(o, d, half):
     return np.where(inside, t, np.inf), n
 
 
-def shade(scene: Scene, obj: SceneObject, p: np.ndarray, n: np.ndarray, v: np.ndarray, cam: Camera) -> np.ndarray:
-    """Float64 shaded values of ``obj`` at world points ``p`` with normals ``n``, viewer direction ``v``."""
-    model = get_model(obj.config.material.model)
+def surface(obj: SceneObject, color_space: str, p: np.ndarray, n: np.ndarray, v: np.ndarray,
+            t: np.ndarray | None = None) -> Surface:
+    """The surface record of ``obj`` at world points ``p``: normals ``n``, viewer directions ``v``
+    and the direction field ``t`` (when its model needs one), as the shader fills it."""
+    params = obj.config.material
+    model = get_model(params.model)
+    needs = model.needs(params)
+    cd = np.broadcast_to(model.diffuse_color(params).values(color_space), p.shape).copy() if "color" in needs else None
+    return Surface(n, p, v, Cd=cd, t=unit(t) if t is not None and "tangent" in needs else None)
+
+
+def shade(scene: Scene, obj: SceneObject, s: Surface, cam: Camera) -> np.ndarray:
+    """Float64 shaded values of ``obj`` at the surface points ``s``: the model's base plus its
+    light term for each light handed to it, exactly the composed shader's sum."""
     params, cs = obj.config.material, scene.color_space
-    facing = np.einsum("ij,ij->i", n, v)[:, None]
-    if obj.config.two_sided:
-        n = np.where(facing < 0, -n, n)
-    result = model.reference_base(params, cs, scene.ambient_rgb(), n, v)
-    if model.uses_lights:
-        camera_to_world = np.linalg.inv(cam.view_matrix())
-        for light in obj.lights:
-            l, E = light.sample(p, cs, camera_to_world)
-            result = result + model.reference_light(params, cs, n, l, v, E)
-    return result
+    model = get_model(params.model)
+    ambient = scene.ambient_rgb()
+    result = model.reference_base(params, cs, ambient, s) if model.has_base(params, bool(np.any(ambient != 0))) else 0.0
+    camera_to_world = np.linalg.inv(cam.view_matrix())
+    for light in handed_lights(model, obj.lights):
+        result = result + model.reference_light(params, cs, s, light.sample(s.p, cs, camera_to_world))
+    return np.broadcast_to(result, s.n.shape).copy()
 
 
 def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> ReferenceImage:
@@ -161,7 +229,10 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
         p = origins[sel] + best_t[sel, None] * dirs[sel]
         points[sel] = p
         v = -dirs[sel]
-        shaded[sel] = shade(scene, obj, p, normals[sel], v, cam)
+        n = normals[sel]
+        if obj.config.two_sided:
+            n = np.where(np.einsum("ij,ij->i", n, v)[:, None] < 0, -n, n)
+        shaded[sel] = shade(scene, obj, surface(obj, scene.color_space, p, n, v, exact_tangents(obj, p, n)), cam)
     pixels = np.empty((len(dirs), 3), dtype=np.uint8)
     pixels[:] = scene.config.render.background.pixel()
     hit = best_obj >= 0

@@ -16,7 +16,7 @@ import numpy as np
 from filters import face_normals
 from pipeline.camera import Camera
 from pipeline.colors import encode_output
-from pipeline.reference import camera_rays, shade
+from pipeline.reference import camera_rays, exact_tangents, shade, surface
 from pipeline.scene import Scene, SceneObject
 
 _CHUNK = 4096  # rays per block in the ray-triangle test (memory: chunk × triangles × 3 floats)
@@ -110,9 +110,11 @@ def render_interpolated(scene: Scene, size: tuple[int, int] | None = None) -> tu
 def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster, cam: Camera) -> np.ndarray:
     """Per-pixel unclamped shaded values from per-vertex or per-face evaluations."""
     two_sided = obj.config.two_sided
+    tangent = np.asarray(obj.mesh.point_data["Tangent"], dtype=np.float64) if "Tangent" in obj.mesh.point_data else None
     if obj.config.interpolation == "flat":
         p = points[triangles].mean(axis=1)
         n = face_normals(points, triangles)
+        tangent = None if tangent is None else tangent[triangles[:, 0]]  # exploded: one value per face
     else:
         p = points
         n = np.asarray(obj.mesh.point_data["Normals"], dtype=np.float64)
@@ -120,8 +122,12 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         # the shader's sp_unit_normal: a zero normal becomes the view axis
         n = np.where(length > 0, n / np.where(length > 0, length, 1.0), _view_axis(cam))
     v = _view_vectors(p, cam)
-    front = _shade_one_sided(scene, obj, p, n, v, cam)
-    back = _shade_one_sided(scene, obj, p, -n, v, cam) if two_sided else front
+    if tangent is None:
+        tangent = exact_tangents(obj, p, n)  # a constant vector field, or None when the model reads none
+    s = surface(obj, scene.color_space, p, n, v, tangent)
+    # a vertex shader has no notion of facing: the normal is taken as given, and negated for the back
+    front = shade(scene, obj, s, cam)
+    back = shade(scene, obj, s.flipped(), cam) if two_sided else front
     out = np.zeros(r.face.shape + (3,))
     hit = r.face >= 0
     faces = r.face[hit]
@@ -149,11 +155,3 @@ def _view_vectors(p: np.ndarray, cam: Camera) -> np.ndarray:
         return np.broadcast_to(d / np.linalg.norm(d), p.shape).copy()
     d = cam.position - p
     return d / np.linalg.norm(d, axis=1, keepdims=True)
-
-
-def _shade_one_sided(scene, obj, p, n, v, cam):
-    """The model's reference with ``n`` taken as given (no facing flip): what a vertex shader does."""
-    one_sided = obj.config.model_copy(update={"two_sided": False})
-    facing = SceneObject(obj.index, one_sided, obj.mesh, obj.lights, obj.matrix)
-    # shade() flips n only for two-sided objects; vertex shading has no notion of facing.
-    return shade(scene, facing, p, n, v, cam)

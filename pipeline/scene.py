@@ -6,7 +6,6 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
-from vtkmodules.vtkCommonDataModel import vtkDataObject
 from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper
 
 import filters
@@ -18,7 +17,7 @@ from pipeline.errors import PipelineError
 from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
-from pipeline.shaders.compose import CENTROID_ATTRIBUTE, ComposedShader, compose
+from pipeline.shaders.compose import ComposedShader, compose
 from pipeline.sources import SourceError, load_source
 from pipeline.transforms import is_identity, object_matrix
 
@@ -73,7 +72,8 @@ class Scene:
     def shader(self, obj: SceneObject) -> ComposedShader:
         """The composed shader of one object (what :meth:`plotter` installs on its actor)."""
         c = obj.config
-        return compose(c.material, obj.lights, self.ambient_rgb(), c.two_sided, self.color_space, c.interpolation, c.interpolation_space)
+        return compose(c.material, obj.lights, self.ambient_rgb(), c.two_sided, self.color_space, c.interpolation,
+                       c.interpolation_space, obj.matrix)
 
     def plotter(self, size: tuple[int, int] | None = None, off_screen: bool = True) -> pv.Plotter:
         """A ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot
@@ -92,8 +92,6 @@ class Scene:
             mapper = vtkPolyDataMapper()
             mapper.SetInputData(obj.mesh)
             mapper.ScalarVisibilityOff()
-            if obj.config.interpolation == "flat":
-                mapper.MapDataArrayToVertexAttribute(CENTROID_ATTRIBUTE, "Centroid", vtkDataObject.FIELD_ASSOCIATION_POINTS, -1)
             actor = pv.Actor(mapper=mapper)
             actor.prop.interpolation = "phong"  # VTK passes normals to the vertex shader only when smooth
             pl.add_actor(actor, reset_camera=False, name=f"shadepipe-object-{obj.index}")  # names may repeat
@@ -147,11 +145,36 @@ def load(spec: str | Path | dict) -> Scene:
         except FilterError as exc:
             problems.append(loaded.problem(("objects", i, "filters", exc.index, exc.name), str(exc)))
             continue
-        linked = [l for l in cfg.lights if obj_cfg.lights is None or l.name in obj_cfg.lights]
+        except MaterialInputError as exc:
+            problems.append(loaded.problem(("objects", i, "material", exc.field), str(exc)))
+            continue
+        linked = linked_lights(cfg.lights, obj_cfg.lights)
+        if get_model(obj_cfg.material.model).lights == "key" and not linked:
+            where = ("objects", i, "lights") if obj_cfg.lights is not None else ("objects", i, "material", "model")
+            message = f"{obj_cfg.material.model} shades from a key light (the first linked light), and no light reaches this object"
+            problems.append(loaded.problem(where, message))
+            continue
         objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform)))
     if problems:
         raise PipelineError(problems)
     return Scene(loaded, objects)
+
+
+def linked_lights(lights: list[Light], names: list[str] | None) -> list[Light]:
+    """The lights that reach an object: all of them in file order, or those it names in its
+    own order (so its first is its key light)."""
+    if names is None:
+        return list(lights)
+    by_name = {light.name: light for light in lights if light.name is not None}
+    return [by_name[name] for name in names]
+
+
+class MaterialInputError(ValueError):
+    """A material that the object's mesh cannot feed (e.g. a tangent from texture coordinates it lacks)."""
+
+    def __init__(self, field: str, message: str):
+        self.field = field
+        super().__init__(message)
 
 
 class FilterError(ValueError):
@@ -181,10 +204,33 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
             raise FilterError(j, step.name, str(exc)) from None
         if mesh.n_cells == 0:
             raise FilterError(j, step.name, f"{step.name} left no faces (all were degenerate, repeated or merged away)")
+    mesh = with_tangent_field(mesh, obj.material)
     if obj.interpolation == "flat":
         return filters.explode_faces(mesh)  # face normals only: no vertex normals needed
-    if get_model(obj.material.model).uses_lights and "Normals" not in mesh.point_data:
+    if get_model(obj.material.model).lights != "none" and "Normals" not in mesh.point_data:
         mesh = filters.normals(mesh)
     if "Normals" in mesh.point_data:
         mesh.point_data.active_normals_name = "Normals"
     return mesh
+
+
+def with_tangent_field(mesh: pv.PolyData, material) -> pv.PolyData:
+    """``mesh`` with ``point_data["Tangent"]`` when the material's direction field comes from the
+    mesh (texture coordinates, or curvature: from a ``curvature`` filter step, else computed here)."""
+    model = get_model(material.model)
+    if "tangent" not in model.needs(material):
+        return mesh
+    field = model.tangent(material)
+    name = "axis" if material.model == "gooch_metal" else "tangent"
+    if field.kind == "vector":
+        return mesh
+    if field.kind in ("u", "v"):
+        try:
+            return filters.texture_tangents(mesh, field.kind)
+        except ValueError as exc:
+            raise MaterialInputError(name, f"{exc}; give a vector or curvature instead") from None
+    if field.kind not in mesh.point_data:
+        mesh = filters.curvature(mesh)
+    out = mesh.copy(deep=False)
+    out.point_data["Tangent"] = np.asarray(mesh.point_data[field.kind], dtype=np.float32)
+    return out

@@ -62,8 +62,11 @@ def test_one_bad_field(patch, expected):
 
 
 @pytest.mark.parametrize("material, expected", [
-    ({"model": "gooch"}, "model 'gooch' is not implemented yet"),
-    ({"model": "toon"}, "unknown model 'toon'; choose from lambert, phong, blinn_phong, unlit"),
+    ({"model": "measured", "file": "nope.binary"}, "measured BRDF file not found"),
+    ({"model": "anisotropic", "roughness": [0, 0.2]}, "roughness values must be in [0.0001, 10]"),
+    ({"model": "anisotropic", "tangent": "w"}, "expected a vector [x, y, z] or one of u, v, curvature, got 'w'"),
+    ({"model": "gooch_metal", "axis": [0, 0, 0]}, "must not be the zero vector"),
+    ({"model": "toon"}, "unknown model 'toon'; choose from lambert, phong, blinn_phong, gooch, gooch_metal, anisotropic, measured, unlit"),
     ({"color": "red"}, "a material needs 'model'"),
     ({"model": "lambert", "color": "reddish"}, "unknown colour 'reddish'"),
     ({"model": "phong", "metal": True, "specular_color": "red"}, "either metal: true or specular_color"),

@@ -14,7 +14,7 @@ def torus(ring: float = 1.0, tube: float = 0.3) -> pv.PolyData:
 
 
 def check_frame(out: pv.PolyData, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    big, small = out.point_data["MaxCurvatureDirection"], out.point_data["MinCurvatureDirection"]
+    big, small = out.point_data["curvature_max"], out.point_data["curvature_min"]
     assert big.dtype == np.float32 and small.dtype == np.float32
     assert np.isfinite(big).all() and np.isfinite(small).all()
     for d in (big, small):
@@ -26,7 +26,7 @@ def check_frame(out: pv.PolyData, normals: np.ndarray) -> tuple[np.ndarray, np.n
 
 def test_torus_directions_against_the_analytic_ones():
     mesh = torus()
-    out = filters.curvature_directions(mesh)
+    out = filters.curvature(mesh)
     p = out.points.astype(float)
     around = np.c_[-p[:, 1], p[:, 0], np.zeros(len(p))]  # along the ring: the smaller curvature
     centre = np.c_[p[:, :2] / np.linalg.norm(p[:, :2], axis=1, keepdims=True), np.zeros(len(p))]
@@ -41,11 +41,23 @@ def test_torus_directions_against_the_analytic_ones():
 
 def test_cylinder_directions_and_split_normals_are_used():
     cylinder = filters.normals(filters.clean(pv.Cylinder(resolution=48, height=2.0).triangulate()), 30)
-    out = filters.curvature_directions(cylinder)
+    out = filters.curvature(cylinder)
     big, small = check_frame(out, cylinder.point_data["Normals"])
     side = np.abs(cylinder.point_data["Normals"][:, 0]) < 1e-6  # the cylinder's axis is x
     assert np.abs(big[side, 0]).max() < 1e-5  # around the axis
-    assert np.abs(np.abs(small[side, 0]) - 1).max() < 1e-5  # along it
+    assert np.abs(small[side, 0] - 1).max() < 1e-5  # along it, all one way (oriented)
+    assert np.abs(out.point_data["k1"][side] - 2.0).max() < 0.01  # 1/r, r = 0.5
+    assert np.abs(out.point_data["k2"][side]).max() < 1e-3
+    assert np.abs(out.point_data["gaussian_curvature"][side]).max() < 2e-3
+
+
+def test_sphere_curvatures_and_sign():
+    """Outward normals: a sphere of radius 2 bends away from them with k1 = k2 = 1/2."""
+    sphere = filters.normals(pv.Sphere(radius=2.0, theta_resolution=90, phi_resolution=90), 180)
+    out = filters.curvature(sphere)
+    for name, exact in (("k1", 0.5), ("k2", 0.5), ("mean_curvature", 0.5), ("gaussian_curvature", 0.25)):
+        assert np.median(np.abs(out.point_data[name] - exact)) < 2e-3, name
+    assert out.point_data["k1"].dtype == np.float64 and (out.point_data["k1"] >= out.point_data["k2"]).all()
 
 
 def test_flat_and_unreferenced_points_get_deterministic_directions():
@@ -53,20 +65,21 @@ def test_flat_and_unreferenced_points_get_deterministic_directions():
     points = np.vstack([plane.points, [[5.0, 5.0, 5.0]]])
     mesh = pv.PolyData(points, plane.faces)
     mesh.point_data.clear()
-    out = filters.curvature_directions(mesh)
-    assert np.array_equal(out.point_data["MaxCurvatureDirection"], np.tile(np.float32([0, 1, 0]), (26, 1)))
-    assert np.array_equal(out.point_data["MinCurvatureDirection"], np.tile(np.float32([-1, 0, 0]), (26, 1)))
+    out = filters.curvature(mesh)
+    assert np.array_equal(out.point_data["curvature_max"], np.tile(np.float32([0, -1, 0]), (26, 1)))
+    assert np.array_equal(out.point_data["curvature_min"], np.tile(np.float32([1, 0, 0]), (26, 1)))
+    assert np.array_equal(out.point_data["k1"], np.zeros(26))
 
 
 def test_nut_and_input_not_mutated():
     nut = filters.normals(pv.read(NUT), 30)
     keys, points = set(nut.point_data.keys()), nut.points.copy()
-    out = filters.curvature_directions(nut)
+    out = filters.curvature(nut)
     check_frame(out, nut.point_data["Normals"])
     assert set(nut.point_data.keys()) == keys and np.array_equal(nut.points, points)
-    assert {"MaxCurvatureDirection", "MinCurvatureDirection", "Normals"} <= set(out.point_data.keys())
+    assert {"curvature_max", "curvature_min", "k1", "k2", "mean_curvature", "gaussian_curvature", "Normals"} <= set(out.point_data.keys())
 
 
 def test_mesh_without_polygons_raises():
     with pytest.raises(ValueError, match="at least one polygon"):
-        filters.curvature_directions(pv.PolyData(np.eye(3)))
+        filters.curvature(pv.PolyData(np.eye(3)))

@@ -22,8 +22,9 @@ SPOT = {"name": "spot", "type": "spot", "position": [0, 2, 2], "direction": [0, 
 def test_directional_lambert_has_no_point_spot_specular_or_ambient_code():
     src = shader_of({"model": "lambert"}, [DIRECTIONAL])
     print(src)
-    assert "sp_light(sp_n, sp_L0_l, sp_v, sp_L0_E)" in src
-    for absent in ("sp_specular", "sp_pow", "sp_L0_pos", "cos_cone", "sp_r", "sp_ambient", "sp_L1"):
+    assert "sp_color += sp_light(s, sp_sample_0(s.p));" in src
+    assert "return sp_LightSample(sp_L0_l, sp_L0_E);" in src
+    for absent in ("sp_specular", "sp_pow", "sp_L0_pos", "cos_cone", "float r", "sp_ambient", "sp_L1", "s.t", "sampler"):
         assert absent not in src, absent
 
 
@@ -31,12 +32,12 @@ def test_each_light_type_brings_only_its_own_code():
     src = shader_of({"model": "blinn_phong"}, [DIRECTIONAL, POINT, SPOT], ambient={"intensity": 0.2})
     print(src)
     assert src.count("sp_color += sp_light(") == 3
-    assert "sp_L1_E / (sp_r * sp_r)" in src  # inverse-square falloff on the point light
+    assert "sp_L1_E / (r * r)" in src  # inverse-square falloff on the point light
     assert "sp_L2_cos_cone" in src and "sp_L1_cos_cone" not in src
-    assert "sp_ka * sp_Cd * sp_ambient" in src and "sp_specular" in src and "sp_lobe" in src
+    assert "sp_ka * s.Cd * sp_ambient" in src and "sp_specular" in src and "sp_lobe" in src
     none = shader_of({"model": "lambert"}, [dict(POINT, falloff="none")])
-    assert "sp_L0_E / sp_r" not in none and "sp_L0_E / (sp_r" not in none
-    assert "sp_light(sp_n, sp_l, sp_v, sp_L0_E);" in none
+    assert "sp_L0_E / r" not in none and "sp_L0_E / (r" not in none
+    assert "return sp_LightSample(l, sp_L0_E);" in none
 
 
 def test_zero_specular_compiles_no_specular_code_and_unlinked_lights_are_absent():

@@ -66,7 +66,7 @@ def _validate(data: Any, lines: dict, source: str, base_dir: Path) -> LoadedConf
         raise PipelineError([Problem(source, "", "a pipeline file is a mapping with at least 'objects'", 1)])
     links = [Problem(source, format_path(path), message, line_of(lines, path)) for path, message in light_link_problems(data)]
     try:
-        config = PipelineConfig.model_validate(data)
+        config = PipelineConfig.model_validate(data, context={"base_dir": base_dir})
     except pydantic.ValidationError as exc:
         raise PipelineError(_problems(exc, data, lines, source) + links) from None
     if links:

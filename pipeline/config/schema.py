@@ -16,6 +16,8 @@ from pipeline.config.types import MAX_MAGNITUDE, ColorField, Direction, StrictMo
 from pipeline.lighting import MODELS
 from pipeline.lights import DirectionalLight, PointLight, SpotLight
 
+#: Models whose objects draw silhouette and crease edges by default.
+ILLUSTRATION_MODELS = ("gooch", "gooch_metal")
 WHITE = parse_color("white")
 BLACK = parse_color("black")
 Resolution = Annotated[int, Field(ge=3, le=4096)]
@@ -152,7 +154,11 @@ class NormalsParams(StrictModel):
     weighting: Literal["uniform", "area", "angle", "max"] = "angle"
 
 
-FILTERS: dict[str, type[StrictModel]] = {"clean": CleanParams, "normals": NormalsParams}
+class CurvatureParams(StrictModel):
+    """No parameters: principal curvatures and directions (filters.curvature)."""
+
+
+FILTERS: dict[str, type[StrictModel]] = {"clean": CleanParams, "normals": NormalsParams, "curvature": CurvatureParams}
 
 
 class FilterStep(StrictModel):
@@ -160,6 +166,7 @@ class FilterStep(StrictModel):
 
     clean: CleanParams | None = None
     normals: NormalsParams | None = None
+    curvature: CurvatureParams | None = None
 
     @model_validator(mode="before")
     @classmethod
@@ -206,7 +213,18 @@ class ObjectConfig(StrictModel):
     two_sided: bool = False
     lights: list[str] | None = Field(None, description="names of the lights that reach this object; omitted = all")
     material: Material = Field(default_factory=lambda: MODELS["lambert"].Params(model="lambert"))
-    edges: EdgesConfig = EdgesConfig()
+    edges: EdgesConfig = Field(EdgesConfig(), description="default: none; silhouette and crease for gooch and gooch_metal")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _illustration_edges(cls, value):
+        """gooch and gooch_metal draw silhouettes and creases unless ``edges`` says otherwise (the paper's outlines)."""
+        if isinstance(value, dict) and isinstance(value.get("material"), dict):
+            if value["material"].get("model") in ILLUSTRATION_MODELS:
+                edges = value.get("edges", {})
+                if isinstance(edges, dict):
+                    value = {**value, "edges": {"silhouette": True, "crease": True, **edges}}
+        return value
 
 
 #: The light a scene gets when it names no ``lights`` at all: a headlight, as in VTK.

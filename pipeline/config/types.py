@@ -70,3 +70,20 @@ _VEC3_JSON_SCHEMA = {"type": "array", "items": {"type": "number"}, "minItems": 3
 Vec3 = Annotated[tuple[float, float, float], PlainValidator(_finite_vec3), WithJsonSchema(_VEC3_JSON_SCHEMA)]
 #: Three finite numbers, not all zero (a direction).
 Direction = Annotated[Vec3, AfterValidator(_nonzero)]
+
+
+def _direction_or_name(names: tuple[str, ...]):
+    def parse(value):
+        if isinstance(value, str):
+            if value in names:
+                return value
+            raise ValueError(f"expected a vector [x, y, z] or one of {', '.join(names)}, got {value!r}")
+        return _nonzero(_finite_vec3(value))
+
+    return parse
+
+
+def DirectionOrName(*names: str):
+    """A direction ``[x, y, z]`` (not the zero vector) or one of the given names."""
+    schema = {"anyOf": [_VEC3_JSON_SCHEMA, {"enum": list(names)}]}
+    return Annotated[tuple[float, float, float] | str, PlainValidator(_direction_or_name(names)), WithJsonSchema(schema)]

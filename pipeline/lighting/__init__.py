@@ -1,16 +1,20 @@
 """Lighting models, one module each (parameters + GLSL + float64 reference), by ``model:`` name."""
 from __future__ import annotations
 
+from pipeline.lighting.anisotropic import Anisotropic
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.blinn_phong import BlinnPhong
+from pipeline.lighting.gooch import Gooch
+from pipeline.lighting.gooch_metal import GoochMetal
 from pipeline.lighting.lambert import Lambert
+from pipeline.lighting.measured import Measured
 from pipeline.lighting.phong import Phong
 from pipeline.lighting.unlit import Unlit
 
-#: The implemented models, by the name a pipeline file gives in ``material.model``.
-MODELS: dict[str, LightingModel] = {m.name: m for m in (Lambert(), Phong(), BlinnPhong(), Unlit())}
-#: Names SPEC §4 lists whose implementation has not landed yet; the schema rejects them clearly.
-PLANNED_MODELS = ("gooch", "gooch_metal", "anisotropic", "measured")
+#: The models, by the name a pipeline file gives in ``material.model``.
+MODELS: dict[str, LightingModel] = {
+    m.name: m for m in (Lambert(), Phong(), BlinnPhong(), Gooch(), GoochMetal(), Anisotropic(), Measured(), Unlit())
+}
 
 
 def get_model(name: str) -> LightingModel:
@@ -18,6 +22,4 @@ def get_model(name: str) -> LightingModel:
     try:
         return MODELS[name]
     except KeyError:
-        if name in PLANNED_MODELS:
-            raise ValueError(f"model {name!r} is not implemented yet; available: {', '.join(MODELS)}") from None
         raise ValueError(f"unknown model {name!r}; choose from {', '.join(MODELS)}") from None

@@ -1,17 +1,21 @@
-"""What every lighting model provides: validated parameters, GLSL, and a float64 reference.
+"""What every lighting model provides, and what it declares it needs.
 
-A model is one small unit (STYLE.md, after Mitsuba's BSDF plugins). The shader composer
-(:mod:`pipeline.shaders.compose`) calls it through this interface:
+A model is one small unit (STYLE.md, after Mitsuba's BSDF plugins): validated parameters,
+GLSL, and the float64 NumPy reference of the same formula, side by side. The shader composer
+(:mod:`pipeline.shaders.compose`) owns the loop over lights; a model only says what one
+surface point and one light sample give:
 
-- ``glsl(params, ambient_on)`` returns GLSL that defines
-  ``vec3 sp_base(vec3 n, vec3 v)`` (light-independent part: ambient, or the unlit colour) and,
-  when ``uses_lights``, ``vec3 sp_light(vec3 n, vec3 l, vec3 v, vec3 E)`` (the contribution of
-  one light of irradiance colour ``E`` arriving from unit direction ``l``). Only the terms the
-  parameters make non-zero are emitted (``ambient_on`` is False when the scene's ambient
-  light is black, so no ambient code is emitted either).
-- ``uniforms(params, color_space)`` gives the values of the ``sp_*`` uniforms that GLSL reads.
-- ``reference_base`` / ``reference_light`` are the same formulas in float64 NumPy over arrays
-  of unit vectors of shape ``(N, 3)``.
+- ``glsl(params, ambient_on)`` defines ``vec3 sp_base(sp_Surface s)`` when :meth:`has_base`
+  (the light-independent part: ambient, or the unlit colour) and, unless ``lights`` is
+  ``"none"``, ``vec3 sp_light(sp_Surface s, sp_LightSample L)``: what one light adds.
+- ``reference_base`` / ``reference_light`` are the same two functions over
+  :class:`~pipeline.lighting.surface.Surface` and :class:`~pipeline.lighting.surface.LightSample`
+  arrays; the reference renderer sums them exactly as the composed shader does.
+- ``lights`` says which samples the composer hands over: every linked light (``"each"``),
+  the object's key light alone (``"key"``, Gooch), or none (``"none"``, unlit).
+- :meth:`needs` names the optional surface members read (``color``, ``tangent``),
+  :meth:`tangent` where the direction field comes from, :meth:`textures` the float tables
+  read; nothing undeclared is emitted.
 
 All vectors are unit length, in one common frame: ``n`` the surface normal, ``l`` towards the
 light, ``v`` towards the viewer (SPEC §2).
@@ -19,13 +23,32 @@ light, ``v`` towards the viewer (SPEC §2).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from typing import ClassVar
+from dataclasses import dataclass
+from typing import ClassVar, Literal
 
 import numpy as np
 
 from pipeline.config.types import StrictModel
+from pipeline.lighting.surface import LightSample, Surface
 
-UniformValue = float | int | tuple[float, float, float]
+UniformValue = float | int | tuple[float, float, float] | list[float]  # a list is a float array
+
+
+@dataclass(frozen=True)
+class TangentField:
+    """Where a model's direction field comes from: a constant ``vector`` (object frame), the
+    direction in which texture coordinate ``u`` or ``v`` grows, or a principal curvature direction."""
+
+    kind: Literal["vector", "u", "v", "curvature_max", "curvature_min"]
+    vector: tuple[float, float, float] | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class ShaderTexture:
+    """A float table a model reads with ``texelFetch`` from ``uniform sampler2D <name>``."""
+
+    name: str
+    data: np.ndarray  # (rows, columns, 3) float32
 
 
 class LightingModel(ABC):
@@ -33,26 +56,45 @@ class LightingModel(ABC):
 
     name: ClassVar[str]
     Params: ClassVar[type[StrictModel]]
-    #: False for models that ignore lights entirely (unlit).
-    uses_lights: ClassVar[bool] = True
+    lights: ClassVar[Literal["each", "key", "none"]] = "each"
+    #: The interpolations under which the model can be evaluated.
+    interpolations: ClassVar[tuple[str, ...]] = ("flat", "gouraud", "phong")
+
+    def needs(self, params) -> frozenset[str]:
+        """Optional surface members read by the GLSL and the reference (``color``, ``tangent``)."""
+        return frozenset({"color"})
+
+    def tangent(self, params) -> TangentField | None:
+        """The direction field ``s.t``, when :meth:`needs` has ``tangent``."""
+        return None
+
+    def textures(self, params) -> tuple[ShaderTexture, ...]:
+        return ()
+
+    def diffuse_color(self, params):
+        """The :class:`~pipeline.colors.Color` that fills ``s.Cd``."""
+        return params.color
+
+    def reads_ambient(self, params, ambient_on: bool) -> bool:
+        """Whether ``sp_base`` reads the scene's ambient light ``sp_ambient``."""
+        return False
+
+    def has_base(self, params, ambient_on: bool) -> bool:
+        """Whether ``sp_base`` is non-zero (and so emitted) for these parameters."""
+        return self.reads_ambient(params, ambient_on)
 
     @abstractmethod
     def glsl(self, params, ambient_on: bool) -> str:
-        """GLSL defining ``sp_base`` and (if ``uses_lights``) ``sp_light``."""
+        """GLSL defining ``sp_base`` (if :meth:`has_base`) and ``sp_light`` (unless ``lights == "none"``)."""
 
     @abstractmethod
     def uniforms(self, params, color_space: str) -> dict[str, UniformValue]:
         """Values of the ``sp_*`` material uniforms that :meth:`glsl` reads."""
 
-    @abstractmethod
-    def reference_base(self, params, color_space: str, ambient: np.ndarray, n: np.ndarray, v: np.ndarray) -> np.ndarray:
+    def reference_base(self, params, color_space: str, ambient: np.ndarray, s: Surface) -> np.ndarray:
         """Float64 light-independent term, ``(N, 3)``; ``ambient`` is the scene's ambient colour × intensity."""
+        return np.zeros_like(s.n)
 
-    def reference_light(self, params, color_space: str, n: np.ndarray, l: np.ndarray, v: np.ndarray, E: np.ndarray) -> np.ndarray:
-        """Float64 contribution of one light, ``(N, 3)``."""
+    def reference_light(self, params, color_space: str, s: Surface, L: LightSample) -> np.ndarray:
+        """Float64 contribution of one light sample, ``(N, 3)``."""
         raise NotImplementedError(f"{self.name} does not use lights")
-
-
-def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise dot product of ``(N, 3)`` arrays, shape ``(N, 1)``."""
-    return np.einsum("ij,ij->i", a, b)[:, None]

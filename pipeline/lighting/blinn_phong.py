@@ -11,8 +11,25 @@ from typing import Literal
 
 import numpy as np
 
-from pipeline.lighting.base import dot
+from pipeline.lighting.surface import dot
 from pipeline.lighting.specular import SpecularModel, SpecularParams
+
+
+# l + v vanishes only for a light exactly opposite the viewer; there n·h is taken as 0.
+BLINN_LOBE_GLSL = """\
+float sp_lobe(vec3 n, vec3 l, vec3 v) {
+  vec3 h = l + v;
+  float len_h = length(h);
+  return len_h > 0.0 ? dot(n, h) / len_h : 0.0;
+}
+"""
+
+
+def blinn_lobe(n: np.ndarray, l: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``n·h`` with ``h = (l + v)/‖l + v‖``, ``(N, 1)``; 0 where ``l + v`` vanishes."""
+    h = l + v
+    length = np.linalg.norm(h, axis=1, keepdims=True)
+    return np.divide(dot(n, h), length, out=np.zeros_like(length), where=length > 0)
 
 
 class BlinnPhongParams(SpecularParams):
@@ -22,16 +39,8 @@ class BlinnPhongParams(SpecularParams):
 class BlinnPhong(SpecularModel):
     name = "blinn_phong"
     Params = BlinnPhongParams
-    # l + v vanishes only for a light exactly opposite the viewer; there n·h is taken as 0.
-    LOBE_GLSL = """\
-float sp_lobe(vec3 n, vec3 l, vec3 v) {
-  vec3 h = l + v;
-  float len_h = length(h);
-  return len_h > 0.0 ? dot(n, h) / len_h : 0.0;
-}
-"""
+    LOBE_GLSL = BLINN_LOBE_GLSL
 
-    def lobe(self, n, l, v):
-        h = l + v
-        length = np.linalg.norm(h, axis=1, keepdims=True)
-        return np.divide(dot(n, h), length, out=np.zeros_like(length), where=length > 0)
+    @staticmethod
+    def lobe(n, l, v):
+        return blinn_lobe(n, l, v)

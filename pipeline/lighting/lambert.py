@@ -19,14 +19,14 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, StrictModel
-from pipeline.lighting.base import LightingModel, dot
+from pipeline.lighting.base import LightingModel
+from pipeline.lighting.surface import LightSample, Surface, dot
 from pipeline.lighting.unlit import WHITE
 
 #: GLSL of the ambient term; ``sp_ambient`` is the scene's ambient colour × intensity.
-AMBIENT_GLSL = "vec3 sp_base(vec3 n, vec3 v) { return sp_ka * sp_Cd * sp_ambient; }\n"
-NO_AMBIENT_GLSL = "vec3 sp_base(vec3 n, vec3 v) { return vec3(0.0); }\n"
+AMBIENT_GLSL = "vec3 sp_base(sp_Surface s) { return sp_ka * s.Cd * sp_ambient; }\n"
 #: GLSL of the diffuse term of one light (max(n·l, 0): no light from behind the surface).
-DIFFUSE_GLSL = "vec3 sp_diffuse(vec3 n, vec3 l, vec3 E) { return E * sp_kd * sp_Cd * max(dot(n, l), 0.0); }\n"
+DIFFUSE_GLSL = "vec3 sp_diffuse(sp_Surface s, sp_LightSample L) { return L.E * sp_kd * s.Cd * max(dot(s.n, L.l), 0.0); }\n"
 
 
 class LambertParams(StrictModel):
@@ -36,38 +36,45 @@ class LambertParams(StrictModel):
     diffuse: float = Field(1.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_d")
 
 
+def has_ambient(params, ambient_on: bool) -> bool:
+    return ambient_on and params.ambient > 0
+
+
 def ambient_glsl(params, ambient_on: bool) -> str:
-    return AMBIENT_GLSL if ambient_on and params.ambient > 0 else NO_AMBIENT_GLSL
+    return AMBIENT_GLSL if has_ambient(params, ambient_on) else ""
 
 
-def diffuse_uniforms(params, color_space: str) -> dict:
-    return {"sp_Cd": tuple(params.color.values(color_space)), "sp_ka": params.ambient, "sp_kd": params.diffuse}
+def diffuse_uniforms(params) -> dict:
+    return {"sp_ka": params.ambient, "sp_kd": params.diffuse}
 
 
-def reference_ambient(params, color_space, ambient, n):
-    return np.broadcast_to(params.ambient * params.color.values(color_space) * ambient, n.shape).copy()
+def reference_ambient(params, ambient: np.ndarray, s: Surface) -> np.ndarray:
+    return params.ambient * s.Cd * ambient
 
 
-def reference_diffuse(params, color_space, n, l, E):
-    return E * params.diffuse * params.color.values(color_space) * np.maximum(dot(n, l), 0.0)
+def reference_diffuse(params, s: Surface, L: LightSample) -> np.ndarray:
+    return L.E * params.diffuse * s.Cd * np.maximum(dot(s.n, L.l), 0.0)
 
 
 class Lambert(LightingModel):
     name = "lambert"
     Params = LambertParams
 
+    def reads_ambient(self, params: LambertParams, ambient_on: bool) -> bool:
+        return has_ambient(params, ambient_on)
+
     def glsl(self, params: LambertParams, ambient_on: bool) -> str:
         return (
             ambient_glsl(params, ambient_on)
             + DIFFUSE_GLSL
-            + "vec3 sp_light(vec3 n, vec3 l, vec3 v, vec3 E) { return sp_diffuse(n, l, E); }\n"
+            + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_diffuse(s, L); }\n"
         )
 
     def uniforms(self, params: LambertParams, color_space: str) -> dict:
-        return diffuse_uniforms(params, color_space)
+        return diffuse_uniforms(params)
 
-    def reference_base(self, params, color_space, ambient, n, v):
-        return reference_ambient(params, color_space, ambient, n)
+    def reference_base(self, params, color_space, ambient, s):
+        return reference_ambient(params, ambient, s)
 
-    def reference_light(self, params, color_space, n, l, v, E):
-        return reference_diffuse(params, color_space, n, l, E)
+    def reference_light(self, params, color_space, s, L):
+        return reference_diffuse(params, s, L)

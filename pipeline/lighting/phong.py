@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pipeline.lighting.base import dot
+from pipeline.lighting.surface import dot
 from pipeline.lighting.specular import SpecularModel, SpecularParams
 
 
@@ -24,5 +24,6 @@ class Phong(SpecularModel):
     Params = PhongParams
     LOBE_GLSL = "float sp_lobe(vec3 n, vec3 l, vec3 v) { return dot(2.0 * dot(n, l) * n - l, v); }\n"
 
-    def lobe(self, n, l, v):
+    @staticmethod
+    def lobe(n, l, v):
         return dot(2.0 * dot(n, l) * n - l, v)

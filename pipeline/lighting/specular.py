@@ -8,33 +8,52 @@ metal; ``metal: true`` is the shorthand for ``specular_color`` = ``color``.
 """
 from __future__ import annotations
 
-from typing import ClassVar
+from typing import Callable, ClassVar
 
 import numpy as np
 from pydantic import Field, model_validator
 
-from pipeline.colors import Color
 from pipeline.config.types import MAX_MAGNITUDE, ColorField
-from pipeline.lighting.base import LightingModel, dot
+from pipeline.lighting.base import LightingModel
 from pipeline.lighting.lambert import (
     DIFFUSE_GLSL,
     LambertParams,
     ambient_glsl,
     diffuse_uniforms,
+    has_ambient,
     reference_ambient,
     reference_diffuse,
 )
+from pipeline.lighting.surface import LightSample, Surface, dot
 from pipeline.lighting.unlit import WHITE
 from pipeline.shaders.snippets import SAFE_POW_GLSL
 
-SPECULAR_GLSL = SAFE_POW_GLSL + """\
-vec3 sp_specular(vec3 n, vec3 l, vec3 v, vec3 E) {
-  if (dot(n, l) <= 0.0) return vec3(0.0);
-  return E * sp_ks * sp_Cs * sp_pow(sp_lobe(n, l, v), sp_shininess);
-}
-vec3 sp_light(vec3 n, vec3 l, vec3 v, vec3 E) { return sp_diffuse(n, l, E) + sp_specular(n, l, v, E); }
+Lobe = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
+
+
+def specular_glsl(metal: bool) -> str:
+    """GLSL of ``sp_specular(s, L)`` around ``float sp_lobe(n, l, v)``; a metal's C_s is the surface colour."""
+    color = "s.Cd" if metal else "sp_Cs"
+    return SAFE_POW_GLSL + f"""\
+vec3 sp_specular(sp_Surface s, sp_LightSample L) {{
+  if (dot(s.n, L.l) <= 0.0) return vec3(0.0);
+  return L.E * sp_ks * {color} * sp_pow(sp_lobe(s.n, L.l, s.v), sp_shininess);
+}}
 """
-DIFFUSE_ONLY_GLSL = "vec3 sp_light(vec3 n, vec3 l, vec3 v, vec3 E) { return sp_diffuse(n, l, E); }\n"
+
+
+def specular_uniforms(params, color_space: str) -> dict:
+    values = {"sp_ks": params.specular, "sp_shininess": params.shininess}
+    if not getattr(params, "metal", False):
+        values["sp_Cs"] = tuple(float(c) for c in params.specular_rgb.values(color_space))
+    return values
+
+
+def reference_specular(params, color_space: str, s: Surface, L: LightSample, lobe: Lobe) -> np.ndarray:
+    """``E · k_s · C_s · max(lobe, 0)^p`` where ``n·l > 0``, else 0."""
+    specular_color = s.Cd if getattr(params, "metal", False) else params.specular_rgb.values(color_space)
+    cosine = np.power(np.maximum(lobe(s.n, L.l, s.v), 0.0), params.shininess)
+    return (dot(s.n, L.l) > 0) * L.E * params.specular * specular_color * cosine
 
 
 class SpecularParams(LambertParams):
@@ -50,7 +69,7 @@ class SpecularParams(LambertParams):
         return self
 
     @property
-    def specular_rgb(self) -> Color:
+    def specular_rgb(self):
         if self.metal:
             return self.color
         return self.specular_color or WHITE
@@ -61,34 +80,32 @@ class SpecularModel(LightingModel):
 
     #: GLSL defining ``float sp_lobe(vec3 n, vec3 l, vec3 v)``.
     LOBE_GLSL: ClassVar[str]
+    #: The same lobe cosine in float64, ``(N, 1)``.
+    lobe: ClassVar[Lobe]
 
-    def lobe(self, n: np.ndarray, l: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """Float64 lobe cosine, ``(N, 1)``."""
-        raise NotImplementedError
+    def reads_ambient(self, params: SpecularParams, ambient_on: bool) -> bool:
+        return has_ambient(params, ambient_on)
 
     def glsl(self, params: SpecularParams, ambient_on: bool) -> str:
         code = ambient_glsl(params, ambient_on) + DIFFUSE_GLSL
-        if params.specular > 0:
-            return code + self.LOBE_GLSL + SPECULAR_GLSL
-        return code + DIFFUSE_ONLY_GLSL
+        if params.specular == 0:
+            return code + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_diffuse(s, L); }\n"
+        return (
+            code + self.LOBE_GLSL + specular_glsl(params.metal)
+            + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_diffuse(s, L) + sp_specular(s, L); }\n"
+        )
 
     def uniforms(self, params: SpecularParams, color_space: str) -> dict:
-        values = diffuse_uniforms(params, color_space)
+        values = diffuse_uniforms(params)
         if params.specular > 0:
-            values |= {
-                "sp_ks": params.specular,
-                "sp_Cs": tuple(params.specular_rgb.values(color_space)),
-                "sp_shininess": params.shininess,
-            }
+            values |= specular_uniforms(params, color_space)
         return values
 
-    def reference_base(self, params, color_space, ambient, n, v):
-        return reference_ambient(params, color_space, ambient, n)
+    def reference_base(self, params, color_space, ambient, s):
+        return reference_ambient(params, ambient, s)
 
-    def reference_light(self, params, color_space, n, l, v, E):
-        diffuse = reference_diffuse(params, color_space, n, l, E)
+    def reference_light(self, params, color_space, s, L):
+        diffuse = reference_diffuse(params, s, L)
         if params.specular == 0:
             return diffuse
-        cosine = np.power(np.maximum(self.lobe(n, l, v), 0.0), params.shininess)
-        spec = E * params.specular * params.specular_rgb.values(color_space) * cosine
-        return diffuse + (dot(n, l) > 0) * spec
+        return diffuse + reference_specular(params, color_space, s, L, type(self).lobe)

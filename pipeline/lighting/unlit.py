@@ -9,8 +9,6 @@ from __future__ import annotations
 
 from typing import Literal
 
-import numpy as np
-
 from pipeline.colors import parse_color
 from pipeline.config.types import ColorField, StrictModel
 from pipeline.lighting.base import LightingModel
@@ -26,13 +24,16 @@ class UnlitParams(StrictModel):
 class Unlit(LightingModel):
     name = "unlit"
     Params = UnlitParams
-    uses_lights = False
+    lights = "none"
+
+    def has_base(self, params: UnlitParams, ambient_on: bool) -> bool:
+        return True
 
     def glsl(self, params: UnlitParams, ambient_on: bool) -> str:
-        return "vec3 sp_base(vec3 n, vec3 v) { return sp_Cd; }\n"
+        return "vec3 sp_base(sp_Surface s) { return s.Cd; }\n"
 
     def uniforms(self, params: UnlitParams, color_space: str) -> dict:
-        return {"sp_Cd": tuple(params.color.values(color_space))}
+        return {}
 
-    def reference_base(self, params, color_space, ambient, n, v):
-        return np.broadcast_to(params.color.values(color_space), n.shape).copy()
+    def reference_base(self, params, color_space, ambient, s):
+        return s.Cd.copy()

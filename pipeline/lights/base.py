@@ -1,7 +1,9 @@
 """What every light provides: its schema, the GLSL of one sample, and the float64 reference.
 
 A light sample at a surface point ``p`` is the unit direction ``l`` towards the light and the
-irradiance colour ``E = intensity · color · att · spot`` (SPEC §4). Lights are given in world
+irradiance colour ``E = intensity · color · att · spot`` (SPEC §4): ``sp_LightSample`` in GLSL,
+:class:`~pipeline.lighting.surface.LightSample` in the reference. A light never adds into
+the colour itself; the composer hands its samples to the model. Lights are given in world
 coordinates, or with ``frame: camera`` in the camera's own frame (x right, y up, looking
 along −z, as VTK's view coordinates), so that they move with the camera. The shader works in
 view coordinates: :meth:`Light.view_uniforms` moves positions and directions there each frame.
@@ -14,6 +16,7 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.config.types import MAX_INTENSITY, ColorField, StrictModel
+from pipeline.lighting.surface import LightSample
 from pipeline.lighting.unlit import WHITE
 
 #: Distance below which a point light is treated as at this distance: keeps 1/r finite for a
@@ -58,7 +61,7 @@ class Light(StrictModel):
         return to_frame(view, point=point, direction=direction)
 
     def glsl(self, i: int) -> str:
-        """GLSL statements adding light ``i``'s term to ``sp_color`` (uses ``sp_n, sp_p, sp_v``)."""
+        """GLSL defining ``sp_LightSample sp_sample_<i>(vec3 p)``: this light, as light ``i``, at view point ``p``."""
         raise NotImplementedError
 
     def static_uniforms(self, i: int, color_space: str) -> dict:
@@ -69,8 +72,8 @@ class Light(StrictModel):
         """Uniforms in view coordinates, given the 4x4 world-to-view matrix."""
         return {}
 
-    def sample(self, p: np.ndarray, color_space: str, camera_to_world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Float64 ``(l, E)`` at world points ``p`` ``(N, 3)``."""
+    def sample(self, p: np.ndarray, color_space: str, camera_to_world: np.ndarray) -> LightSample:
+        """Float64 sample at world points ``p`` ``(N, 3)``."""
         raise NotImplementedError
 
 

@@ -6,6 +6,7 @@ from typing import Literal
 import numpy as np
 
 from pipeline.config.types import Direction
+from pipeline.lighting.surface import LightSample
 from pipeline.lights.base import Light, vec3
 
 
@@ -15,11 +16,11 @@ class DirectionalLight(Light):
     direction: Direction
 
     def glsl(self, i: int) -> str:
-        return f"sp_color += sp_light(sp_n, sp_L{i}_l, sp_v, sp_L{i}_E);\n"
+        return f"sp_LightSample sp_sample_{i}(vec3 p) {{ return sp_LightSample(sp_L{i}_l, sp_L{i}_E); }}\n"
 
     def view_uniforms(self, i: int, view: np.ndarray) -> dict:
         return {f"sp_L{i}_l": vec3(-self.in_view(view, direction=self.direction))}
 
     def sample(self, p, color_space, camera_to_world):
         l = np.broadcast_to(-self.in_world(camera_to_world, direction=self.direction), p.shape)
-        return l, np.broadcast_to(self.radiance(color_space), p.shape)
+        return LightSample(l, np.broadcast_to(self.radiance(color_space), p.shape))

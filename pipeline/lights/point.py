@@ -12,10 +12,11 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.config.types import Vec3
+from pipeline.lighting.surface import LightSample
 from pipeline.lights.base import MIN_LIGHT_DISTANCE, Light, vec3
 
 Falloff = Literal["none", "inverse", "inverse_square"]
-_FALLOFF_GLSL = {"none": "", "inverse": " / sp_r", "inverse_square": " / (sp_r * sp_r)"}
+_FALLOFF_GLSL = {"none": "", "inverse": " / r", "inverse_square": " / (r * r)"}
 
 
 class PointLight(Light):
@@ -26,16 +27,19 @@ class PointLight(Light):
 
     def _glsl_geometry(self, i: int) -> str:
         return (
-            f"vec3 sp_d = sp_L{i}_pos - sp_p;\n"
-            f"float sp_r = max(length(sp_d), {MIN_LIGHT_DISTANCE:.1e});\n"
-            "vec3 sp_l = sp_d / sp_r;\n"
+            f"  vec3 d = sp_L{i}_pos - p;\n"
+            f"  float r = max(length(d), {MIN_LIGHT_DISTANCE:.1e});\n"
+            "  vec3 l = d / r;\n"
         )
 
     def _glsl_irradiance(self, i: int) -> str:
         return f"sp_L{i}_E{_FALLOFF_GLSL[self.falloff]}"
 
     def glsl(self, i: int) -> str:
-        return "{\n" + self._glsl_geometry(i) + f"sp_color += sp_light(sp_n, sp_l, sp_v, {self._glsl_irradiance(i)});\n}}\n"
+        return (
+            f"sp_LightSample sp_sample_{i}(vec3 p) {{\n" + self._glsl_geometry(i)
+            + f"  return sp_LightSample(l, {self._glsl_irradiance(i)});\n}}\n"
+        )
 
     def view_uniforms(self, i: int, view: np.ndarray) -> dict:
         return {f"sp_L{i}_pos": vec3(self.in_view(view, point=self.position))}
@@ -50,4 +54,4 @@ class PointLight(Light):
 
     def sample(self, p, color_space, camera_to_world):
         l, r = self._reference_geometry(p, camera_to_world)
-        return l, np.asarray(self.radiance(color_space)) * self._reference_attenuation(r)
+        return LightSample(l, np.asarray(self.radiance(color_space)) * self._reference_attenuation(r))

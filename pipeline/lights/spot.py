@@ -1,7 +1,8 @@
 """spot: a point light limited to a cone about ``direction`` (SPEC §4).
 
 With ``s = max(dot(−l, d), 0)``, ``spot = s^exponent`` inside the cone (angle to the axis ≤
-``cone_angle``) and 0 outside; falloff as for point lights.
+``cone_angle``) and 0 outside; falloff as for point lights. Outside the cone the sample
+still has its direction (a Gooch key light uses only that), with ``E = 0``.
 """
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.config.types import MAX_MAGNITUDE, Direction
+from pipeline.lighting.surface import LightSample
 from pipeline.lights.base import vec3
 from pipeline.lights.point import PointLight
 from pipeline.shaders.snippets import SAFE_POW_GLSL
@@ -29,12 +31,11 @@ class SpotLight(PointLight):
 
     def glsl(self, i: int) -> str:
         return (
-            "{\n"
+            f"sp_LightSample sp_sample_{i}(vec3 p) {{\n"
             + self._glsl_geometry(i)
-            + f"float sp_c = dot(-sp_l, sp_L{i}_axis);\n"
-            + f"if (sp_c >= sp_L{i}_cos_cone) {{\n"
-            + f"sp_color += sp_light(sp_n, sp_l, sp_v, {self._glsl_irradiance(i)} * sp_pow(max(sp_c, 0.0), sp_L{i}_exponent));\n"
-            + "}\n}\n"
+            + f"  float c = dot(-l, sp_L{i}_axis);\n"
+            + f"  float spot = c >= sp_L{i}_cos_cone ? sp_pow(max(c, 0.0), sp_L{i}_exponent) : 0.0;\n"
+            + f"  return sp_LightSample(l, {self._glsl_irradiance(i)} * spot);\n}}\n"
         )
 
     def static_uniforms(self, i: int, color_space: str) -> dict:
@@ -51,4 +52,4 @@ class SpotLight(PointLight):
         cosine = -(l @ self.in_world(camera_to_world, direction=self.direction))[:, None]
         inside = cosine >= math.cos(math.radians(self.cone_angle))
         spot = np.where(inside, np.power(np.maximum(cosine, 0.0), self.exponent), 0.0)
-        return l, np.asarray(self.radiance(color_space)) * self._reference_attenuation(r) * spot
+        return LightSample(l, np.asarray(self.radiance(color_space)) * self._reference_attenuation(r) * spot)

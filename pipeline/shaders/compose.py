@@ -1,13 +1,16 @@
 """Compose the shaders of one object from its model, the lights that reach it, and its interpolation.
 
 Only what the scene uses is emitted (STYLE.md, after Filament's and three.js's generators):
-the model's terms that its parameters make non-zero, one unrolled block per linked light with
-only that light type's code (no spot test without a spot light, no falloff for ``none``), no
-ambient code when the ambient light is black, the sRGB encoding only in linear mode, and only
-the varyings the interpolation needs.
+the model's terms that its parameters make non-zero, the surface members it declares
+(:mod:`pipeline.lighting.surface`), one sample function per light it is handed with only that
+light type's code (no spot test without a spot light, no falloff for ``none``), no ambient
+code when the ambient light is black, the sRGB encoding only in linear mode, and only the
+varyings, vertex attributes and tables the interpolation and the model need.
 
-Everything is written as one function, ``vec3 sp_shade(n, p, v)`` (view space, unclamped
-linear sum), evaluated where the interpolation says (the seeds, "Shading interpolation"):
+The composer owns the loop over lights: ``vec3 sp_shade(sp_Surface s)`` is the model's
+``sp_base(s)`` plus ``sp_light(s, sp_sample_i(s.p))`` for each light handed to it (every
+linked light, or the key light alone, as the model declares). It is evaluated where the
+interpolation says (the seeds, "Shading interpolation"):
 
 - ``phong``: per fragment, from interpolated normals and positions.
 - ``gouraud``: per vertex, in the vertex shader; the colours are interpolated.
@@ -30,23 +33,38 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pipeline.lighting import get_model
+from pipeline.lighting.base import ShaderTexture
+from pipeline.lighting.surface import surface_struct_glsl
 from pipeline.lights import Light
+from pipeline.lights.base import to_frame, vec3
 from pipeline.shaders.snippets import SRGB_ENCODE_GLSL
 
-#: The vertex attribute holding each (exploded) face's centroid, for flat shading.
-CENTROID_ATTRIBUTE = "sp_centroidMC"
 
-# A zero normal from a broken mesh would normalise to NaN: take the view axis instead.
-_SAFE_NORMAL_GLSL = """\
+@dataclass(frozen=True)
+class VertexAttribute:
+    """A per-point array of the mesh handed to the vertex shader as ``in vec3 <glsl_name>``."""
+
+    glsl_name: str
+    array: str  # the mesh's point-data array
+
+
+#: Each exploded face's centroid at its three corners, for flat shading (filters.explode_faces).
+CENTROID = VertexAttribute("sp_centroidMC", "Centroid")
+#: The model's direction field per point, in model coordinates (pipeline.tangents).
+TANGENT = VertexAttribute("sp_tangentMC", "Tangent")
+
+# A zero normal from a broken mesh would normalise to NaN: take the view axis instead. A zero
+# direction field stays zero (the model that reads it picks a fallback).
+_UNIT_GLSL = """\
 vec3 sp_unit_normal(vec3 n) { return dot(n, n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0); }
+vec3 sp_unit(vec3 a) { return dot(a, a) > 0.0 ? normalize(a) : vec3(0.0); }
 """
-_QUALIFIER = {("gouraud", "perspective"): "smooth", ("gouraud", "screen"): "noperspective",
-              ("flat", "perspective"): "flat", ("flat", "screen"): "flat"}
+_QUALIFIER = {"perspective": "smooth", "screen": "noperspective"}
 
 
 @dataclass(frozen=True)
 class ComposedShader:
-    """GLSL for one object (by stage and place) plus the values of its uniforms."""
+    """GLSL for one object (by stage and place), the values of its uniforms, and what else it reads."""
 
     fragment_dec: str  # after the fragment shader's //VTK::Light::Dec
     fragment_impl: str  # replaces //VTK::Light::Impl
@@ -54,14 +72,21 @@ class ComposedShader:
     vertex_impl: str = ""  # after //VTK::CustomEnd::Impl
     shading_stage: str = "fragment"  # where sp_shade runs, hence which custom uniforms hold the values
     uniforms: dict = field(default_factory=dict)  # camera-independent sp_* values
-    lights: tuple[Light, ...] = ()  # linked lights, in uniform index order
+    lights: tuple[Light, ...] = ()  # the lights handed to the model, in uniform index order
+    attributes: tuple[VertexAttribute, ...] = ()  # mesh arrays the vertex shader reads
+    textures: tuple[ShaderTexture, ...] = ()  # float tables, bound by the installer
+    tangent_vector: tuple[float, float, float] | None = None  # a constant direction field, world frame
 
-    def view_uniforms(self, view: np.ndarray, parallel: bool) -> dict:
-        """Camera-dependent values: light positions and directions in view space (and, when
-        shading per vertex, whether the projection is parallel: VTK tells only the fragment stage)."""
+    def view_uniforms(self, view: np.ndarray, parallel: bool, model: np.ndarray | None = None) -> dict:
+        """Camera-dependent values: light positions and directions in view space, a constant
+        direction field through the actor's ``model`` matrix too, and (when shading per vertex)
+        whether the projection is parallel: VTK tells only the fragment stage."""
         values: dict = {"sp_parallel": int(parallel)} if self.shading_stage == "vertex" else {}
         for i, light in enumerate(self.lights):
             values |= light.view_uniforms(i, view)
+        if self.tangent_vector is not None:
+            to_view = view if model is None else view @ model
+            values["sp_tangent"] = vec3(to_frame(to_view, direction=self.tangent_vector))
         return values
 
     @property
@@ -72,15 +97,28 @@ class ComposedShader:
         return "".join(f"// --- {where} ---\n{text}" for where, text in parts if text)
 
 
+def handed_lights(model, lights: list[Light]) -> tuple[Light, ...]:
+    """The lights whose samples the model receives: all linked ones, the key light (the first), or none."""
+    if model.lights == "none":
+        return ()
+    if model.lights == "key":
+        if not lights:
+            raise ValueError(f"{model.name} shades from a key light, and no light reaches this object")
+        return (lights[0],)
+    return tuple(lights)
+
+
 def _shade_function(model, material, lights: tuple[Light, ...], ambient_on: bool) -> str:
-    """``vec3 sp_shade(vec3 sp_n, vec3 sp_p, vec3 sp_v)``: the model's sum over the lights."""
-    body = ["vec3 sp_shade(vec3 sp_n, vec3 sp_p, vec3 sp_v) {\n", "  vec3 sp_color = sp_base(sp_n, sp_v);\n"]
+    """Light sample functions, the model's terms, and ``vec3 sp_shade(sp_Surface s)`` summing them."""
+    has_base = model.has_base(material, ambient_on)
+    body = ["vec3 sp_shade(sp_Surface s) {\n", f"  vec3 sp_color = {'sp_base(s)' if has_base else 'vec3(0.0)'};\n"]
     for i, light in enumerate(lights):
-        body.append(f"  // light {i}: {light.kind}{f' {light.name!r}' if light.name else ''}, {light.frame} frame\n")
-        body.append("".join("  " + line + "\n" for line in light.glsl(i).splitlines()))
+        label = f" {light.name!r}" if light.name else ""
+        body.append(f"  sp_color += sp_light(s, sp_sample_{i}(s.p));  // {light.kind}{label}, {light.frame} frame\n")
     body.append("  return sp_color;\n}\n")
     helpers = "".join(dict.fromkeys(light.glsl_helpers() for light in lights))
-    return helpers + model.glsl(material, ambient_on) + "".join(body)
+    samples = "".join(light.glsl(i) for i, light in enumerate(lights))
+    return helpers + samples + model.glsl(material, ambient_on) + "".join(body)
 
 
 def _output(color_space: str) -> tuple[str, str]:
@@ -98,85 +136,134 @@ def compose(
     color_space: str,
     interpolation: str = "phong",
     interpolation_space: str = "perspective",
+    object_matrix: np.ndarray | None = None,
 ) -> ComposedShader:
-    """Compose the shaders of an object with ``material``, lit by ``lights`` (already linked).
+    """Compose the shaders of an object with ``material``, lit by ``lights`` (already linked, key light first).
 
-    ``ambient_rgb`` is the scene's ambient colour × intensity in the shading colour space.
+    ``ambient_rgb`` is the scene's ambient colour × intensity in the shading colour space;
+    ``object_matrix`` maps a constant direction field from the object's frame to the world.
+    Raises ``ValueError`` when the model cannot be shaded so (an interpolation it does not
+    allow, no key light).
     """
     model = get_model(material.model)
+    if interpolation not in model.interpolations:
+        raise ValueError(f"{model.name} cannot be shaded with {interpolation} interpolation; use {' or '.join(model.interpolations)}")
     ambient_on = bool(np.any(ambient_rgb != 0))
-    lights = tuple(lights) if model.uses_lights else ()
-    uniforms = model.uniforms(material, color_space)
-    if ambient_on and model.uses_lights:
-        uniforms["sp_ambient"] = tuple(float(c) for c in ambient_rgb)
+    lights = handed_lights(model, lights)
+    needs = model.needs(material)
+    uniforms = dict(model.uniforms(material, color_space))
+    if "color" in needs:
+        uniforms["sp_Cd"] = vec3(model.diffuse_color(material).values(color_space))
+    if model.reads_ambient(material, ambient_on):
+        uniforms["sp_ambient"] = vec3(ambient_rgb)
     for i, light in enumerate(lights):
         uniforms |= light.static_uniforms(i, color_space)
+    parts = _Parts(model, material, needs, lights, interpolation, interpolation_space, two_sided, object_matrix)
     out_dec, out_impl = _output(color_space)
     header = f"  // shadepipe: {model.name}, {len(lights)} light(s), {interpolation} ({interpolation_space}), {color_space}\n"
+    shade = surface_struct_glsl(needs) + _UNIT_GLSL + _shade_function(model, material, lights, ambient_on)
+    common = dict(uniforms=uniforms, lights=lights, textures=model.textures(material), tangent_vector=parts.tangent_vector)
 
-    if not model.uses_lights:  # unlit: no normals, positions or varyings at all
-        shade = model.glsl(material, ambient_on)
+    if model.lights == "none":  # unlit: no normals, positions or varyings at all
         return ComposedShader(
             fragment_dec=shade + out_dec,
-            fragment_impl=header + "  vec3 sp_color = sp_base(vec3(0.0), vec3(0.0));\n" + out_impl,
-            uniforms=uniforms,
+            fragment_impl=header + "  sp_Surface s;\n" + parts.color_line + "  vec3 sp_color = sp_shade(s);\n" + out_impl,
+            **common,
+        )
+    if interpolation == "phong":
+        return parts.per_fragment(shade, header, out_dec, out_impl, common)
+    return parts.per_vertex(shade, header, out_dec, out_impl, common)
+
+
+class _Parts:
+    """The stage code of one object: how its surface record is filled, per stage."""
+
+    def __init__(self, model, material, needs, lights, interpolation, space, two_sided, object_matrix):
+        self.interpolation, self.space, self.two_sided = interpolation, space, two_sided
+        self.qualifier = _QUALIFIER[space]
+        self.samplers = "".join(f"uniform sampler2D {t.name};\n" for t in model.textures(material))
+        self.color_line = "  s.Cd = sp_Cd;\n" if "color" in needs else ""
+        self.tangent_vector = None
+        self.tangent_attribute = False
+        if "tangent" in needs:
+            field_ = model.tangent(material)
+            if field_.kind == "vector":
+                m = np.eye(3) if object_matrix is None else np.asarray(object_matrix, dtype=np.float64)[:3, :3]
+                d = m @ np.asarray(field_.vector, dtype=np.float64)
+                self.tangent_vector = vec3(d / np.linalg.norm(d))
+            else:
+                self.tangent_attribute = True
+
+    def attributes(self) -> tuple[VertexAttribute, ...]:
+        flat = (CENTROID,) if self.interpolation == "flat" else ()
+        return flat + ((TANGENT,) if self.tangent_attribute else ())
+
+    def _attribute_decs(self) -> str:
+        return "".join(f"in vec3 {a.glsl_name};\n" for a in self.attributes())
+
+    def _surface(self, n: str, p: str, v: str, t: str | None) -> str:
+        code = f"  sp_Surface s;\n  s.n = sp_unit_normal({n});\n"
+        if self.interpolation == "phong" and not self.two_sided:
+            # VTK has flipped normalVCVSOutput on back faces; one-sided shading undoes that flip
+            # (SPEC §4: only two_sided shades back faces with −n).
+            code += "  if (!gl_FrontFacing) s.n = -s.n;\n"
+        code += f"  s.p = {p};\n  s.v = {v};\n" + self.color_line
+        if t is not None:
+            code += f"  s.t = sp_unit({t});\n"
+        return code
+
+    def _tangent_expression(self, in_vertex_stage: bool) -> str | None:
+        if self.tangent_vector is not None:
+            return "sp_tangent"
+        if self.tangent_attribute:
+            return f"(MCVCMatrix * vec4({TANGENT.glsl_name}, 0.0)).xyz" if in_vertex_stage else "sp_tVC"
+        return None
+
+    def per_fragment(self, shade, header, out_dec, out_impl, common) -> ComposedShader:
+        q = self.qualifier
+        vertex_dec, vertex_impl, inputs = self._attribute_decs(), "", ""
+        if self.space == "screen":  # VTK's own varyings are perspective-correct: pass screen-space copies
+            vertex_dec += "noperspective out vec3 sp_nVC;\nnoperspective out vec3 sp_pVC;\n"
+            vertex_impl += "  sp_nVC = normalVCVSOutput;\n  sp_pVC = vertexVCVSOutput.xyz;\n"
+            inputs += "noperspective in vec3 sp_nVC;\nnoperspective in vec3 sp_pVC;\n"
+            n, p = "gl_FrontFacing ? sp_nVC : -sp_nVC", "sp_pVC"
+        else:
+            n, p = "normalVCVSOutput", "vertexVC.xyz"
+        if self.tangent_attribute:
+            vertex_dec += f"{q} out vec3 sp_tVC;\n"
+            vertex_impl += f"  sp_tVC = {self._tangent_expression(True)};\n"
+            inputs += f"{q} in vec3 sp_tVC;\n"
+        impl = (
+            header
+            + self._surface(n, p, "cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-s.p)", self._tangent_expression(False))
+            + "  vec3 sp_color = sp_shade(s);\n"
+            + out_impl
+        )
+        return ComposedShader(
+            fragment_dec=inputs + self.samplers + shade + out_dec, fragment_impl=impl, vertex_dec=vertex_dec,
+            vertex_impl=vertex_impl, shading_stage="fragment", attributes=self.attributes(), **common,
         )
 
-    shade = _SAFE_NORMAL_GLSL + _shade_function(model, material, lights, ambient_on)
-    if interpolation == "phong":
-        return _per_fragment(shade, header, out_dec, out_impl, two_sided, interpolation_space, uniforms, lights)
-    return _per_vertex(shade, header, out_dec, out_impl, two_sided, interpolation, interpolation_space, uniforms, lights)
-
-
-def _per_fragment(shade, header, out_dec, out_impl, two_sided, space, uniforms, lights) -> ComposedShader:
-    # VTK has flipped normalVCVSOutput on back faces; one-sided shading undoes that flip (SPEC §4:
-    # only two_sided shades back faces with −n).
-    flip = "" if two_sided else "  if (!gl_FrontFacing) sp_n = -sp_n;\n"
-    if space == "screen":  # VTK's own varyings are perspective-correct: pass screen-space copies
-        vertex_dec = "noperspective out vec3 sp_nVC;\nnoperspective out vec3 sp_pVC;\n"
-        vertex_impl = "  sp_nVC = normalVCVSOutput;\n  sp_pVC = vertexVCVSOutput.xyz;\n"
-        inputs = "noperspective in vec3 sp_nVC;\nnoperspective in vec3 sp_pVC;\n"
-        n, p = "gl_FrontFacing ? sp_nVC : -sp_nVC", "sp_pVC"
-    else:
-        vertex_dec = vertex_impl = inputs = ""
-        n, p = "normalVCVSOutput", "vertexVC.xyz"
-    impl = (
-        header
-        + f"  vec3 sp_n = sp_unit_normal({n});\n"
-        + flip
-        + f"  vec3 sp_p = {p};\n"
-        + "  vec3 sp_v = cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-sp_p);\n"
-        + "  vec3 sp_color = sp_shade(sp_n, sp_p, sp_v);\n"
-        + out_impl
-    )
-    return ComposedShader(
-        fragment_dec=inputs + shade + out_dec, fragment_impl=impl, vertex_dec=vertex_dec, vertex_impl=vertex_impl,
-        shading_stage="fragment", uniforms=uniforms, lights=lights,
-    )
-
-
-def _per_vertex(shade, header, out_dec, out_impl, two_sided, interpolation, space, uniforms, lights) -> ComposedShader:
-    qualifier = _QUALIFIER[(interpolation, space)]
-    varyings = ["sp_front"] + (["sp_back"] if two_sided else [])
-    vertex_dec = "".join(f"{qualifier} out vec3 {name};\n" for name in varyings) + shade
-    if interpolation == "flat":
-        # Exploded faces: every vertex carries its face's normal and centroid (scene.explode_faces).
-        vertex_dec = f"in vec3 {CENTROID_ATTRIBUTE};\n" + vertex_dec
-        p = f"(MCVCMatrix * vec4({CENTROID_ATTRIBUTE}, 1.0)).xyz"
-    else:
-        p = "vertexVCVSOutput.xyz"
-    vertex_impl = (
-        header
-        + "  vec3 sp_n = sp_unit_normal(normalVCVSOutput);\n"
-        + f"  vec3 sp_p = {p};\n"
-        + "  vec3 sp_v = sp_parallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-sp_p);\n"
-        + "  sp_front = sp_shade(sp_n, sp_p, sp_v);\n"
-        + ("  sp_back = sp_shade(-sp_n, sp_p, sp_v);\n" if two_sided else "")
-    )
-    fragment_dec = "".join(f"{qualifier} in vec3 {name};\n" for name in varyings) + out_dec
-    pick = "gl_FrontFacing ? sp_front : sp_back" if two_sided else "sp_front"
-    fragment_impl = header + f"  vec3 sp_color = {pick};\n" + out_impl
-    return ComposedShader(
-        fragment_dec=fragment_dec, fragment_impl=fragment_impl, vertex_dec=vertex_dec, vertex_impl=vertex_impl,
-        shading_stage="vertex", uniforms=uniforms, lights=lights,
-    )
+    def per_vertex(self, shade, header, out_dec, out_impl, common) -> ComposedShader:
+        qualifier = "flat" if self.interpolation == "flat" else self.qualifier
+        varyings = ["sp_front"] + (["sp_back"] if self.two_sided else [])
+        vertex_dec = self._attribute_decs() + "".join(f"{qualifier} out vec3 {name};\n" for name in varyings)
+        vertex_dec += self.samplers + shade
+        if self.interpolation == "flat":  # exploded faces: every corner carries its face's normal and centroid
+            p = f"(MCVCMatrix * vec4({CENTROID.glsl_name}, 1.0)).xyz"
+        else:
+            p = "vertexVCVSOutput.xyz"
+        vertex_impl = (
+            header
+            + self._surface("normalVCVSOutput", p, "sp_parallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-s.p)",
+                            self._tangent_expression(True))
+            + "  sp_front = sp_shade(s);\n"
+            + ("  s.n = -s.n;\n  sp_back = sp_shade(s);\n" if self.two_sided else "")
+        )
+        fragment_dec = "".join(f"{qualifier} in vec3 {name};\n" for name in varyings) + out_dec
+        pick = "gl_FrontFacing ? sp_front : sp_back" if self.two_sided else "sp_front"
+        fragment_impl = header + f"  vec3 sp_color = {pick};\n" + out_impl
+        return ComposedShader(
+            fragment_dec=fragment_dec, fragment_impl=fragment_impl, vertex_dec=vertex_dec, vertex_impl=vertex_impl,
+            shading_stage="vertex", attributes=self.attributes(), **common,
+        )

@@ -1,0 +1,164 @@
+"""anisotropic: Ward's elliptical Gaussian lobe along a tangent field (Ward 1992, SPEC §4).
+
+The tangent ``t`` (``tangent: [x, y, z]`` in the object's frame, ``u`` / ``v``: the direction
+in which that texture coordinate grows, or ``curvature``: the direction of maximum principal
+curvature) has its ``n`` part removed and is normalised; ``b = n × t``, ``h = l + v``:
+
+``R = A + Σ E_i · max(n·l_i, 0) · (k_d·C_d + k_s·C_s·w)``,
+``w = exp(−((h·t/α_x)² + (h·b/α_y)²)/(h·n)²) / (4·α_x·α_y·sqrt((n·l)(n·v)))``,
+
+``w = 0`` where ``n·l <= 0`` or ``n·v <= 0``. This is Ward's lobe times π, as lambert's
+``k_d·C_d`` is albedo, not albedo/π. Where ``t`` is parallel to ``n`` (or zero) the tangent is
+``n × a``, ``a`` the coordinate axis least aligned with ``n``.
+
+Parameters: those of phong without shininess (color, ambient, diffuse, specular,
+specular_color, metal), plus ``roughness: [α_x, α_y]`` (0.1, 0.3) and ``tangent`` ([0, 1, 0]).
+"""
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, model_validator
+
+from pipeline.config.types import MAX_MAGNITUDE, ColorField, DirectionOrName
+from pipeline.lighting.base import LightingModel, TangentField
+from pipeline.lighting.lambert import (
+    AMBIENT_GLSL,
+    LambertParams,
+    diffuse_uniforms,
+    has_ambient,
+    reference_ambient,
+)
+from pipeline.lighting.surface import LightSample, Surface, dot, unit
+from pipeline.lighting.unlit import WHITE
+
+#: A tangent whose part perpendicular to ``n`` is shorter than this is taken as parallel to ``n``.
+PARALLEL_TANGENT = 1e-4
+#: Smallest denominator of ``w``: keeps ``1/sqrt((n·l)(n·v))`` finite in float32 at grazing angles
+#: (the lobe is then far above 1 and the final clamp decides the pixel either way).
+MIN_WARD_DENOMINATOR = 1e-30
+
+
+class AnisotropicParams(LambertParams):
+    model: Literal["anisotropic"]
+    specular: float = Field(0.5, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_s (0 compiles no lobe)")
+    specular_color: ColorField | None = Field(None, description="C_s; default white (plastic)")
+    metal: bool = Field(False, description="shorthand: specular_color = color")
+    roughness: tuple[float, float] = Field(
+        (0.1, 0.3), strict=False, description="[α_x, α_y]: the lobe's spread along t and along b"
+    )
+    tangent: DirectionOrName("u", "v", "curvature") = Field(
+        (0.0, 1.0, 0.0), description="[x, y, z] in the object's frame, u, v, or curvature (maximum curvature direction)"
+    )
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.metal and self.specular_color is not None:
+            raise ValueError("give either metal: true or specular_color, not both")
+        if not all(1e-4 <= a <= 10 for a in self.roughness):
+            raise ValueError(f"roughness values must be in [0.0001, 10], got {list(self.roughness)}")
+        return self
+
+    @property
+    def specular_rgb(self):
+        return self.color if self.metal else (self.specular_color or WHITE)
+
+
+FRAME_GLSL = f"""\
+vec3 sp_orthonormal_tangent(vec3 n, vec3 t) {{
+  vec3 u = t - n * dot(n, t);
+  if (length(u) > {PARALLEL_TANGENT:.1e}) return normalize(u);
+  vec3 a = abs(n.x) <= abs(n.y) && abs(n.x) <= abs(n.z) ? vec3(1.0, 0.0, 0.0)
+         : (abs(n.y) <= abs(n.z) ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0));
+  return normalize(cross(n, a));
+}}
+"""
+
+
+def orthonormal_tangent(n: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """``t`` with its ``n`` part removed, normalised; ``n × a`` where that is (nearly) zero."""
+    u = t - n * dot(n, t)
+    length = np.linalg.norm(u, axis=1, keepdims=True)
+    a = np.zeros_like(n)
+    absn = np.abs(n)
+    pick = np.where((absn[:, 0] <= absn[:, 1]) & (absn[:, 0] <= absn[:, 2]), 0, np.where(absn[:, 1] <= absn[:, 2], 1, 2))
+    a[np.arange(len(n)), pick] = 1.0
+    return np.where(length > PARALLEL_TANGENT, u / np.maximum(length, 1e-300), unit(np.cross(n, a)))
+
+
+def ward_glsl(metal: bool) -> str:
+    color = "s.Cd" if metal else "sp_Cs"
+    return FRAME_GLSL + f"""\
+float sp_ward(sp_Surface s, vec3 l) {{
+  float nl = dot(s.n, l), nv = dot(s.n, s.v);
+  if (nl <= 0.0 || nv <= 0.0) return 0.0;
+  vec3 t = sp_orthonormal_tangent(s.n, s.t);
+  vec3 b = cross(s.n, t);
+  vec3 h = l + s.v;
+  float ht = dot(h, t) / sp_roughness_x, hb = dot(h, b) / sp_roughness_y, hn = dot(h, s.n);
+  float denominator = max(4.0 * sp_roughness_x * sp_roughness_y * sqrt(nl) * sqrt(nv), {MIN_WARD_DENOMINATOR:.0e});
+  return exp(-(ht * ht + hb * hb) / (hn * hn)) / denominator;
+}}
+vec3 sp_light(sp_Surface s, sp_LightSample L) {{
+  return L.E * max(dot(s.n, L.l), 0.0) * (sp_kd * s.Cd + sp_ks * {color} * sp_ward(s, L.l));
+}}
+"""
+
+
+def reference_ward(params: AnisotropicParams, s: Surface, l: np.ndarray) -> np.ndarray:
+    """Ward's ``w`` (times π), ``(N, 1)``; 0 where ``n·l <= 0`` or ``n·v <= 0``."""
+    nl, nv = dot(s.n, l), dot(s.n, s.v)
+    t = orthonormal_tangent(s.n, s.t)
+    b = np.cross(s.n, t)
+    h = l + s.v
+    ax, ay = params.roughness
+    hn = dot(h, s.n)
+    lit = (nl > 0) & (nv > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        exponent = -((dot(h, t) / ax) ** 2 + (dot(h, b) / ay) ** 2) / hn**2
+        denominator = np.maximum(4 * ax * ay * np.sqrt(np.maximum(nl, 0)) * np.sqrt(np.maximum(nv, 0)), MIN_WARD_DENOMINATOR)
+        w = np.exp(exponent) / denominator
+    return np.where(lit, w, 0.0)
+
+
+class Anisotropic(LightingModel):
+    name = "anisotropic"
+    Params = AnisotropicParams
+
+    def needs(self, params: AnisotropicParams) -> frozenset[str]:
+        return frozenset({"color", "tangent"}) if params.specular > 0 else frozenset({"color"})
+
+    def tangent(self, params: AnisotropicParams) -> TangentField:
+        if params.tangent == "curvature":
+            return TangentField("curvature_max")
+        if isinstance(params.tangent, str):
+            return TangentField(params.tangent)
+        return TangentField("vector", params.tangent)
+
+    def reads_ambient(self, params, ambient_on: bool) -> bool:
+        return has_ambient(params, ambient_on)
+
+    def glsl(self, params: AnisotropicParams, ambient_on: bool) -> str:
+        base = AMBIENT_GLSL if has_ambient(params, ambient_on) else ""
+        if params.specular == 0:
+            return base + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return L.E * max(dot(s.n, L.l), 0.0) * sp_kd * s.Cd; }\n"
+        return base + ward_glsl(params.metal)
+
+    def uniforms(self, params: AnisotropicParams, color_space: str) -> dict:
+        values = diffuse_uniforms(params)
+        if params.specular > 0:
+            values |= {"sp_ks": params.specular, "sp_roughness_x": params.roughness[0], "sp_roughness_y": params.roughness[1]}
+            if not params.metal:
+                values["sp_Cs"] = tuple(float(c) for c in params.specular_rgb.values(color_space))
+        return values
+
+    def reference_base(self, params, color_space, ambient, s):
+        return reference_ambient(params, ambient, s)
+
+    def reference_light(self, params, color_space, s: Surface, L: LightSample):
+        color = params.diffuse * s.Cd
+        if params.specular > 0:
+            specular_color = s.Cd if params.metal else params.specular_rgb.values(color_space)
+            color = color + params.specular * specular_color * reference_ward(params, s, L.l)
+        return L.E * np.maximum(dot(s.n, L.l), 0.0) * color

@@ -1,0 +1,100 @@
+"""gooch_metal: anisotropic metal banding for technical illustration (Gooch et al. 1998).
+
+Stripes run across the axis ``a`` (``axis: [x, y, z]`` in the object's frame, or
+``curvature``: the direction of minimum principal curvature). With ``l⊥`` and ``n⊥`` the key
+light direction and the normal with their ``a`` part removed, normalised,
+``φ = atan2(dot(cross(l⊥, n⊥), a), dot(l⊥, n⊥))``. Twenty stripe values
+``s = numpy.random.default_rng(seed).uniform(0, 0.5, 20)``, then ``s[0] = 1`` (the stripe
+facing the light is white); stripe k is centred at ``φ = 2πk/20``, linear in between,
+periodic. ``R = s(φ)·C_d``; ``cool_warm: true`` gives gooch's tones with ``s(φ)·C_d`` in
+place of ``C_d``. Where ``l`` or ``n`` is parallel to the axis, ``φ = 0``.
+
+Parameters: color (C_d, white), seed (0), axis ([0, 1, 0] or ``curvature``), cool_warm
+(false), and gooch's blue, yellow, alpha, beta for the tones.
+"""
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+import numpy as np
+from pydantic import Field
+
+from pipeline.config.types import ColorField, DirectionOrName
+from pipeline.lighting.base import LightingModel, TangentField
+from pipeline.lighting.gooch import TONE_GLSL, ToneParams, reference_tone, tone_uniforms
+from pipeline.lighting.surface import LightSample, Surface, dot, unit
+from pipeline.lighting.unlit import WHITE
+
+STRIPES = 20
+
+
+class GoochMetalParams(ToneParams):
+    model: Literal["gooch_metal"]
+    color: ColorField = WHITE
+    seed: int = Field(0, ge=0, le=2**63 - 1, description="seed of the stripe values")
+    axis: DirectionOrName("curvature") = Field(
+        (0.0, 1.0, 0.0), description="[x, y, z] in the object's frame, or curvature (minimum curvature direction)"
+    )
+    cool_warm: bool = Field(False, description="blend the banded colour from cool to warm as gooch does")
+
+
+def stripe_values(seed: int) -> np.ndarray:
+    """The twenty stripe brightnesses: uniform in [0, 0.5) from ``seed``, the first (facing the light) 1."""
+    s = np.random.default_rng(seed).uniform(0.0, 0.5, STRIPES)
+    s[0] = 1.0
+    return s
+
+
+BANDS_GLSL = f"""\
+float sp_band(vec3 n, vec3 l, vec3 a) {{
+  vec3 l_perp = sp_unit(l - a * dot(l, a));
+  vec3 n_perp = sp_unit(n - a * dot(n, a));
+  float y = dot(cross(l_perp, n_perp), a);
+  float x = dot(l_perp, n_perp);
+  float phi = (x == 0.0 && y == 0.0) ? 0.0 : atan(y, x);  // atan(0, 0) is undefined in GLSL
+  float k = mod(phi * {STRIPES / (2 * math.pi)!r}, {STRIPES}.0);
+  int i = int(floor(k)) % {STRIPES};
+  return mix(sp_stripes[i], sp_stripes[(i + 1) % {STRIPES}], k - floor(k));
+}}
+"""
+
+
+def reference_band(stripes: np.ndarray, n: np.ndarray, l: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """``s(φ)`` per row, ``(N, 1)``."""
+    l_perp = unit(l - a * dot(l, a))
+    n_perp = unit(n - a * dot(n, a))
+    phi = np.arctan2(dot(np.cross(l_perp, n_perp), a), dot(l_perp, n_perp))  # arctan2(0, 0) = 0
+    k = np.mod(phi * STRIPES / (2 * np.pi), STRIPES)
+    i = np.floor(k).astype(int) % STRIPES
+    return (1 - (k - np.floor(k))) * stripes[i] + (k - np.floor(k)) * stripes[(i + 1) % STRIPES]
+
+
+class GoochMetal(LightingModel):
+    name = "gooch_metal"
+    Params = GoochMetalParams
+    lights = "key"
+
+    def needs(self, params) -> frozenset[str]:
+        return frozenset({"color", "tangent"})
+
+    def tangent(self, params: GoochMetalParams) -> TangentField:
+        if params.axis == "curvature":
+            return TangentField("curvature_min")
+        return TangentField("vector", params.axis)
+
+    def glsl(self, params: GoochMetalParams, ambient_on: bool) -> str:
+        if params.cool_warm:
+            return (
+                BANDS_GLSL + TONE_GLSL
+                + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_tone(sp_band(s.n, L.l, s.t) * s.Cd, dot(s.n, L.l)); }\n"
+            )
+        return BANDS_GLSL + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_band(s.n, L.l, s.t) * s.Cd; }\n"
+
+    def uniforms(self, params: GoochMetalParams, color_space: str) -> dict:
+        values = {"sp_stripes": [float(c) for c in stripe_values(params.seed)]}
+        return values | tone_uniforms(params) if params.cool_warm else values
+
+    def reference_light(self, params, color_space, s: Surface, L: LightSample):
+        banded = reference_band(stripe_values(params.seed), s.n, L.l, s.t) * s.Cd
+        return reference_tone(params, banded, dot(s.n, L.l)) if params.cool_warm else banded

@@ -1,0 +1,92 @@
+"""measured: a MERL measured BRDF, looked up per light (Matusik et al. 2003; SPEC §4).
+
+``R = Σ E_i · π·f(l_i, v) · max(n·l_i, 0)``, ``f`` the table entry of the directions' bins
+(:mod:`pipeline.lighting.merl`); 0 where ``n·l <= 0`` or ``n·v <= 0``. A table of ``C/π``
+renders as lambert with colour ``C``. No ambient term. On the GPU the table is a float
+texture (180 × 8100 texels, GL_RGB32F, read with ``texelFetch``: bit-exact float32 entries).
+
+Parameters
+----------
+file : path
+    The MERL binary file, relative to the pipeline file. A missing or truncated file, or
+    one with other dimensions, is an input error naming it.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, ValidationInfo, field_validator
+
+from pipeline.config.types import StrictModel
+from pipeline.lighting import merl
+from pipeline.lighting.base import LightingModel, ShaderTexture
+from pipeline.lighting.surface import LightSample, Surface, dot
+
+TABLE = "sp_brdf"
+
+
+class MeasuredParams(StrictModel):
+    model: Literal["measured"]
+    file: str = Field(description="MERL binary BRDF file, relative to the pipeline file")
+
+    @field_validator("file")
+    @classmethod
+    def _readable(cls, value: str, info: ValidationInfo) -> str:
+        base = (info.context or {}).get("base_dir") or Path.cwd()
+        path = (Path(base) / value).resolve()
+        merl.read(path)  # MerlError (a ValueError) names the file and what is wrong with it
+        return str(path)
+
+    def table(self) -> np.ndarray:
+        return merl.read(self.file)
+
+
+LOOKUP_GLSL = f"""\
+vec3 sp_brdf_lookup(vec3 n, vec3 l, vec3 v) {{
+  vec3 h = normalize(l + v);
+  float theta_h = acos(clamp(dot(n, h), -1.0, 1.0));
+  float theta_d = acos(clamp(dot(l, h), -1.0, 1.0));
+  vec3 y = cross(n, h);
+  vec3 fallback = cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0));
+  y = length(y) > 1e-6 ? normalize(y) : normalize(fallback);
+  vec3 x = cross(y, h);
+  float phi_d = atan(dot(l, y), dot(l, x));
+  if (phi_d < 0.0) phi_d += {math.pi!r};
+  int i_h = clamp(int(floor({merl.THETA_H}.0 * sqrt(theta_h / {math.pi / 2!r}))), 0, {merl.THETA_H - 1});
+  int i_d = clamp(int(floor({merl.THETA_D}.0 * theta_d / {math.pi / 2!r})), 0, {merl.THETA_D - 1});
+  int i_p = clamp(int(floor({merl.PHI_D}.0 * phi_d / {math.pi!r})), 0, {merl.PHI_D - 1});
+  return texelFetch({TABLE}, ivec2(i_p, i_h * {merl.THETA_D} + i_d), 0).rgb;
+}}
+vec3 sp_light(sp_Surface s, sp_LightSample L) {{
+  float nl = dot(s.n, L.l), nv = dot(s.n, s.v);
+  if (nl <= 0.0 || nv <= 0.0) return vec3(0.0);
+  return L.E * {math.pi!r} * sp_brdf_lookup(s.n, L.l, s.v) * nl;
+}}
+"""
+
+
+class Measured(LightingModel):
+    name = "measured"
+    Params = MeasuredParams
+
+    def needs(self, params) -> frozenset[str]:
+        return frozenset()
+
+    def textures(self, params: MeasuredParams) -> tuple[ShaderTexture, ...]:
+        rows = params.table().reshape(merl.THETA_H * merl.THETA_D, merl.PHI_D, 3)
+        return (ShaderTexture(TABLE, rows.astype(np.float32)),)
+
+    def glsl(self, params: MeasuredParams, ambient_on: bool) -> str:
+        return LOOKUP_GLSL
+
+    def uniforms(self, params: MeasuredParams, color_space: str) -> dict:
+        return {}
+
+    def reference_light(self, params, color_space, s: Surface, L: LightSample):
+        nl, nv = dot(s.n, L.l), dot(s.n, s.v)
+        lit = (nl > 0) & (nv > 0)
+        f = merl.lookup(params.table(), s.n, L.l, s.v)
+        return np.where(lit, L.E * np.pi * f * nl, 0.0)

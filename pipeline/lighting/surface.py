@@ -1,0 +1,73 @@
+"""The records every lighting model reads: the surface point and one light sample.
+
+One surface record (STYLE.md, after three.js's ``GeometricContext`` and Mitsuba's
+``SurfaceInteraction``) in two twins: the GLSL struct ``sp_Surface`` and the NumPy
+:class:`Surface` over ``(N, …)`` arrays. Both always hold ``n`` (unit normal), ``p``
+(position) and ``v`` (unit, towards the viewer); the optional members exist only when the
+object's model asks for them (:data:`OPTIONAL_MEMBERS`), so a shader carries nothing its model
+does not read:
+
+- ``Cd``: the diffuse colour at the point (the material's colour today; per-point colours
+  from data arrays go here too),
+- ``t``: the model's direction field at the point (unit, not orthogonalised: the model
+  decides what to do with its normal part).
+
+A light sample is ``sp_LightSample {l, E}``: the unit direction towards the light and the
+irradiance colour arriving (SPEC §4), twin of :class:`LightSample`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Optional members of the surface record, by the name a model declares in ``needs``.
+OPTIONAL_MEMBERS = {"color": "vec3 Cd;", "tangent": "vec3 t;"}
+
+
+def surface_struct_glsl(needs: frozenset[str]) -> str:
+    """The GLSL declarations of ``sp_Surface`` (with only the members in ``needs``) and ``sp_LightSample``."""
+    members = "".join(f"  {decl}\n" for name, decl in OPTIONAL_MEMBERS.items() if name in needs)
+    return (
+        "struct sp_Surface {\n  vec3 n;\n  vec3 p;\n  vec3 v;\n" + members + "};\n"
+        "struct sp_LightSample {\n  vec3 l;\n  vec3 E;\n};\n"
+    )
+
+
+@dataclass
+class Surface:
+    """Float64 twin of ``sp_Surface``: rows are surface points, all vectors unit length."""
+
+    n: np.ndarray  # (N, 3)
+    p: np.ndarray  # (N, 3)
+    v: np.ndarray  # (N, 3)
+    Cd: np.ndarray | None = None  # (N, 3), when the model needs "color"
+    t: np.ndarray | None = None  # (N, 3), when the model needs "tangent"
+
+    def flipped(self) -> Surface:
+        """The same points seen from the other side (``n → −n``), for two-sided shading."""
+        return Surface(-self.n, self.p, self.v, self.Cd, self.t)
+
+    def select(self, mask: np.ndarray) -> Surface:
+        """The rows where ``mask`` is true."""
+        pick = lambda a: None if a is None else a[mask]  # noqa: E731
+        return Surface(self.n[mask], self.p[mask], self.v[mask], pick(self.Cd), pick(self.t))
+
+
+@dataclass
+class LightSample:
+    """Float64 twin of ``sp_LightSample``: ``l`` (N, 3) unit towards the light, ``E`` (N, 3) irradiance colour."""
+
+    l: np.ndarray
+    E: np.ndarray
+
+
+def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise dot product of ``(N, 3)`` arrays, shape ``(N, 1)``."""
+    return np.einsum("ij,ij->i", a, b)[:, None]
+
+
+def unit(a: np.ndarray) -> np.ndarray:
+    """Rows of ``a`` scaled to unit length; zero rows stay zero."""
+    length = np.linalg.norm(a, axis=1, keepdims=True)
+    return np.divide(a, length, out=np.zeros_like(a), where=length > 0)
