@@ -5,12 +5,15 @@ from dataclasses import replace
 
 import numpy as np
 import pyvista as pv
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkRenderer
+from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
 
 from pipeline.config import load_config
 from pipeline.errors import PipelineError, Problem
 from pipeline.shaders.binding import ShaderBinding
-from pipeline.shaders.compose import compose
+from pipeline.scene import MaterialInputError, with_tangent_field
+from pipeline.shaders.compose import TANGENT, compose
 
 
 def apply_material(
@@ -57,12 +60,52 @@ def apply_material(
         raise PipelineError([Problem("apply_material", "lights", message)])
     obj = cfg.objects[0]
     amb = cfg.ambient.intensity * cfg.ambient.color.values(color_space)
-    shader = compose(obj.material, cfg.lights, np.asarray(amb), two_sided, color_space, interpolation)
+    try:
+        shader = compose(obj.material, cfg.lights, np.asarray(amb), two_sided, color_space, interpolation)
+    except ValueError as exc:  # e.g. a key-light model with lights=[]
+        raise PipelineError([Problem("apply_material", "lights", str(exc))]) from None
+    if shader.textures and renderer is None:
+        raise PipelineError([Problem("apply_material", "renderer", f"{obj.material.model} needs renderer= to upload its table")])
+    if TANGENT in shader.attributes:
+        _add_tangent_field(actor, obj.material)
+    if shader.attributes or shader.textures:
+        _use_poly_data_mapper(actor)
     binding = ShaderBinding(actor, shader)
     if renderer is not None:
         _ensure_normals_passed(renderer)
         binding.attach(renderer)
     return binding
+
+
+def _add_tangent_field(actor: vtkActor, material) -> None:
+    """Compute the material's direction field as the ``Tangent`` point array of the actor's own mesh."""
+    source = actor.GetMapper().GetInput()
+    mesh = pv.wrap(source)  # a shallow copy: arrays added to it do not reach ``source``
+    if not isinstance(mesh, pv.PolyData):
+        raise PipelineError([Problem("apply_material", "material", "a tangent field from the mesh needs a PolyData actor")])
+    try:
+        tangent = with_tangent_field(mesh, material).point_data["Tangent"]
+    except MaterialInputError as exc:
+        raise PipelineError([Problem("apply_material", f"material.{exc.field}", str(exc))]) from None
+    array = numpy_to_vtk(np.ascontiguousarray(tangent, dtype=np.float32), deep=True)
+    array.SetName("Tangent")
+    source.GetPointData().AddArray(array)
+
+
+def _use_poly_data_mapper(actor: vtkActor) -> None:
+    """Vertex attributes and shader events need the ``vtkPolyDataMapper`` that draws: PyVista's
+    ``vtkDataSetMapper`` makes one only at its first render (FACTS.md), so it is swapped for a
+    ``vtkPolyDataMapper`` with the same settings and input."""
+    mapper = actor.GetMapper()
+    if isinstance(mapper, vtkPolyDataMapper):
+        return
+    mesh = mapper.GetInput()
+    if not isinstance(mesh, vtkPolyData):
+        raise PipelineError([Problem("apply_material", "actor", "this material needs an actor showing a PolyData mesh")])
+    poly_mapper = vtkPolyDataMapper()
+    poly_mapper.ShallowCopy(mapper)
+    poly_mapper.SetInputData(mesh)
+    actor.SetMapper(poly_mapper)
 
 
 def _ensure_normals_passed(renderer: vtkRenderer) -> None:
