@@ -79,7 +79,9 @@ def apply_material(
 
 def _add_tangent_field(actor: vtkActor, material) -> None:
     """Compute the material's direction field as the ``Tangent`` point array of the actor's own mesh."""
-    source = actor.GetMapper().GetInput()
+    mapper = actor.GetMapper()
+    mapper.Update()  # PyVista's mappers may read through a producer that has not run yet
+    source = mapper.GetInput()
     mesh = pv.wrap(source)  # a shallow copy: arrays added to it do not reach ``source``
     if not isinstance(mesh, pv.PolyData):
         raise PipelineError([Problem("apply_material", "material", "a tangent field from the mesh needs a PolyData actor")])
@@ -99,6 +101,7 @@ def _use_poly_data_mapper(actor: vtkActor) -> None:
     mapper = actor.GetMapper()
     if isinstance(mapper, vtkPolyDataMapper):
         return
+    mapper.Update()
     mesh = mapper.GetInput()
     if not isinstance(mesh, vtkPolyData):
         raise PipelineError([Problem("apply_material", "actor", "this material needs an actor showing a PolyData mesh")])

@@ -1,0 +1,133 @@
+"""gooch, gooch_metal, anisotropic and measured on the GPU against their float64 references.
+
+Phong interpolation of finely tessellated primitives against the exact ray-cast (sphere,
+cylinder, plane), CIEDE2000 over interior pixels (a 2-pixel silhouette band excluded).
+Measured on this machine (llvmpipe, 200×160): mean 0.000–0.014, p99 0.00–0.57, max ≤ 1.6 —
+8-bit rounding of float32 against float64. Bounds: mean ≤ 0.05 and p99 ≤ 1.0, about 3.5× and
+1.75× the worst case; a 2 % error in k_d, C_d or a tone coefficient moves the mean by
+0.2–0.7 and fails. Gouraud and flat are checked against the per-vertex / per-face mesh
+reference, and apply_material on a PyVista actor against the same scene's pixels.
+"""
+import numpy as np
+import pytest
+import pyvista as pv
+
+import pipeline
+from pipeline.lighting import merl
+from pipeline.reference import delta_e, render_reference
+from pipeline.reference_mesh import render_interpolated
+from tests._brdfs import lambert_table, difference_angle_table
+from tests.conftest import interior
+
+MEAN_BOUND, P99_BOUND = 0.05, 1.0
+
+KEY = {"name": "key", "type": "directional", "direction": [-1, -1, -1]}
+FILL = {"name": "fill", "type": "point", "position": [-2, 1, 2], "color": "lightyellow", "falloff": "inverse", "intensity": 2}
+SPHERE = {"primitive": "sphere", "radius": 1, "resolution": 160}
+CYLINDER = {"primitive": "cylinder", "radius": 0.7, "height": 2.2, "direction": [0, 1, 0], "capping": False, "resolution": 240}
+PLANE = {"primitive": "plane", "size": 2.4, "resolution": 8}
+NO_EDGES = {"silhouette": False, "crease": False}
+
+CASES = {
+    "gooch": (SPHERE, {"model": "gooch", "color": "tan"}, [KEY, FILL], {}),
+    "gooch_highlight": (SPHERE, {"model": "gooch", "color": "indianred", "specular": 0.6, "shininess": 24, "blue": 0.55,
+                                 "beta": 0.5}, [FILL, KEY], {}),
+    "gooch_metal_axis": (CYLINDER, {"model": "gooch_metal", "color": "lightsteelblue", "axis": [0, 1, 0], "seed": 4}, [KEY], {}),
+    "gooch_metal_curvature": (CYLINDER, {"model": "gooch_metal", "color": "gold", "axis": "curvature", "cool_warm": True},
+                              [KEY], {}),
+    "gooch_metal_sphere": (SPHERE, {"model": "gooch_metal", "color": "silver", "axis": [1, 1, 0]}, [KEY], {}),
+    "ward_sphere": (SPHERE, {"model": "anisotropic", "color": "steelblue", "specular": 0.5, "ambient": 1.0}, [KEY, FILL],
+                    {"ambient": {"intensity": 0.15}}),
+    "ward_cylinder": (CYLINDER, {"model": "anisotropic", "color": "silver", "metal": True, "specular": 0.6,
+                                 "tangent": "curvature", "roughness": [0.08, 0.4]}, [KEY], {}),
+    "ward_plane_u": (PLANE, {"model": "anisotropic", "color": "slategray", "specular": 0.8, "tangent": "u",
+                             "roughness": [0.3, 0.1]}, [{"type": "point", "position": [0.3, 0.4, 1.2]}],
+                     {"transform": {"rotate": [-40, 0, 0]}}),
+    "measured_lambert": (SPHERE, {"model": "measured", "file": "tan.binary"}, [KEY, FILL], {}),
+    "measured_angles": (SPHERE, {"model": "measured", "file": "angles.binary"}, [KEY], {}),
+}
+
+
+@pytest.fixture(scope="module")
+def tables(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("brdfs")
+    merl.write(folder / "tan.binary", lambert_table([0.82, 0.71, 0.55]))
+    merl.write(folder / "angles.binary", difference_angle_table())
+    return folder
+
+
+def scene_dict(case, tables, interpolation="phong", size=(200, 160)):
+    src, material, lights, extra = CASES[case]
+    material = dict(material)
+    if "file" in material:
+        material["file"] = str(tables / material["file"])
+    obj = {"source": src, "material": material, "edges": NO_EDGES, "interpolation": interpolation}
+    obj.update({k: v for k, v in extra.items() if k == "transform"})
+    spec = {"render": {"size": list(size), "background": "black"},
+            "camera": {"position": [0, 0.3, 4.8], "focal_point": [0, 0, 0]}, "lights": lights, "objects": [obj]}
+    spec.update({k: v for k, v in extra.items() if k == "ambient"})
+    return spec
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_gpu_matches_the_float64_reference(case, tables):
+    scene = pipeline.load(scene_dict(case, tables))
+    gpu = scene.render()
+    ref = render_reference(scene)
+    mask = interior(ref.object_index >= 0)
+    assert mask.sum() > 10000
+    de = delta_e(gpu, ref.pixels)[mask]
+    assert de.mean() <= MEAN_BOUND, f"mean dE {de.mean():.4f}"
+    assert np.percentile(de, 99) <= P99_BOUND, f"p99 dE {np.percentile(de, 99):.3f}"
+
+
+@pytest.mark.parametrize("interpolation", ["gouraud", "flat"])
+@pytest.mark.parametrize("case", ["gooch_highlight", "gooch_metal_curvature", "ward_sphere", "ward_plane_u", "measured_angles"])
+def test_vertex_and_face_shading_match_the_mesh_reference(case, interpolation, tables):
+    spec = scene_dict(case, tables, interpolation, size=(120, 96))
+    spec["objects"][0]["source"] = dict(spec["objects"][0]["source"], resolution=24)
+    scene = pipeline.load(spec)
+    gpu = scene.render().astype(int)
+    ref, raster = render_interpolated(scene)
+    diff = np.abs(gpu - ref.astype(int)).max(axis=2)
+    # Pixels whose centre lies on a shared triangle edge may go to either triangle: flat faces
+    # then differ there. Measured: at most 3 such pixels; elsewhere at most 1 level (float32).
+    assert (diff > 1).sum() <= (4 if interpolation == "flat" else 0)
+    assert np.percentile(diff[raster.face >= 0], 99) <= 1
+
+
+def test_a_table_of_c_over_pi_renders_as_lambert(tables):
+    lambert = scene_dict("measured_lambert", tables)
+    lambert["objects"][0]["material"] = {"model": "lambert", "color": [0.82, 0.71, 0.55], "ambient": 0}
+    measured = pipeline.load(scene_dict("measured_lambert", tables)).render().astype(int)
+    assert np.abs(measured - pipeline.load(lambert).render().astype(int)).max() <= 1
+
+
+def test_gooch_uses_the_key_light_only_in_the_objects_order(tables):
+    base = scene_dict("gooch", tables)
+    key_first = pipeline.load(base).render()
+    only_key = pipeline.load(dict(base, lights=[KEY])).render()
+    assert np.array_equal(key_first, only_key)  # the fill light changes nothing
+    fill_first = dict(base, objects=[dict(base["objects"][0], lights=["fill", "key"])])
+    assert np.abs(pipeline.load(fill_first).render().astype(int) - key_first).max() > 40
+
+
+@pytest.mark.parametrize("case", ["gooch_highlight", "gooch_metal_curvature", "ward_cylinder", "ward_plane_u", "measured_angles"])
+def test_apply_material_on_a_pyvista_actor_gives_the_scenes_pixels(case, tables):
+    spec = scene_dict(case, tables)
+    scene = pipeline.load(spec)
+    expected = scene.render()
+    mesh = scene.objects[0].mesh.copy()
+    mesh.point_data.pop("Tangent", None)  # apply_material computes its own from the actor's mesh
+    pl = pv.Plotter(off_screen=True, window_size=spec["render"]["size"])
+    pl.ren_win.SetMultiSamples(0)
+    pl.set_background("black")
+    actor = pl.add_mesh(mesh, show_scalar_bar=False)  # the mesh carries curvature arrays
+    actor.prop.interpolation = "phong"
+    material = spec["objects"][0]["material"]
+    pipeline.apply_material(actor, material, renderer=pl, lights=spec["lights"], ambient=spec.get("ambient"))
+    scene._set_camera(pl, scene.camera())
+    pl.ren_win.Render()
+    got = pl.screenshot(return_img=True)
+    pl.close()
+    assert np.abs(got.astype(int) - expected.astype(int)).max() <= 1
