@@ -22,6 +22,13 @@ def run_cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
     )
 
 
+@pytest.fixture(scope="session", autouse=True)
+def example_brdf_table():
+    """configs/measured_vs_analytic.yaml reads a table its script writes (35 MB: not committed)."""
+    if not (ROOT / "configs" / "brdfs" / "ward_steel.binary").exists():
+        subprocess.run([sys.executable, str(ROOT / "configs" / "brdfs" / "tabulate_ward.py")], check=True, timeout=300)
+
+
 def interior(mask: np.ndarray, margin: int = 2) -> np.ndarray:
     """Pixels at least ``margin`` pixels inside ``mask`` (silhouettes excluded)."""
     return ndimage.binary_erosion(mask, iterations=margin)
