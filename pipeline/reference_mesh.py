@@ -15,6 +15,8 @@ import numpy as np
 
 from filters import face_normals
 from pipeline.camera import Camera
+from pipeline.colormap import map_scalars, scalars
+from pipeline.lighting import get_model
 from pipeline.colors import encode_output
 from pipeline.reference import camera_rays, exact_tangents, shade, surface
 from pipeline.scene import Scene, SceneObject
@@ -124,7 +126,11 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
     v = _view_vectors(p, cam)
     if tangent is None:
         tangent = exact_tangents(obj, p, n)  # a constant vector field, or None when the model reads none
-    s = surface(obj, scene.color_space, p, n, v, tangent)
+    values = None
+    if obj.color_map is not None:  # Gouraud maps at the vertices, flat per face (exploded: corner 0)
+        values = scalars(np.asarray(obj.mesh.point_data[obj.color_map.array]), obj.color_map.component)
+        values = values[triangles[:, 0]] if obj.config.interpolation == "flat" else values
+    s = surface(obj, scene.color_space, p, n, v, tangent, values)
     # a vertex shader has no notion of facing: the normal is taken as given, and negated for the back
     front = shade(scene, obj, s, cam)
     back = shade(scene, obj, s.flipped(), cam) if two_sided else front
@@ -140,6 +146,12 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         vf = np.einsum("ik,ikc->ic", weights, front[corners])
         vb = np.einsum("ik,ikc->ic", weights, back[corners])
         values = np.where(use_back[:, None], vb, vf)
+    if obj.color_map is not None and get_model(obj.config.material.model).lights == "none":
+        # unlit has no lighting to interpolate: the scalar is interpolated and mapped per pixel, as on the GPU
+        vertex_scalars = scalars(np.asarray(obj.mesh.point_data[obj.color_map.array]), obj.color_map.component)
+        weights = r.bary_screen[hit] if obj.config.interpolation_space == "screen" else r.bary[hit]
+        per_pixel = np.einsum("ik,ik->i", weights, vertex_scalars[triangles[faces]])
+        values = map_scalars(obj.color_map, per_pixel, obj.scalar_range, scene.color_space)
     out[hit] = values
     return out
 

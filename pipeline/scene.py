@@ -10,6 +10,7 @@ from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper
 
 import filters
 from pipeline.camera import Camera, fit_camera
+from pipeline.colormap import ColorMap, array_problem, data_range
 from pipeline.config import LoadedConfig, load_config
 from pipeline.config.schema import ObjectConfig
 from pipeline.edges import SURFACE_OFFSET, edge_actors
@@ -31,10 +32,22 @@ class SceneObject:
     mesh: pv.PolyData
     lights: list[Light]
     matrix: np.ndarray  # object-to-world, already applied to ``mesh``
+    scalar_range: tuple[float, float] | None = None  # of the colour-by-data array, before flat's averaging
 
     @property
     def label(self) -> str:
         return self.config.name or f"objects[{self.index}]"
+
+    @property
+    def color_map(self) -> ColorMap | None:
+        """The material's colormap, when it colours the surface by an array."""
+        return color_map_of(self.config.material)
+
+
+def color_map_of(material) -> ColorMap | None:
+    model = get_model(material.model)
+    color = model.diffuse_color(material) if "color" in model.needs(material) else None
+    return color if isinstance(color, ColorMap) else None
 
 
 class Scene:
@@ -92,6 +105,11 @@ class Scene:
             mapper = vtkPolyDataMapper()
             mapper.SetInputData(obj.mesh)
             mapper.ScalarVisibilityOff()
+            if obj.color_map is not None:
+                per_fragment = obj.config.interpolation == "phong" or get_model(obj.config.material.model).lights == "none"
+                map_colors(mapper, obj.color_map, obj.mesh, obj.scalar_range, interpolate_before_map=per_fragment)
+                if obj.color_map.scalar_bar:
+                    pl.add_scalar_bar(title=obj.color_map.bar_title, mapper=mapper, color="black")
             actor = pv.Actor(mapper=mapper)
             actor.prop.interpolation = "phong"  # VTK passes normals to the vertex shader only when smooth
             pl.add_actor(actor, reset_camera=False, name=f"shadepipe-object-{obj.index}")  # names may repeat
@@ -138,7 +156,7 @@ def load(spec: str | Path | dict) -> Scene:
     objects = []
     for i, obj_cfg in enumerate(cfg.objects):
         try:
-            mesh = build_mesh(obj_cfg, loaded.base_dir)
+            mesh, scalar_range = build_mesh(obj_cfg, loaded.base_dir)
         except SourceError as exc:
             problems.append(loaded.problem(("objects", i, "source"), str(exc)))
             continue
@@ -154,7 +172,7 @@ def load(spec: str | Path | dict) -> Scene:
             message = f"{obj_cfg.material.model} shades from a key light (the first linked light), and no light reaches this object"
             problems.append(loaded.problem(where, message))
             continue
-        objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform)))
+        objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform), scalar_range))
     if problems:
         raise PipelineError(problems)
     return Scene(loaded, objects)
@@ -185,8 +203,11 @@ class FilterError(ValueError):
         super().__init__(message)
 
 
-def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
+def build_mesh(obj: ObjectConfig, base_dir: Path) -> tuple[pv.PolyData, tuple[float, float] | None]:
     """Source → transform (normals by the inverse transpose) → the object's filters → what shading needs.
+
+    Returns the mesh and, when the material colours by an array, that array's scalar range
+    (its ``range``, else its min/max before flat shading averages values per face).
 
     Smooth (gouraud, phong) lit objects get vertex normals if their filters left none; flat
     objects get exploded faces carrying face normals and centroids instead.
@@ -205,13 +226,42 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
         if mesh.n_cells == 0:
             raise FilterError(j, step.name, f"{step.name} left no faces (all were degenerate, repeated or merged away)")
     mesh = with_tangent_field(mesh, obj.material)
+    cmap = color_map_of(obj.material)
+    scalar_range = None
+    if cmap is not None:
+        problem = array_problem(cmap, mesh)
+        if problem:
+            raise MaterialInputError("color.array", problem)
+        scalar_range = data_range(cmap, mesh)  # before flat's averaging narrows it
+        if cmap.array not in mesh.point_data and obj.interpolation == "gouraud":
+            raise MaterialInputError("color.array", f"{cmap.array!r} is a cell array (one colour per face): "
+                                     "use interpolation flat or phong, not gouraud")
     if obj.interpolation == "flat":
-        return filters.explode_faces(mesh)  # face normals only: no vertex normals needed
+        mesh = filters.explode_faces(mesh)  # face normals only: no vertex normals needed
+        if cmap is not None and cmap.array not in mesh.point_data:  # a cell array: its face's value at each corner
+            mesh.point_data[cmap.array] = np.repeat(np.asarray(mesh.cell_data[cmap.array]), 3, axis=0)
+        return mesh, scalar_range
     if get_model(obj.material.model).lights != "none" and "Normals" not in mesh.point_data:
         mesh = filters.normals(mesh)
     if "Normals" in mesh.point_data:
         mesh.point_data.active_normals_name = "Normals"
-    return mesh
+    return mesh, scalar_range
+
+
+def map_colors(mapper: vtkPolyDataMapper, cmap: ColorMap, mesh: pv.PolyData, scalar_range, interpolate_before_map: bool) -> None:
+    """Let VTK map the array through the colormap: a colour texture interpolated per fragment
+    (the scalar interpolated before mapping), or per-vertex colours for the vertex stage."""
+    mapper.ScalarVisibilityOn()
+    if cmap.array in mesh.point_data:
+        mapper.SetScalarModeToUsePointFieldData()
+    else:
+        mapper.SetScalarModeToUseCellFieldData()
+    mapper.SelectColorArray(cmap.array)
+    mapper.SetLookupTable(cmap.lookup_table(scalar_range))
+    mapper.SetScalarRange(*scalar_range)
+    mapper.SetUseLookupTableScalarRange(True)
+    mapper.SetColorModeToMapScalars()
+    mapper.SetInterpolateScalarsBeforeMapping(interpolate_before_map)
 
 
 def with_tangent_field(mesh: pv.PolyData, material) -> pv.PolyData:

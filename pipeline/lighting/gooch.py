@@ -24,6 +24,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
+from pipeline.colormap import DiffuseColor
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, StrictModel
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.blinn_phong import BLINN_LOBE_GLSL, blinn_lobe
@@ -42,7 +43,7 @@ class ToneParams(StrictModel):
 
 class GoochParams(ToneParams):
     model: Literal["gooch"]
-    color: ColorField = WHITE
+    color: DiffuseColor = WHITE
     specular: float = Field(0.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_s of the white highlight (0: none)")
     shininess: float = Field(32.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="p")
     specular_color: ColorField = Field(WHITE, description="C_s")

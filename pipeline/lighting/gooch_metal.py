@@ -20,6 +20,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
+from pipeline.colormap import DiffuseColor
 from pipeline.config.types import ColorField, DirectionOrName
 from pipeline.lighting.base import LightingModel, TangentField
 from pipeline.lighting.gooch import TONE_GLSL, ToneParams, reference_tone, tone_uniforms
@@ -31,7 +32,7 @@ STRIPES = 20
 
 class GoochMetalParams(ToneParams):
     model: Literal["gooch_metal"]
-    color: ColorField = WHITE
+    color: DiffuseColor = WHITE
     seed: int = Field(0, ge=0, le=2**63 - 1, description="seed of the stripe values")
     axis: DirectionOrName("curvature") = Field(
         (0.0, 1.0, 0.0), description="[x, y, z] in the object's frame, or curvature (minimum curvature direction)"

@@ -18,6 +18,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
+from pipeline.colormap import DiffuseColor
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, StrictModel
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.surface import LightSample, Surface, dot
@@ -31,7 +32,7 @@ DIFFUSE_GLSL = "vec3 sp_diffuse(sp_Surface s, sp_LightSample L) { return L.E * s
 
 class LambertParams(StrictModel):
     model: Literal["lambert"]
-    color: ColorField = WHITE
+    color: DiffuseColor = WHITE
     ambient: float = Field(0.1, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_a")
     diffuse: float = Field(1.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_d")
 

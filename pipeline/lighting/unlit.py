@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Literal
 
 from pipeline.colors import parse_color
+from pipeline.colormap import DiffuseColor
 from pipeline.config.types import ColorField, StrictModel
 from pipeline.lighting.base import LightingModel
 
@@ -18,7 +19,7 @@ WHITE = parse_color("white")
 
 class UnlitParams(StrictModel):
     model: Literal["unlit"]
-    color: ColorField = WHITE
+    color: DiffuseColor = WHITE
 
 
 class Unlit(LightingModel):

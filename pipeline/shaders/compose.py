@@ -32,12 +32,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from pipeline.colormap import ColorMap
 from pipeline.lighting import get_model
 from pipeline.lighting.base import ShaderTexture
 from pipeline.lighting.surface import surface_struct_glsl
 from pipeline.lights import Light
 from pipeline.lights.base import to_frame, vec3
-from pipeline.shaders.snippets import SRGB_ENCODE_GLSL
+from pipeline.shaders.snippets import SRGB_DECODE_GLSL, SRGB_ENCODE_GLSL
 
 
 @dataclass(frozen=True)
@@ -152,16 +153,19 @@ def compose(
     lights = handed_lights(model, lights)
     needs = model.needs(material)
     uniforms = dict(model.uniforms(material, color_space))
-    if "color" in needs:
+    mapped = "color" in needs and isinstance(model.diffuse_color(material), ColorMap)
+    if "color" in needs and not mapped:
         uniforms["sp_Cd"] = vec3(model.diffuse_color(material).values(color_space))
     if model.reads_ambient(material, ambient_on):
         uniforms["sp_ambient"] = vec3(ambient_rgb)
     for i, light in enumerate(lights):
         uniforms |= light.static_uniforms(i, color_space)
     parts = _Parts(model, material, needs, lights, interpolation, interpolation_space, two_sided, object_matrix)
+    if mapped:
+        parts.map_colors(color_space, in_vertex_stage=model.lights != "none" and interpolation != "phong")
     out_dec, out_impl = _output(color_space)
     header = f"  // shadepipe: {model.name}, {len(lights)} light(s), {interpolation} ({interpolation_space}), {color_space}\n"
-    shade = surface_struct_glsl(needs) + _UNIT_GLSL + _shade_function(model, material, lights, ambient_on)
+    shade = surface_struct_glsl(needs) + _UNIT_GLSL + parts.decode + _shade_function(model, material, lights, ambient_on)
     common = dict(uniforms=uniforms, lights=lights, textures=model.textures(material), tangent_vector=parts.tangent_vector)
 
     if model.lights == "none":  # unlit: no normals, positions or varyings at all
@@ -183,6 +187,7 @@ class _Parts:
         self.qualifier = _QUALIFIER[space]
         self.samplers = "".join(f"uniform sampler2D {t.name};\n" for t in model.textures(material))
         self.color_line = "  s.Cd = sp_Cd;\n" if "color" in needs else ""
+        self.decode = ""
         self.tangent_vector = None
         self.tangent_attribute = False
         if "tangent" in needs:
@@ -193,6 +198,15 @@ class _Parts:
                 self.tangent_vector = vec3(d / np.linalg.norm(d))
             else:
                 self.tangent_attribute = True
+
+    def map_colors(self, color_space: str, in_vertex_stage: bool) -> None:
+        """``s.Cd`` from VTK's mapped colours (sRGB-encoded): its vertex colours where the vertex
+        stage shades, the colour it computed for the fragment (``diffuseColor``) otherwise."""
+        mapped = "scalarColor.rgb" if in_vertex_stage else "diffuseColor"
+        if color_space == "linear":
+            self.decode = SRGB_DECODE_GLSL
+            mapped = f"sp_decode_srgb({mapped})"
+        self.color_line = f"  s.Cd = {mapped};\n"
 
     def attributes(self) -> tuple[VertexAttribute, ...]:
         flat = (CENTROID,) if self.interpolation == "flat" else ()

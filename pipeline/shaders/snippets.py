@@ -16,3 +16,12 @@ vec3 sp_encode_srgb(vec3 c) {
   return mix(hi, lo, vec3(lessThanEqual(c, vec3(0.0031308))));
 }
 """
+
+# IEC 61966-2-1 sRGB decoding of mapped colours (VTK hands them over encoded, as its colormaps store them).
+SRGB_DECODE_GLSL = """\
+vec3 sp_decode_srgb(vec3 c) {
+  vec3 lo = c / 12.92;
+  vec3 hi = pow((c + 0.055) / 1.055, vec3(2.4));
+  return mix(hi, lo, vec3(lessThanEqual(c, vec3(0.04045))));
+}
+"""

@@ -1,0 +1,140 @@
+"""Colour by data (SPEC §3a): a point or cell array, looked up in a colormap, as ``C_d``.
+
+The scalar is interpolated across each face, then mapped: entry ``⌊(s − lo)/(hi − lo)·N⌋``
+clamped to ``[0, N − 1]`` of the colormap sampled at N evenly spaced points (matplotlib's
+names, through PyVista's lookup tables), 8-bit as VTK stores it; NaN takes ``nan_color``.
+The entry is sRGB-encoded: the shader decodes it (linear mode) before shading. VTK does the
+mapping on the GPU path (its colour texture when interpolating before mapping, its vertex
+colours for Gouraud and flat); :func:`map_scalars` is the same lookup in float64 for the
+reference.
+"""
+from __future__ import annotations
+
+from typing import Annotated, Literal, Union
+
+import numpy as np
+import pyvista as pv
+from pydantic import Discriminator, Field, Tag, field_validator
+
+from pipeline.colors import Color, parse_color, srgb_to_linear
+from pipeline.config.types import ColorField, StrictModel
+
+GRAY = parse_color("gray")
+
+
+class ScalarBar(StrictModel):
+    title: str | None = Field(None, description="default: the array's name")
+
+
+class ColorMap(StrictModel):
+    """``color: {array: NAME, cmap: viridis, ...}``: colour a surface by one of its arrays."""
+
+    array: str = Field(description="point or cell array of the mesh")
+    cmap: str = Field("viridis", description="a matplotlib colormap name")
+    range: tuple[float, float] | None = Field(None, strict=False, description="[lo, hi]; omitted = the array's min/max")
+    component: Literal["magnitude", 0, 1, 2] = Field("magnitude", description="for vector arrays")
+    n_colors: int = Field(256, ge=2, le=65536, description="N, the colormap's number of entries")
+    nan_color: Color = Field(GRAY, description="the colour of NaN values")
+    scalar_bar: bool | ScalarBar = Field(False, description="draw PyVista's scalar bar of the unlit colormap")
+
+    @field_validator("nan_color", mode="before")
+    @classmethod
+    def _colour(cls, value):
+        return parse_color(value)
+
+    @field_validator("cmap")
+    @classmethod
+    def _known(cls, value: str) -> str:
+        try:
+            pv.LookupTable(value, n_values=2)
+        except (ValueError, KeyError) as exc:
+            raise ValueError(f"unknown colormap {value!r} (matplotlib's names, e.g. viridis, coolwarm)") from exc
+        return value
+
+    @field_validator("range")
+    @classmethod
+    def _increasing(cls, value):
+        if value is not None and not (np.isfinite(value).all() and value[0] < value[1]):
+            raise ValueError(f"range must be two finite numbers lo < hi, got {list(value)}")
+        return value
+
+    @property
+    def bar_title(self) -> str:
+        return self.scalar_bar.title if isinstance(self.scalar_bar, ScalarBar) and self.scalar_bar.title else self.array
+
+    def lookup_table(self, scalar_range: tuple[float, float]) -> pv.LookupTable:
+        lut = pv.LookupTable(self.cmap, n_values=self.n_colors)
+        lut.scalar_range = scalar_range
+        lut.nan_color = self.nan_color.written
+        if self.component == "magnitude":
+            lut.SetVectorModeToMagnitude()
+        else:
+            lut.SetVectorModeToComponent()
+            lut.SetVectorComponent(self.component)
+        return lut
+
+    def entries(self) -> np.ndarray:
+        """The N sRGB-encoded entries as VTK stores them (8 bits), ``(N, 3)`` in 0..1."""
+        return np.asarray(pv.LookupTable(self.cmap, n_values=self.n_colors).values[:, :3], dtype=np.float64) / 255.0
+
+
+def scalars(values: np.ndarray, component) -> np.ndarray:
+    """The scalar of each row: the value itself, a vector's magnitude, or one component."""
+    values = np.asarray(values, dtype=np.float64)
+    if values.ndim == 1:
+        return values
+    if component == "magnitude":
+        return np.linalg.norm(values, axis=1)
+    return values[:, component]
+
+
+def map_scalars(cmap: ColorMap, s: np.ndarray, scalar_range: tuple[float, float], color_space: str) -> np.ndarray:
+    """``C_d`` ``(N, 3)`` in the shading colour space for scalars ``s`` (float64 reference lookup)."""
+    lo, hi = scalar_range
+    n = cmap.n_colors
+    index = np.clip(np.floor((np.nan_to_num(s, nan=lo) - lo) / (hi - lo) * n), 0, n - 1).astype(int)
+    encoded = cmap.entries()[index]
+    encoded[np.isnan(s)] = cmap.nan_color.pixel() / 255.0
+    return srgb_to_linear(encoded) if color_space == "linear" else encoded
+
+
+def array_problem(cmap: ColorMap, mesh: pv.DataSet) -> str | None:
+    """Why ``mesh`` cannot be coloured by ``cmap`` (missing array, wrong component, no values), or None."""
+    names = list(mesh.point_data.keys()) + [n for n in mesh.cell_data.keys() if n not in mesh.point_data]
+    have = ", ".join(names) or "none"
+    if cmap.array not in mesh.point_data and cmap.array not in mesh.cell_data:
+        return f"the mesh has no point or cell array {cmap.array!r}; its arrays: {have}"
+    values = np.asarray(mesh.point_data[cmap.array] if cmap.array in mesh.point_data else mesh.cell_data[cmap.array])
+    if values.dtype.kind not in "fiub":
+        return f"array {cmap.array!r} is not numeric ({values.dtype})"
+    width = 1 if values.ndim == 1 else values.shape[1]
+    if cmap.component != "magnitude" and cmap.component >= width:
+        return f"array {cmap.array!r} has {width} component(s); component {cmap.component} does not exist"
+    s = scalars(values, cmap.component)
+    finite = s[np.isfinite(s)]
+    if finite.size == 0:
+        return f"array {cmap.array!r} has no finite values"
+    if cmap.range is None and finite.min() == finite.max():
+        return f"array {cmap.array!r} is {finite.min():g} everywhere: give range: [lo, hi]"
+    return None
+
+
+def data_range(cmap: ColorMap, mesh: pv.DataSet) -> tuple[float, float]:
+    """``cmap.range``, or the finite min/max of the array's scalars on ``mesh``."""
+    if cmap.range is not None:
+        return cmap.range
+    values = mesh.point_data[cmap.array] if cmap.array in mesh.point_data else mesh.cell_data[cmap.array]
+    s = scalars(values, cmap.component)
+    s = s[np.isfinite(s)]
+    return float(s.min()), float(s.max())
+
+
+def _diffuse_tag(value) -> str:
+    return "map" if isinstance(value, (dict, ColorMap)) and (isinstance(value, ColorMap) or "array" in value) else "color"
+
+
+#: A material's diffuse colour: a colour, or a colormap of one of the mesh's arrays.
+DiffuseColor = Annotated[
+    Union[Annotated[ColorMap, Tag("map")], Annotated[ColorField, Tag("color")]],
+    Discriminator(_diffuse_tag),
+]
