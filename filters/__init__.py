@@ -1,9 +1,16 @@
 """Mesh filters: each takes a ``pyvista.PolyData`` and returns a new one, never mutating its input."""
 from filters.clean import clean
+from filters.contour import contour
 from filters.curvature import curvature
 from filters.explode import explode_faces, face_normals
 from filters.normals import normals
+from filters.smooth import smooth
+from filters.surface import elevation, extract_surface
 from filters.tangents import texture_tangents
+from filters.threshold import threshold
 from filters.transform import transform
 
-__all__ = ["clean", "curvature", "explode_faces", "face_normals", "normals", "texture_tangents", "transform"]
+__all__ = [
+    "clean", "contour", "curvature", "elevation", "explode_faces", "extract_surface", "face_normals", "normals",
+    "smooth", "texture_tangents", "threshold", "transform",
+]

@@ -12,14 +12,14 @@ import filters
 from pipeline.camera import Camera, fit_camera
 from pipeline.colormap import ColorMap, array_problem, data_range
 from pipeline.config import LoadedConfig, load_config
-from pipeline.config.schema import ObjectConfig
+from pipeline.config.schema import DATASET_FILTERS, ObjectConfig
 from pipeline.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError
 from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader, compose
-from pipeline.sources import SourceError, load_source
+from pipeline.sources import SourceError, is_volume, load_source, prepared_surface, surface_of
 from pipeline.transforms import is_identity, object_matrix
 
 
@@ -215,16 +215,24 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> tuple[pv.PolyData, tuple[fl
     Filters run in world space, so ``clean``'s tolerance is in world units and creases are
     judged on the shape the user sees.
     """
-    mesh = load_source(obj.source, base_dir)
+    data = load_source(obj.source, base_dir)
+    steps = list(enumerate(obj.filters))
+    while not isinstance(data, pv.PolyData):  # a grid or volume: its first filters make the surface
+        if steps and steps[0][1].name in DATASET_FILTERS:
+            data = _run_filter(*steps.pop(0), data)
+        elif is_volume(data):
+            raise SourceError(
+                f"an image volume ({' x '.join(map(str, data.dimensions))} samples) has no surface to shade: add a "
+                f"filter that makes one first, e.g. {{contour: {{array: NAME, values: [...]}}}} (its arrays: "
+                f"{', '.join(data.point_data.keys()) or 'none'})"
+            )
+        else:
+            data = surface_of(data)
+    mesh = prepared_surface(data)
     if not is_identity(obj.transform):
         mesh = filters.transform(mesh, object_matrix(obj.transform))
-    for j, step in enumerate(obj.filters):
-        try:
-            mesh = getattr(filters, step.name)(mesh, **step.params.model_dump())
-        except ValueError as exc:  # the filter refusing its input
-            raise FilterError(j, step.name, str(exc)) from None
-        if mesh.n_cells == 0:
-            raise FilterError(j, step.name, f"{step.name} left no faces (all were degenerate, repeated or merged away)")
+    for j, step in steps:
+        mesh = _run_filter(j, step, mesh)
     mesh = with_tangent_field(mesh, obj.material)
     cmap = color_map_of(obj.material)
     scalar_range = None
@@ -246,6 +254,20 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> tuple[pv.PolyData, tuple[fl
     if "Normals" in mesh.point_data:
         mesh.point_data.active_normals_name = "Normals"
     return mesh, scalar_range
+
+
+def _run_filter(j: int, step, data: pv.DataSet) -> pv.DataSet:
+    """Filter ``j`` of an object on ``data``: a grid result becomes its surface (later filters and
+    shading want one); a refusal or an empty result is a :class:`FilterError` naming the entry."""
+    try:
+        out = getattr(filters, step.name)(data, **step.params.model_dump())
+        if isinstance(data, pv.PolyData) and not isinstance(out, pv.PolyData):
+            out = prepared_surface(surface_of(out))
+    except (ValueError, SourceError) as exc:  # the filter refusing its input
+        raise FilterError(j, step.name, str(exc)) from None
+    if out.n_cells == 0:
+        raise FilterError(j, step.name, f"{step.name} left no faces (all were degenerate, repeated or merged away)")
+    return out
 
 
 def map_colors(mapper: vtkPolyDataMapper, cmap: ColorMap, mesh: pv.PolyData, scalar_range, interpolate_before_map: bool) -> None:

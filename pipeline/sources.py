@@ -10,13 +10,20 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOLegacy import vtkDataSetReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import (
+    vtkXMLImageDataReader,
+    vtkXMLMultiBlockDataReader,
+    vtkXMLPolyDataReader,
+    vtkXMLRectilinearGridReader,
+    vtkXMLStructuredGridReader,
+    vtkXMLUnstructuredGridReader,
+)
 
 from pipeline.config import schema
 from pipeline.vtk_messages import captured_vtk_messages, message_text
 
-#: Mesh file extensions read, by PyVista's VTK readers.
-MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".vtk", ".vtp", ".off")
+#: Mesh and dataset file extensions read, by VTK's readers (.off through pymeshlab).
+MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".vtk", ".vtp", ".vtu", ".vts", ".vtr", ".vti", ".vtm", ".off")
 
 
 class SourceError(ValueError):
@@ -61,8 +68,10 @@ def resolve_mesh_path(src: schema.MeshFile, base_dir: Path) -> Path:
     return Path(next(iter(spec.submodule_search_locations))) / src.file
 
 
-def read_mesh(path: Path) -> pv.PolyData:
-    """Read a mesh file as surface ``PolyData``; raise :class:`SourceError` with the reason."""
+def read_mesh(path: Path) -> pv.DataSet:
+    """Read a mesh or dataset file (a multiblock file's blocks combined); raise
+    :class:`SourceError` with the reason. Grids and volumes are returned as they are: the
+    object's filters, or :func:`surface_of`, turn them into a surface."""
     if path.suffix.lower() not in MESH_EXTENSIONS:
         raise SourceError(f"unsupported mesh format {path.suffix!r}; expected one of {', '.join(MESH_EXTENSIONS)}")
     if not path.is_file():
@@ -73,8 +82,8 @@ def read_mesh(path: Path) -> pv.PolyData:
             mesh = _read_off(path) if suffix == ".off" else _read_vtk(path, suffix)
         except Exception as exc:  # pymeshlab raises its own kinds; all mean an unreadable file
             raise SourceError(f"cannot read mesh file {path}: {exc}") from None
-    if not isinstance(mesh, pv.PolyData):
-        mesh = mesh.extract_surface(algorithm=None)
+    if isinstance(mesh, pv.MultiBlock):
+        mesh = mesh.combine(merge_points=False) if mesh.n_blocks else pv.PolyData()
     if vtk_messages and mesh.n_points == 0:
         # A VTK reader that failed leaves an empty output and an error message.
         raise SourceError(f"cannot read mesh file {path}: {message_text(vtk_messages[0]).splitlines()[0]}")
@@ -87,6 +96,11 @@ _VTK_READERS = {
     ".stl": vtkSTLReader,
     ".vtk": vtkDataSetReader,
     ".vtp": vtkXMLPolyDataReader,
+    ".vtu": vtkXMLUnstructuredGridReader,
+    ".vts": vtkXMLStructuredGridReader,
+    ".vtr": vtkXMLRectilinearGridReader,
+    ".vti": vtkXMLImageDataReader,
+    ".vtm": vtkXMLMultiBlockDataReader,
 }
 
 
@@ -113,8 +127,12 @@ def _read_off(path: Path) -> pv.PolyData:
 def check_mesh(mesh: pv.PolyData) -> None:
     """Refuse meshes that cannot be shaded: no faces, faces naming points that do not exist
     (VTK filters would read past the point array and crash), non-finite coordinates."""
-    if mesh.n_points == 0 or len(mesh.faces) == 0:
+    if mesh.n_points == 0 or mesh.n_cells == 0:
         raise SourceError("the mesh is empty (no faces)")
+    if mesh.GetPolys().GetNumberOfCells() + mesh.GetStrips().GetNumberOfCells() == 0:
+        kinds = " and ".join(k for k, n in (("lines", mesh.n_lines), ("points", mesh.n_verts)) if n)
+        raise SourceError(f"the mesh has only {kinds}, and shadepipe shades surfaces: "
+                          "make one first (e.g. PyVista's tube() for lines, delaunay_2d() or a contour for points)")
     for kind, cells in (("face", mesh.GetPolys()), ("strip", mesh.GetStrips()), ("line", mesh.GetLines()), ("vertex", mesh.GetVerts())):
         ids = vtk_to_numpy(cells.GetConnectivityArray()) if cells.GetNumberOfCells() else np.empty(0, dtype=np.int64)
         if ids.size and (ids.min() < 0 or ids.max() >= mesh.n_points):
@@ -132,9 +150,32 @@ def check_faces_have_area(mesh: pv.PolyData) -> None:
         raise SourceError(f"all {len(p)} faces of the mesh have zero area")
 
 
-def load_source(src, base_dir: Path) -> pv.PolyData:
-    """The mesh of an object's ``source``, checked; raise :class:`SourceError` for bad input."""
+def is_volume(data: pv.DataSet) -> bool:
+    """An image or rectilinear volume (3D cells): its surface would be its bounding box."""
+    return isinstance(data, (pv.ImageData, pv.RectilinearGrid)) and all(d > 1 for d in data.dimensions)
+
+
+def surface_of(data: pv.DataSet) -> pv.PolyData:
+    """The outer surface of a grid (as PyVista's ``add_mesh`` shows it), its arrays kept."""
+    return data.extract_surface(pass_pointid=False, pass_cellid=False)
+
+
+def load_source(src, base_dir: Path) -> pv.DataSet:
+    """The data of an object's ``source``: a checked surface mesh, or a grid or volume for the
+    object's filters; raise :class:`SourceError` for bad input."""
     mesh = read_mesh(resolve_mesh_path(src, base_dir)) if isinstance(src, schema.MeshFile) else build_primitive(src)
+    if not isinstance(mesh, pv.PolyData):
+        if mesh.n_points == 0 or mesh.n_cells == 0:
+            raise SourceError("the dataset is empty (no cells)")
+        bad = int(np.count_nonzero(~np.isfinite(np.asarray(mesh.points)).all(axis=1)))
+        if bad:
+            raise SourceError(f"the dataset has {bad} point(s) with non-finite coordinates")
+        return mesh
+    return prepared_surface(mesh)
+
+
+def prepared_surface(mesh: pv.PolyData) -> pv.PolyData:
+    """A surface checked and made of triangles only, with unit normals if it brings normals."""
     check_mesh(mesh)
     if mesh.n_lines or mesh.n_verts or mesh.n_strips or not mesh.is_all_triangles:
         # Only faces are shaded: lines and vertices would otherwise get the lighting shader too.

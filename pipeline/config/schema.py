@@ -98,7 +98,9 @@ class Plane(StrictModel):
 
 
 class MeshFile(StrictModel):
-    file: str = Field(description="mesh path (.ply .obj .stl .vtk .vtp .off), relative to the pipeline file")
+    file: str = Field(
+        description="mesh or dataset path (.ply .obj .stl .off .vtk .vtp .vtu .vts .vtr .vti .vtm), relative to the pipeline file"
+    )
     package: str | None = Field(
         None, description="read `file` from inside this installed Python package (e.g. pyvista)"
     )
@@ -158,7 +160,39 @@ class CurvatureParams(StrictModel):
     """No parameters: principal curvatures and directions (filters.curvature)."""
 
 
-FILTERS: dict[str, type[StrictModel]] = {"clean": CleanParams, "normals": NormalsParams, "curvature": CurvatureParams}
+class ContourParams(StrictModel):
+    array: str = Field(description="point array of the data (a volume, a grid or a surface)")
+    values: list[Annotated[float, Field(allow_inf_nan=False)]] = Field(min_length=1, max_length=256, description="isovalues")
+
+
+class ThresholdParams(StrictModel):
+    array: str = Field(description="point or cell array")
+    range: tuple[Annotated[float, Field(allow_inf_nan=False)], Annotated[float, Field(allow_inf_nan=False)]] = Field(
+        strict=False, description="[lo, hi]: cells whose values lie in it are kept"
+    )
+
+
+class ExtractSurfaceParams(StrictModel):
+    """No parameters: the outer surface of a grid (filters.extract_surface)."""
+
+
+class SmoothParams(StrictModel):
+    iterations: int = Field(20, ge=1, le=10000)
+    pass_band: float = Field(0.1, gt=0, le=2, allow_inf_nan=False, description="smaller smooths more")
+
+
+class ElevationParams(StrictModel):
+    low: Vec3 = Field(description="where elevation is 0")
+    high: Vec3 = Field(description="where elevation is 1")
+
+
+FILTERS: dict[str, type[StrictModel]] = {
+    "clean": CleanParams, "normals": NormalsParams, "curvature": CurvatureParams, "contour": ContourParams,
+    "threshold": ThresholdParams, "extract_surface": ExtractSurfaceParams, "smooth": SmoothParams,
+    "elevation": ElevationParams,
+}
+#: Filters that take any dataset (volumes, grids) and so may come before it is a surface.
+DATASET_FILTERS = ("contour", "threshold", "extract_surface")
 
 
 class FilterStep(StrictModel):
@@ -167,6 +201,11 @@ class FilterStep(StrictModel):
     clean: CleanParams | None = None
     normals: NormalsParams | None = None
     curvature: CurvatureParams | None = None
+    contour: ContourParams | None = None
+    threshold: ThresholdParams | None = None
+    extract_surface: ExtractSurfaceParams | None = None
+    smooth: SmoothParams | None = None
+    elevation: ElevationParams | None = None
 
     @model_validator(mode="before")
     @classmethod

@@ -1,0 +1,20 @@
+"""Looking up a dataset's arrays by name, with errors that list what the dataset has."""
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+
+
+def array_names(data: pv.DataSet) -> str:
+    names = list(data.point_data.keys()) + [n for n in data.cell_data.keys() if n not in data.point_data]
+    return ", ".join(names) or "none"
+
+
+def point_array(data: pv.DataSet, name: str) -> np.ndarray:
+    """The point array ``name`` (a cell array is first averaged to the points); ``ValueError``
+    listing the dataset's arrays when there is none."""
+    if name in data.point_data:
+        return np.asarray(data.point_data[name])
+    if name in data.cell_data:
+        return np.asarray(data.cell_data_to_point_data().point_data[name])
+    raise ValueError(f"no point or cell array {name!r}; the data has: {array_names(data)}")
