@@ -157,7 +157,7 @@ def is_volume(data: pv.DataSet) -> bool:
 
 def surface_of(data: pv.DataSet) -> pv.PolyData:
     """The outer surface of a grid (as PyVista's ``add_mesh`` shows it), its arrays kept."""
-    return data.extract_surface(pass_pointid=False, pass_cellid=False)
+    return data.extract_surface(pass_pointid=False, pass_cellid=False, algorithm="dataset_surface")
 
 
 def load_source(src, base_dir: Path) -> pv.DataSet:

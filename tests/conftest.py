@@ -23,10 +23,11 @@ def run_cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
 
 
 @pytest.fixture(scope="session", autouse=True)
-def example_brdf_table():
-    """configs/measured_vs_analytic.yaml reads a table its script writes (35 MB: not committed)."""
-    if not (ROOT / "configs" / "brdfs" / "ward_steel.binary").exists():
-        subprocess.run([sys.executable, str(ROOT / "configs" / "brdfs" / "tabulate_ward.py")], check=True, timeout=300)
+def example_data():
+    """Some examples read files their scripts write (not committed): a 35 MB BRDF table, data sets."""
+    for made, script in (("brdfs/ward_steel.binary", "brdfs/tabulate_ward.py"), ("data/blobs.vti", "data/make_data.py")):
+        if not (ROOT / "configs" / made).exists():
+            subprocess.run([sys.executable, str(ROOT / "configs" / script)], check=True, timeout=300)
 
 
 def interior(mask: np.ndarray, margin: int = 2) -> np.ndarray:
