@@ -29,6 +29,9 @@ def apply_material(
 ) -> ShaderBinding:
     """Shade ``actor`` with a shadepipe ``material`` (a pipeline file's ``material:`` mapping).
 
+    An actor that shows scalars (``add_mesh(..., scalars=...)``) keeps its colours: the colours
+    its own lookup table and range map become ``C_d``.
+
     ``lights`` and ``ambient`` are written as in a pipeline file; without ``lights`` the actor
     is lit by one camera-frame headlight. World-frame lights need ``renderer`` (a
     ``vtkRenderer`` or ``pyvista.Plotter``), whose camera moves them into view space every
@@ -60,8 +63,13 @@ def apply_material(
         raise PipelineError([Problem("apply_material", "lights", message)])
     obj = cfg.objects[0]
     amb = cfg.ambient.intensity * cfg.ambient.color.values(color_space)
+    mapper = actor.GetMapper()
+    shows_scalars = bool(mapper.GetScalarVisibility()) and _has_scalars(mapper)
+    if shows_scalars and interpolation == "gouraud":
+        mapper.SetInterpolateScalarsBeforeMapping(False)  # Gouraud maps at the vertices: VTK's vertex colours
     try:
-        shader = compose(obj.material, cfg.lights, np.asarray(amb), two_sided, color_space, interpolation)
+        shader = compose(obj.material, cfg.lights, np.asarray(amb), two_sided, color_space, interpolation,
+                         mapped_colors=shows_scalars)
     except ValueError as exc:  # e.g. a key-light model with lights=[]
         raise PipelineError([Problem("apply_material", "lights", str(exc))]) from None
     if shader.textures and renderer is None:
@@ -75,6 +83,17 @@ def apply_material(
         _ensure_normals_passed(renderer)
         binding.attach(renderer)
     return binding
+
+
+def _has_scalars(mapper) -> bool:
+    """Whether the mapper colours its input by an array (PyVista's ``add_mesh(scalars=...)``)."""
+    mapper.Update()
+    data = mapper.GetInput()
+    if data is None:
+        return False
+    if mapper.GetArrayName():
+        return True
+    return data.GetPointData().GetScalars() is not None or data.GetCellData().GetScalars() is not None
 
 
 def _add_tangent_field(actor: vtkActor, material) -> None:

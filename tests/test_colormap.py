@@ -139,3 +139,32 @@ def test_scalar_bar_shows_the_unlit_colormap():
     entries = {tuple(e) for e in pv.LookupTable("viridis", n_values=256).values[:, :3]}
     bar = {tuple(p) for p in b[-40:].reshape(-1, 3)}
     assert len(bar & entries) > 40  # the bar is drawn in the colormap's own (unlit) entries
+
+
+@pytest.mark.parametrize("interpolation", ["phong", "gouraud"])
+def test_apply_material_keeps_the_actors_scalar_colours(interpolation):
+    """display mode, lambert under a headlight: VTK's own lighting of the same coloured actor, to one level."""
+    mesh = pv.Sphere(theta_resolution=60, phi_resolution=60)
+    mesh.point_data["z"] = mesh.points[:, 2]
+
+    def shot(apply: bool):
+        pl = pv.Plotter(off_screen=True, window_size=(160, 120), lighting="none")
+        pl.add_light(pv.Light(light_type="headlight"))
+        pl.ren_win.SetMultiSamples(0)
+        pl.set_background("black")
+        actor = pl.add_mesh(mesh, scalars="z", cmap="viridis", smooth_shading=True, show_scalar_bar=False,
+                            interpolate_before_map=interpolation == "phong")
+        if apply:
+            pipeline.apply_material(actor, {"model": "lambert", "ambient": 0}, renderer=pl, color_space="display",
+                                    interpolation=interpolation)
+        pl.ren_win.Render()
+        image = pl.screenshot(return_img=True)
+        pl.close()
+        return image.astype(int)
+
+    theirs, ours = shot(False), shot(True)
+    assert np.any(theirs > 40)  # lit and coloured
+    diff = np.abs(ours - theirs).max(axis=2)
+    # Measured: phong 0 levels; gouraud 1 (VTK lights per fragment even for GOURAUD, FACTS.md; ours per
+    # vertex, which on this 60-segment sphere under diffuse light differs by rounding only). Bound 1 and 3.
+    assert diff.max() <= (1 if interpolation == "phong" else 3)

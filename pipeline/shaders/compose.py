@@ -138,11 +138,14 @@ def compose(
     interpolation: str = "phong",
     interpolation_space: str = "perspective",
     object_matrix: np.ndarray | None = None,
+    mapped_colors: bool = False,
 ) -> ComposedShader:
     """Compose the shaders of an object with ``material``, lit by ``lights`` (already linked, key light first).
 
     ``ambient_rgb`` is the scene's ambient colour × intensity in the shading colour space;
-    ``object_matrix`` maps a constant direction field from the object's frame to the world.
+    ``object_matrix`` maps a constant direction field from the object's frame to the world;
+    ``mapped_colors`` takes ``C_d`` from the colours VTK maps from the actor's scalars (as
+    a colormap material does), whatever colour the material names.
     Raises ``ValueError`` when the model cannot be shaded so (an interpolation it does not
     allow, no key light).
     """
@@ -153,7 +156,7 @@ def compose(
     lights = handed_lights(model, lights)
     needs = model.needs(material)
     uniforms = dict(model.uniforms(material, color_space))
-    mapped = "color" in needs and isinstance(model.diffuse_color(material), ColorMap)
+    mapped = "color" in needs and (mapped_colors or isinstance(model.diffuse_color(material), ColorMap))
     if "color" in needs and not mapped:
         uniforms["sp_Cd"] = vec3(model.diffuse_color(material).values(color_space))
     if model.reads_ambient(material, ambient_on):
