@@ -106,3 +106,7 @@ def encode_output(linear: np.ndarray, color_space: str) -> np.ndarray:
     clamped = np.clip(np.nan_to_num(linear, nan=0.0), 0.0, 1.0)
     encoded = linear_to_srgb(clamped) if color_space == "linear" else clamped
     return np.rint(encoded * 255.0).astype(np.uint8)
+
+
+#: ``render.background: transparent``: nothing behind the scene (an RGBA image, alpha 0 there).
+TRANSPARENT = Color(linear=(0.0, 0.0, 0.0), encoded=(0.0, 0.0, 0.0), spec="transparent")

@@ -36,7 +36,8 @@ def write_png(path: str | Path, image: np.ndarray) -> Path:
 
 
 def read_png(path: str | Path) -> np.ndarray:
-    """Read a PNG written by :func:`write_png` back as ``(H, W, 3)`` uint8, row 0 at the top."""
+    """Read a PNG written by :func:`write_png` back as ``(H, W, 3)`` uint8 (``(H, W, 4)`` when it has
+    alpha), row 0 at the top."""
     reader = vtkPNGReader()
     reader.SetFileName(str(path))
     reader.Update()
@@ -45,4 +46,4 @@ def read_png(path: str | Path) -> np.ndarray:
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     pixels = vtk_to_numpy(out.GetPointData().GetScalars()).reshape(h, w, -1)
-    return np.ascontiguousarray(pixels[::-1, :, :3])
+    return np.ascontiguousarray(pixels[::-1, :, :4] if pixels.shape[2] == 4 else pixels[::-1, :, :3])

@@ -11,6 +11,7 @@ from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper
 import filters
 from pipeline.camera import Camera, fit_camera
 from pipeline.colormap import ColorMap, array_problem, data_range
+from pipeline.colors import TRANSPARENT
 from pipeline.config import LoadedConfig, load_config
 from pipeline.config.schema import DATASET_FILTERS, ObjectConfig
 from pipeline.edges import SURFACE_OFFSET, edge_actors
@@ -140,9 +141,12 @@ class Scene:
         pl.renderer.ResetCameraClippingRange()
 
     def render(self, size: tuple[int, int] | None = None) -> np.ndarray:
-        """Render off-screen; the ``(H, W, 3)`` uint8 image, the same pixels as the CLI's PNG."""
+        """Render off-screen; the ``(H, W, 3)`` uint8 image (``(H, W, 4)`` RGBA with a transparent
+        background), the same pixels as the CLI's PNG."""
         pl = self.plotter(size)  # already rendered, its shaders checked
         try:
+            if self.config.render.background is TRANSPARENT:
+                return np.ascontiguousarray(pl.screenshot(return_img=True, transparent_background=True))
             return np.ascontiguousarray(pl.screenshot(return_img=True)[..., :3])
         finally:
             pl.close()

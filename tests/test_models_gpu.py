@@ -122,7 +122,8 @@ def test_apply_material_on_a_pyvista_actor_gives_the_scenes_pixels(case, tables)
     pl = pv.Plotter(off_screen=True, window_size=spec["render"]["size"])
     pl.ren_win.SetMultiSamples(0)
     pl.set_background("black")
-    actor = pl.add_mesh(mesh, show_scalar_bar=False)  # the mesh carries curvature arrays
+    mesh.set_active_scalars(None)  # the mesh carries curvature arrays: show none (they would become C_d)
+    actor = pl.add_mesh(mesh)
     actor.prop.interpolation = "phong"
     material = spec["objects"][0]["material"]
     pipeline.apply_material(actor, material, renderer=pl, lights=spec["lights"], ambient=spec.get("ambient"))

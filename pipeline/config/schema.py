@@ -11,7 +11,7 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import Discriminator, Field, Strict, Tag, field_validator, model_validator
 from pydantic.json_schema import GenerateJsonSchema
 
-from pipeline.colors import Color, parse_color
+from pipeline.colors import TRANSPARENT, Color, parse_color
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
 from pipeline.lighting import MODELS
 from pipeline.lights import DirectionalLight, PointLight, SpotLight
@@ -29,12 +29,17 @@ class RenderConfig(StrictModel):
     size: tuple[Pixels, Pixels] = Field(
         (640, 480), strict=False, description="width, height in pixels"  # lax: a list becomes the tuple
     )
-    background: ColorField = Field(WHITE, description="not lit; written as given")
+    background: ColorField = Field(WHITE, description="not lit; written as given; transparent: an RGBA image")
     color_space: Literal["linear", "display"] = Field(
         "linear", description="linear: shade in linear RGB, sRGB-encode the result; display: VTK's legacy"
     )
     samples: Literal[0, 2, 4, 8] = Field(0, description="MSAA samples; 0 = off (bit-identical output)")
     output: str | None = Field(None, description="PNG path, relative to the pipeline file; the CLI's -o wins")
+
+    @field_validator("background", mode="before")
+    @classmethod
+    def _transparent(cls, value):
+        return TRANSPARENT if value == "transparent" else value
 
 
 class CameraConfig(StrictModel):
@@ -44,6 +49,18 @@ class CameraConfig(StrictModel):
     projection: Literal["perspective", "parallel"] = "perspective"
     view_angle: float = Field(30.0, gt=0, lt=180, allow_inf_nan=False, description="vertical field of view, degrees")
     parallel_scale: Positive | None = Field(None, description="half the viewport height (parallel); omitted: fitted")
+    view: Literal["iso", "xy", "-xy", "xz", "-xz", "yz", "-yz", "yx", "-yx", "zx", "-zx", "zy", "-zy"] | None = Field(
+        None, description="fit the scene looking along this view, as PyVista's view_* (position and view_up then fitted)"
+    )
+    azimuth: float = Field(0.0, ge=-360, le=360, allow_inf_nan=False, description="degrees about the view up, after fitting")
+    elevation: float = Field(0.0, ge=-360, le=360, allow_inf_nan=False, description="degrees up, after azimuth")
+    zoom: float = Field(1.0, gt=0, le=1000, allow_inf_nan=False, description="> 1 narrows the view (vtkCamera.Zoom)")
+
+    @model_validator(mode="after")
+    def _view_or_position(self):
+        if self.view is not None and (self.position is not None or "view_up" in self.model_fields_set):
+            raise ValueError("give either view or position/view_up, not both")
+        return self
 
 
 class AmbientConfig(StrictModel):
