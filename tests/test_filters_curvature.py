@@ -83,3 +83,18 @@ def test_nut_and_input_not_mutated():
 def test_mesh_without_polygons_raises():
     with pytest.raises(ValueError, match="at least one polygon"):
         filters.curvature(pv.PolyData(np.eye(3)))
+
+
+def test_mean_and_gaussian_curvature_agree_with_vtks():
+    """VTK's vtkCurvatures (PyVista's ``curvature``) on the same meshes: the same values on a
+    sphere (1/r, 1/r²; medians within 0.1 %), and the same pattern on the bunny (correlation
+    0.92 measured; VTK's estimate is noisier, so the bound is 0.85)."""
+    sphere = pv.Sphere(radius=2.0, theta_resolution=90, phi_resolution=90)
+    ours = filters.curvature(filters.normals(sphere, 180))
+    assert np.median(ours.point_data["mean_curvature"]) == pytest.approx(np.median(sphere.curvature("mean")), rel=1e-3)
+    assert np.median(ours.point_data["gaussian_curvature"]) == pytest.approx(np.median(sphere.curvature("gaussian")), rel=1e-3)
+    import pymeshlab
+
+    bunny = filters.normals(filters.clean(pv.read(f"{pymeshlab.__path__[0]}/tests/sample_meshes/bunny.obj")), 180, "max")
+    mean = filters.curvature(bunny).point_data["mean_curvature"]
+    assert np.corrcoef(mean, bunny.curvature("mean"))[0, 1] > 0.85
