@@ -2,15 +2,19 @@
 
 SPEC §2: a colour in a pipeline file is a CSS/matplotlib name, a hex string, an ``[r, g, b]``
 triple in 0..1 (all sRGB-encoded, as a user picks them) or ``{temperature: K}``, a blackbody
-normalised to luminance 1 (linear by construction). The transfer functions are
-colour-science's IEC 61966-2-1 piecewise sRGB curve.
+normalised to luminance 1 (linear by construction). The transfer functions are the
+IEC 61966-2-1 piecewise sRGB curve, in NumPy (the same formulas, thresholds and branches as
+colour-science's ``cctf_encoding``/``cctf_decoding``, which the tests compare against);
+colour-science itself is imported only for what needs more than the curve (blackbodies).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
-import colour
+import warnings
+from types import ModuleType
+
 import numpy as np
 import pyvista as pv
 
@@ -18,19 +22,46 @@ import pyvista as pv
 TEMPERATURE_RANGE = (1000.0, 40000.0)
 
 
+#: Linear value at and below which the sRGB encoding is the straight segment ``12.92 · L``.
+ENCODE_THRESHOLD = 0.0031308
+#: Encoded value below which decoding is the straight segment (the encoding of
+#: ENCODE_THRESHOLD, 0.0404499..., as colour-science uses: 0.04045 itself takes the power).
+DECODE_THRESHOLD = 12.92 * ENCODE_THRESHOLD
+
+
+def _spow(x: np.ndarray, p: float) -> np.ndarray:
+    """``sign(x) · |x|^p``: the curve extended oddly to negative values (colour-science's ``spow``)."""
+    return np.sign(x) * np.abs(x) ** p
+
+
 def srgb_to_linear(encoded: np.ndarray) -> np.ndarray:
     """Decode sRGB-encoded values to linear RGB (float64)."""
-    return np.asarray(colour.cctf_decoding(np.asarray(encoded, dtype=np.float64), function="sRGB"))
+    v = np.asarray(encoded, dtype=np.float64)
+    return np.where(v <= DECODE_THRESHOLD, v / 12.92, _spow((v + 0.055) / 1.055, 2.4))
 
 
 def linear_to_srgb(linear: np.ndarray) -> np.ndarray:
     """Encode linear RGB with the sRGB curve (float64, no clamping)."""
-    return np.asarray(colour.cctf_encoding(np.asarray(linear, dtype=np.float64), function="sRGB"))
+    l = np.asarray(linear, dtype=np.float64)
+    return np.where(l <= ENCODE_THRESHOLD, l * 12.92, 1.055 * _spow(l, 1 / 2.4) - 0.055)
+
+
+def colour_science() -> ModuleType:
+    """colour-science, imported on first use (it costs ~0.5 s: SciPy, matplotlib).
+
+    Without SciPy it warns that SciPy features are unavailable; none used here needs them,
+    so that one warning is silenced.
+    """
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message='"SciPy" related API features are not available')
+        import colour
+    return colour
 
 
 @lru_cache(maxsize=64)
 def blackbody_linear(kelvin: float) -> tuple[float, float, float]:
     """Linear sRGB of a blackbody at ``kelvin``, scaled to luminance Y = 1."""
+    colour = colour_science()
     xyz = colour.sd_to_XYZ(colour.sd_blackbody(kelvin))
     xyz = xyz / xyz[1]
     rgb = colour.XYZ_to_RGB(xyz, "sRGB", apply_cctf_encoding=False, chromatic_adaptation_transform=None)

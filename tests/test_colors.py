@@ -54,3 +54,15 @@ def test_output_is_clamped_encoded_and_rounded():
     out = encode_output(np.array([[-0.5, 0.3, 7.0]]), "linear")
     assert out.tolist() == [[0, round(iec_encode(0.3) * 255), 255]]
     assert encode_output(np.array([[0.5, 0.2, np.nan]]), "display").tolist() == [[128, 51, 0]]
+
+
+def test_srgb_curve_equals_colour_science_over_a_dense_sweep():
+    """Independent check of the NumPy curve: colour-science's cctf, bit for bit, on 2M values
+    across both branches, their thresholds and the odd extension below 0."""
+    from pipeline.colors import colour_science
+
+    colour = colour_science()
+    values = np.concatenate([np.linspace(-0.1, 1.2, 2_000_001), np.nextafter(0.0031308, [-1, 0, 2]),
+                             np.nextafter(0.04045, [-1, 0, 2]), np.nextafter(12.92 * 0.0031308, [-1, 0, 2])])
+    assert np.array_equal(linear_to_srgb(values), colour.cctf_encoding(values, function="sRGB"))
+    assert np.array_equal(srgb_to_linear(values), colour.cctf_decoding(values, function="sRGB"))
