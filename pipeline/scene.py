@@ -6,8 +6,9 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkDataObject
-from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper
+from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper, vtkWindowToImageFilter
 
 import filters
 from pipeline.camera import Camera, fit_camera
@@ -96,7 +97,9 @@ class Scene:
                 mapper.MapDataArrayToVertexAttribute(CENTROID_ATTRIBUTE, "Centroid", vtkDataObject.FIELD_ASSOCIATION_POINTS, -1)
             actor = pv.Actor(mapper=mapper)
             actor.prop.interpolation = "phong"  # VTK passes normals to the vertex shader only when smooth
-            pl.add_actor(actor, reset_camera=False, name=f"shadepipe-object-{obj.index}")  # names may repeat
+            # Unnamed: PyVista then checks no name against its actor dictionary (a named add
+            # costs time that grows with the number of actors already there).
+            pl.add_actor(actor, reset_camera=False)
             ShaderBinding(actor, self.shader(obj)).attach(pl.renderer)
             if obj.config.edges.silhouette or obj.config.edges.crease:
                 # push the surface back by its depth slope, so edge lines lying on it (steepest
@@ -127,9 +130,24 @@ class Scene:
         """Render off-screen; the ``(H, W, 3)`` uint8 image, the same pixels as the CLI's PNG."""
         pl = self.plotter(size)  # already rendered, its shaders checked
         try:
-            return np.ascontiguousarray(pl.screenshot(return_img=True)[..., :3])
+            return window_pixels(pl.ren_win)
         finally:
             pl.close()
+
+
+def window_pixels(ren_win) -> np.ndarray:
+    """The ``(H, W, 3)`` uint8 image a render window last drew (row 0 at the top), read as
+    ``Plotter.screenshot`` reads it (front buffer, RGB) but without drawing the frame again."""
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(ren_win)
+    grab.ShouldRerenderOff()
+    grab.ReadFrontBufferOn()
+    grab.SetInputBufferTypeToRGB()
+    grab.Update()
+    image = grab.GetOutput()
+    w, h, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 3)
+    return np.ascontiguousarray(pixels[::-1])
 
 
 def load(spec: str | Path | dict) -> Scene:
