@@ -9,7 +9,11 @@ import yaml
 Path_ = tuple[str | int, ...]
 
 
-class _UniqueKeyLoader(yaml.SafeLoader):
+#: LibYAML's parser where PyYAML was built with it (several times faster), else PyYAML's own.
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _UniqueKeyLoader(_SafeLoader):
     """SafeLoader that rejects a key given twice in one mapping (YAML allows the last to win)."""
 
     def construct_mapping(self, node, deep=False):
@@ -41,8 +45,12 @@ _UniqueKeyLoader.add_implicit_resolver(
 
 def load_yaml_with_lines(text: str) -> tuple[Any, dict[Path_, int]]:
     """Parse YAML (or JSON) text; return the data and a map from field path to 1-based line."""
-    node = yaml.compose(text, Loader=_UniqueKeyLoader)
-    data = yaml.load(text, Loader=_UniqueKeyLoader)
+    loader = _UniqueKeyLoader(text)
+    try:  # parsed once: the node tree gives the lines, and is then constructed into the data
+        node = loader.get_single_node()
+        data = loader.construct_document(node) if node is not None else None
+    finally:
+        loader.dispose()
     lines: dict[Path_, int] = {}
     if node is not None:
         _walk(node, (), lines)
