@@ -6,6 +6,7 @@ expected), 1 internal error.
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import re
 import sys
@@ -93,6 +94,7 @@ def _schema(args) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run one command; its exit status. ``argv`` None means the process's own arguments."""
     args = _parser().parse_args(argv)
     import pipeline  # sets up the off-screen window before VTK loads
 
@@ -105,6 +107,13 @@ def main(argv: list[str] | None = None) -> int:
     except pipeline.ShaderCompileError as exc:
         print(f"internal error: {exc}", file=sys.stderr)
         return EXIT_INTERNAL
+    finally:
+        if argv is None:
+            # Run as the command, the process ends next. Interpreter shutdown would otherwise
+            # spend ~0.2 s in garbage collections walking every object the imports made
+            # (VTK, PyVista, matplotlib, pydantic); frozen objects are skipped. Nothing of
+            # ours is left to finalise: the image is written and closed.
+            gc.freeze()
 
 
 if __name__ == "__main__":

@@ -1,16 +1,13 @@
 """Meshes a scene starts from: PyVista primitives centred at the origin, or mesh files."""
 from __future__ import annotations
 
+import importlib
 import importlib.util
 from pathlib import Path
 
 import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
-from vtkmodules.vtkIOLegacy import vtkDataSetReader
-from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from pipeline.config import schema
 from pipeline.vtk_messages import captured_vtk_messages, message_text
@@ -81,18 +78,21 @@ def read_mesh(path: Path) -> pv.PolyData:
     return mesh
 
 
+#: VTK's reader of each format, as (module, class): imported when a file needs it
+#: (vtkIOXML alone takes ~50 ms to import).
 _VTK_READERS = {
-    ".ply": vtkPLYReader,
-    ".obj": vtkOBJReader,
-    ".stl": vtkSTLReader,
-    ".vtk": vtkDataSetReader,
-    ".vtp": vtkXMLPolyDataReader,
+    ".ply": ("vtkmodules.vtkIOPLY", "vtkPLYReader"),
+    ".obj": ("vtkmodules.vtkIOGeometry", "vtkOBJReader"),
+    ".stl": ("vtkmodules.vtkIOGeometry", "vtkSTLReader"),
+    ".vtk": ("vtkmodules.vtkIOLegacy", "vtkDataSetReader"),
+    ".vtp": ("vtkmodules.vtkIOXML", "vtkXMLPolyDataReader"),
 }
 
 
 def _read_vtk(path: Path, suffix: str):
     """Read with VTK's own reader, so that its messages come to us (PyVista's reader logs them)."""
-    reader = _VTK_READERS[suffix]()
+    module, name = _VTK_READERS[suffix]
+    reader = getattr(importlib.import_module(module), name)()
     reader.SetFileName(str(path))
     reader.Update()
     return pv.wrap(reader.GetOutput())

@@ -20,7 +20,7 @@ MAX_INTENSITY = 1e12
 class StrictModel(BaseModel):
     """Base of every schema node: unknown keys are errors, values are immutable once loaded."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True, strict=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True, strict=True, defer_build=True)
 
 
 _COLOR_JSON_SCHEMA = {
