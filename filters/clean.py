@@ -6,7 +6,7 @@ import pyvista as pv
 from vtkmodules.vtkFiltersCore import vtkStaticCleanPolyData
 
 from filters import _vtk
-from filters.constants import DEGENERATE_FACE
+from filters.constants import DEGENERATE_FACE, NORMALS_BLOCK
 
 
 def degenerate_faces(points: np.ndarray, faces: np.ndarray, tolerance: float = 0.0) -> np.ndarray:
@@ -19,26 +19,94 @@ def degenerate_faces(points: np.ndarray, faces: np.ndarray, tolerance: float = 0
     A face is degenerate when two of its indices repeat or when its height over its longest
     edge is at most ``max(tolerance, DEGENERATE_FACE * longest edge)`` (zero-area, collinear,
     or thinner than the merge tolerance). Returns ``(m,) bool``.
+
+    Float64 throughout; faces are taken in blocks of ``NORMALS_BLOCK`` with reused buffers
+    (no full-size temporaries), each quantity formed in the same order of operations as
+    ``numpy.cross`` and ``numpy.linalg.norm`` would.
     """
-    p = np.asarray(points, dtype=np.float64)
-    a, b, c = p[faces[:, 0]], p[faces[:, 1]], p[faces[:, 2]]
-    twice_area = np.linalg.norm(np.cross(b - a, c - a), axis=1)
-    longest = np.sqrt(np.max([((b - a) ** 2).sum(1), ((c - b) ** 2).sum(1), ((a - c) ** 2).sum(1)], axis=0))
+    columns = np.array(np.asarray(points).T, dtype=np.float64)  # (3, n), one row per axis
+    out = np.empty(len(faces), dtype=bool)
+    block = min(NORMALS_BLOCK, max(len(faces), 1))
+    corners = np.empty((3, block), dtype=np.intp)
+    coords = np.empty((3, 3, block))  # axis, corner
+    ab, ac, cb = (np.empty((3, block)) for _ in range(3))  # b - a, c - a, c - b per axis
+    cross, squared, tmp = np.empty((3, block)), np.empty((3, block)), np.empty(block)
+    for start in range(0, len(faces), block):
+        m = min(block, len(faces) - start)
+        ids, co, e1, e2, e3 = corners[:, :m], coords[:, :, :m], ab[:, :m], ac[:, :m], cb[:, :m]
+        cr, sq, t = cross[:, :m], squared[:, :m], tmp[:m]
+        np.copyto(ids, faces[start : start + m].T)
+        for axis in range(3):
+            np.take(columns[axis], ids, out=co[axis])
+        np.subtract(co[:, 1], co[:, 0], out=e1)
+        np.subtract(co[:, 2], co[:, 0], out=e2)
+        np.subtract(co[:, 2], co[:, 1], out=e3)
+        for axis in range(3):  # cross = (b - a) x (c - a)
+            i, j = (axis + 1) % 3, (axis + 2) % 3
+            np.multiply(e1[i], e2[j], out=cr[axis])
+            np.multiply(e1[j], e2[i], out=t)
+            cr[axis] -= t
+        for k, e in enumerate((cr, e1, e3)):  # |cross|², |b - a|², |c - b|²
+            np.multiply(e[0], e[0], out=sq[k])
+            for axis in (1, 2):
+                np.multiply(e[axis], e[axis], out=t)
+                sq[k] += t
+        twice_area = np.sqrt(sq[0], out=sq[0])
+        np.maximum(sq[1], sq[2], out=sq[1])
+        np.multiply(e2[0], e2[0], out=sq[2])  # |a - c|²
+        for axis in (1, 2):
+            np.multiply(e2[axis], e2[axis], out=t)
+            sq[2] += t
+        longest = np.sqrt(np.maximum(sq[1], sq[2], out=sq[1]), out=sq[1])
+        np.multiply(longest, DEGENERATE_FACE, out=t)
+        np.maximum(t, tolerance, out=t)
+        t *= longest
+        np.less_equal(twice_area, t, out=out[start : start + m])
     repeated = (faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2]) | (faces[:, 2] == faces[:, 0])
-    return repeated | (twice_area <= longest * np.maximum(tolerance, DEGENERATE_FACE * longest))
+    return out | repeated
 
 
 def duplicate_faces(faces: np.ndarray) -> np.ndarray:
     """Mask of faces whose vertex set (in any order or orientation) already occurred earlier.
 
     faces : (m, 3) int. Returns ``(m,) bool``; the first occurrence is kept.
+
+    Each face becomes one int64 key of its sorted indices (packed when they fit, else its
+    two smaller indices packed and sorted by with the largest); one sort finds whether any
+    key repeats, and only then a stable sort finds the first of each.
     """
     if len(faces) == 0:
         return np.zeros(0, dtype=bool)
-    _, first = np.unique(np.sort(faces, axis=1), axis=0, return_index=True)
-    repeated = np.ones(len(faces), dtype=bool)
-    repeated[first] = False
+    f = faces.astype(np.int64, copy=False)
+    lo = np.minimum(np.minimum(f[:, 0], f[:, 1]), f[:, 2])
+    hi = np.maximum(np.maximum(f[:, 0], f[:, 1]), f[:, 2])
+    mid = f[:, 0] + f[:, 1] + f[:, 2] - lo - hi
+    n = int(hi.max()) + 1
+    if n <= _PACK_ONE:  # one key: (lo · n + mid) · n + hi
+        key = (lo * n + mid) * n + hi
+        if not np.any(np.diff(np.sort(key)) == 0):
+            return np.zeros(len(faces), dtype=bool)
+        order = np.argsort(key, kind="stable")
+        same = key[order[1:]] == key[order[:-1]]
+    else:  # two keys: lo · n + mid, then hi
+        pair = lo * n + mid
+        order = np.lexsort((hi, pair))  # stable
+        same = (pair[order[1:]] == pair[order[:-1]]) & (hi[order[1:]] == hi[order[:-1]])
+    repeated = np.zeros(len(faces), dtype=bool)
+    repeated[order[1:][same]] = True
     return repeated
+
+
+#: Largest point count whose sorted index triples pack into one int64 key (n³ < 2⁶³).
+_PACK_ONE = 2_097_151
+
+
+def _diagonal(points: np.ndarray) -> float:
+    """Length of the bounding-box diagonal of ``(n, 3)`` points (0 for none), in float64."""
+    if len(points) == 0:
+        return 0.0
+    lo, hi = points.min(axis=0).astype(np.float64), points.max(axis=0).astype(np.float64)
+    return float(np.linalg.norm(hi - lo))
 
 
 def clean(mesh: pv.PolyData, tolerance: float = 0.0) -> pv.PolyData:
@@ -63,9 +131,9 @@ def clean(mesh: pv.PolyData, tolerance: float = 0.0) -> pv.PolyData:
     """
     if not np.isfinite(tolerance) or tolerance < 0:
         raise ValueError(f"clean tolerance must be a finite number >= 0, got {tolerance!r}")
-    _vtk.check_finite(np.asarray(mesh.points))
-    size = float(np.linalg.norm(np.ptp(np.asarray(mesh.points, dtype=np.float64), axis=0))) if mesh.n_points else 0.0
-    if tolerance > 0 and tolerance >= size:
+    points = np.asarray(mesh.points)
+    _vtk.check_finite(points)
+    if tolerance > 0 and tolerance >= (size := _diagonal(points)):
         raise ValueError(f"clean tolerance {tolerance:g} is not smaller than the mesh itself (diagonal {size:g}): every point would merge")
 
     tri = _vtk.triangles(mesh)
@@ -89,11 +157,15 @@ def clean(mesh: pv.PolyData, tolerance: float = 0.0) -> pv.PolyData:
 
     used = np.zeros(merged.n_points, dtype=bool)
     used[kept_faces.ravel()] = True
-    new_index = np.cumsum(used) - 1
 
-    out = pv.PolyData(np.asarray(merged.points)[used], pv.CellArray.from_regular_cells(new_index[kept_faces]))
-    _vtk.copy_attributes(merged.point_data, out.point_data, used)
-    _vtk.copy_attributes(merged.cell_data, out.cell_data, keep)
+    if keep.all() and used.all() and merged.n_cells == len(faces):  # nothing to drop: VTK's output is the result
+        out = merged
+    else:
+        new_index = np.cumsum(used) - 1
+        out = pv.PolyData(np.asarray(merged.points)[used], pv.CellArray.from_regular_cells(new_index[kept_faces]))
+        _vtk.copy_attributes(merged.point_data, out.point_data, used)
+        _vtk.copy_attributes(merged.cell_data, out.cell_data, keep)
+    out.field_data.clear()
     for name, array in mesh.field_data.items():
         out.field_data[name] = array
     counts = {

@@ -125,11 +125,18 @@ def check_mesh(mesh: pv.PolyData) -> None:
         raise SourceError(f"the mesh has {bad} point(s) with non-finite coordinates")
 
 
-def check_faces_have_area(mesh: pv.PolyData) -> None:
-    """Refuse a triangle mesh whose every face has zero area: it would render as nothing."""
-    p = np.asarray(mesh.points, dtype=np.float64)[mesh.regular_faces]
-    if not np.any(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]).any(axis=1)):
-        raise SourceError(f"all {len(p)} faces of the mesh have zero area")
+def check_faces_have_area(mesh: pv.PolyData, block: int = 1 << 16) -> None:
+    """Refuse a triangle mesh whose every face has zero area: it would render as nothing.
+
+    Faces are tried ``block`` at a time (in float64), stopping at the first block with a
+    face that has area: for a usable mesh that is the first block.
+    """
+    points, faces = np.asarray(mesh.points), mesh.regular_faces
+    for start in range(0, len(faces), block):
+        p = points[faces[start : start + block]].astype(np.float64)
+        if np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]).any():
+            return
+    raise SourceError(f"all {len(faces)} faces of the mesh have zero area")
 
 
 def load_source(src, base_dir: Path) -> pv.PolyData:

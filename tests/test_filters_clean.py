@@ -107,3 +107,18 @@ def test_clean_mesh_untouched():
 def test_a_tolerance_that_merges_everything_gives_an_empty_mesh():
     out = filters.clean(pv.Sphere(radius=0.5), tolerance=1.6)
     assert out.n_cells == 0 and counts(out)["removed_degenerate_faces"] > 0
+
+
+def test_repeated_faces_found_alike_for_any_point_count():
+    """The first of each vertex set is kept, whichever way the keys are formed: packed into
+    one int64 (fewer than 2**21 points) or sorted as two keys (more)."""
+    from filters.clean import duplicate_faces
+
+    rng = np.random.default_rng(7)
+    faces = rng.integers(0, 40, (500, 3))
+    faces = np.vstack([faces, faces[rng.integers(0, 500, 200)][:, rng.permutation(3)]])
+    first = {}
+    expected = [first.setdefault(tuple(sorted(f)), i) != i for i, f in enumerate(faces.tolist())]
+    assert duplicate_faces(faces).tolist() == expected
+    assert duplicate_faces(faces + 3_000_000).tolist() == expected
+    assert not duplicate_faces(np.array([[0, 1, 2], [0, 1, 3], [3, 2, 1]])).any()
