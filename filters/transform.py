@@ -25,9 +25,11 @@ def transform(mesh: pv.PolyData, matrix: np.ndarray) -> pv.PolyData:
     scale = float(np.abs(linear).max()) or 1.0
     if abs(det) <= SINGULAR_DETERMINANT * scale**3:
         raise ValueError(f"transform matrix is singular (determinant {det:.3g}); a scale of 0 flattens the mesh")
-    out = mesh.copy(deep=True)
+    # Arrays the transform leaves as they are are shared with the input, as VTK's filters
+    # share them; the face list too, unless it is reversed below.
+    out = mesh.copy(deep=det < 0)
     points = np.asarray(mesh.points, dtype=np.float64)
-    out.points = points @ linear.T + m[:3, 3]
+    out.SetPoints(pv.vtk_points(points @ linear.T + m[:3, 3], deep=True))
     normal_matrix = np.linalg.inv(linear).T
     for data in (out.point_data, out.cell_data):
         if "Normals" in data:
