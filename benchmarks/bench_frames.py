@@ -1,0 +1,101 @@
+"""Steady frames: shadepipe's per-fragment Phong with one light vs VTK's built-in Phong, and
+five lights vs VTK's light kit, on the same mesh in one process.
+
+    python benchmarks/bench_frames.py [--rounds 9] [--frames 10] [--root TREE]
+        [--cases phong kit] [--sizes 800x600 1920x1080] [--resolutions 224 708]
+
+Each round renders ``--frames`` orbiting frames (the camera moves every frame, so each
+really redraws) with shadepipe's plotter, then as many with VTK's; a round's ratio is the
+ratio of the two medians. Multisampling is off in both. Sphere resolution 224 is 99,456
+triangles, 708 is 999,696.
+
+- ``phong``: material ``phong`` (k_s 0.5, p 32, no ambient), one directional light; VTK:
+  ``add_mesh(smooth_shading=True, specular=0.5, specular_power=32)`` under one scene light.
+- ``kit``: VTK's ``lighting="light_kit"`` (key, fill, two back lights, headlight) vs the same
+  five lights as shadepipe camera-frame directional lights (directions, colours and
+  intensities read from the kit), same material.
+"""
+from __future__ import annotations
+
+import statistics
+import time
+
+import numpy as np
+
+from _compare import HEADER, alternate, line, machine, parser, summary, use_tree
+
+MATERIAL = {"model": "phong", "color": "tan", "specular": 0.5, "shininess": 32}
+
+
+def kit_lights(pv) -> list[dict]:
+    """VTK's light kit as shadepipe lights: camera-frame directional, same colour and intensity."""
+    pl = pv.Plotter(off_screen=True, lighting="light_kit")
+    out = []
+    for light in pl.renderer.lights:
+        # camera lights are given in a frame with the camera at (0, 0, 1) looking at the
+        # origin (VTK's vtkLight), i.e. shadepipe's camera frame; the headlight looks along -z
+        d = (0.0, 0.0, -1.0) if light.GetLightType() == 1 else np.subtract(light.GetFocalPoint(), light.GetPosition())
+        out.append({"type": "directional", "frame": "camera", "direction": [float(c) for c in d],
+                    "color": [float(c) for c in light.GetDiffuseColor()], "intensity": float(light.GetIntensity())})
+    pl.close()
+    return out
+
+
+def main() -> None:
+    ap = parser(__doc__)
+    ap.add_argument("--frames", type=int, default=10)
+    ap.add_argument("--cases", nargs="+", default=["phong", "kit"])
+    ap.add_argument("--sizes", nargs="+", default=["800x600", "1920x1080"])
+    ap.add_argument("--resolutions", type=int, nargs="+", default=[224, 708])
+    args = ap.parse_args()
+    use_tree(args.root)
+    import pipeline
+    import pyvista as pv
+    from vtkmodules.vtkRenderingCore import vtkLight
+
+    def frames(pl) -> float:
+        times = []
+        for _ in range(args.frames):
+            pl.camera.Azimuth(360.0 / args.frames / 3)
+            t = time.perf_counter()
+            pl.ren_win.Render()
+            pl.ren_win.WaitForCompletion()
+            times.append(time.perf_counter() - t)
+        return statistics.median(times)
+
+    print(f"steady frames, {machine()}, tree {args.root.resolve()}")
+    print(HEADER)
+    for case in args.cases:
+        lights = kit_lights(pv) if case == "kit" else [{"type": "directional", "direction": [-1, -1, -1]}]
+        for size_text in args.sizes:
+            size = tuple(int(v) for v in size_text.split("x"))
+            for res in args.resolutions:
+                scene = pipeline.load({
+                    "render": {"size": list(size), "background": "black"},
+                    "camera": {"position": [0, 0, 4], "focal_point": [0, 0, 0]},
+                    "lights": lights,
+                    "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": res}, "material": MATERIAL}],
+                })
+                ours = scene.plotter()
+                peer = pv.Plotter(off_screen=True, window_size=size, lighting="light_kit" if case == "kit" else None)
+                peer.ren_win.SetMultiSamples(0)
+                peer.set_background("black")
+                peer.add_mesh(scene.objects[0].mesh, color="tan", smooth_shading=True, specular=0.5, specular_power=32)
+                if case == "phong":
+                    light = vtkLight()
+                    light.SetLightTypeToSceneLight()
+                    light.SetPositional(False)
+                    light.SetPosition(1, 1, 1)
+                    light.SetFocalPoint(0, 0, 0)
+                    peer.renderer.AddLight(light)
+                peer.camera_position = [(0, 0, 4), (0, 0, 0), (0, 1, 0)]
+                peer.render()
+                s = summary(*alternate(lambda: frames(ours), lambda: frames(peer), args.rounds))
+                label = {"phong": "phong, 1 light vs VTK Phong", "kit": "5 lights vs VTK light kit"}[case]
+                print(line(f"{label}, {scene.objects[0].mesh.n_cells:,} triangles, {size_text}", s, "ms", 1e3), flush=True)
+                ours.close()
+                peer.close()
+
+
+if __name__ == "__main__":
+    main()
