@@ -9,11 +9,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import colour
 import numpy as np
 
 from pipeline.camera import Camera
-from pipeline.colors import encode_output
+from pipeline.colors import colour_science, encode_output
 from pipeline.config import schema
 from pipeline.lighting import get_model
 from pipeline.scene import Scene, SceneObject
@@ -171,5 +170,6 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
 
 def delta_e(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Per-pixel CIEDE2000 between two 8-bit sRGB images (colour-science)."""
+    colour = colour_science()
     lab = [colour.XYZ_to_Lab(colour.sRGB_to_XYZ(np.asarray(x, dtype=np.float64) / 255.0)) for x in (a, b)]
     return colour.delta_E(lab[0], lab[1], method="CIE 2000")
