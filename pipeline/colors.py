@@ -9,10 +9,9 @@ colour-science itself is imported only for what needs more than the curve (black
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
-
-import warnings
 from types import ModuleType
 
 import numpy as np
