@@ -6,7 +6,8 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
-from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper, vtkWindowToImageFilter
 
 import filters
 from pipeline.camera import Camera, fit_camera
@@ -96,6 +97,9 @@ class Scene:
         pl = pv.Plotter(off_screen=off_screen, window_size=(w, h), lighting=None)
         pl.ren_win.SetMultiSamples(self.config.render.samples)
         pl.set_background(self.config.render.background.written)
+        if self.config.render.background is TRANSPARENT:  # alpha 0 where nothing is drawn
+            pl.ren_win.SetAlphaBitPlanes(1)
+            pl.renderer.SetBackgroundAlpha(0.0)
         # VTK passes normals and view positions to the fragment shader only when the renderer
         # has a light; this one contributes nothing (our shaders replace VTK's lighting).
         keep_normals = vtkLight()
@@ -113,7 +117,9 @@ class Scene:
                     pl.add_scalar_bar(title=obj.color_map.bar_title, mapper=mapper, color="black")
             actor = pv.Actor(mapper=mapper)
             actor.prop.interpolation = "phong"  # VTK passes normals to the vertex shader only when smooth
-            pl.add_actor(actor, reset_camera=False, name=f"shadepipe-object-{obj.index}")  # names may repeat
+            # Unnamed: PyVista then checks no name against its actor dictionary (a named add
+            # costs time that grows with the number of actors already there).
+            pl.add_actor(actor, reset_camera=False)
             ShaderBinding(actor, self.shader(obj)).attach(pl.renderer)
             if obj.config.edges.silhouette or obj.config.edges.crease:
                 # push the surface back by its depth slope, so edge lines lying on it (steepest
@@ -145,11 +151,28 @@ class Scene:
         background), the same pixels as the CLI's PNG."""
         pl = self.plotter(size)  # already rendered, its shaders checked
         try:
-            if self.config.render.background is TRANSPARENT:
-                return np.ascontiguousarray(pl.screenshot(return_img=True, transparent_background=True))
-            return np.ascontiguousarray(pl.screenshot(return_img=True)[..., :3])
+            return window_pixels(pl.ren_win, alpha=self.config.render.background is TRANSPARENT)
         finally:
             pl.close()
+
+
+def window_pixels(ren_win, alpha: bool = False) -> np.ndarray:
+    """The ``(H, W, 3)`` uint8 image a render window last drew (row 0 at the top; ``(H, W, 4)``
+    with ``alpha``), read as ``Plotter.screenshot`` reads it (front buffer) but without drawing
+    the frame again."""
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(ren_win)
+    grab.ShouldRerenderOff()
+    grab.ReadFrontBufferOn()
+    if alpha:
+        grab.SetInputBufferTypeToRGBA()
+    else:
+        grab.SetInputBufferTypeToRGB()
+    grab.Update()
+    image = grab.GetOutput()
+    w, h, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4 if alpha else 3)
+    return np.ascontiguousarray(pixels[::-1])
 
 
 def load(spec: str | Path | dict) -> Scene:

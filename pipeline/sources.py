@@ -1,23 +1,13 @@
 """Meshes a scene starts from: PyVista primitives centred at the origin, or mesh files."""
 from __future__ import annotations
 
+import importlib
 import importlib.util
 from pathlib import Path
 
 import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
-from vtkmodules.vtkIOLegacy import vtkDataSetReader
-from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import (
-    vtkXMLImageDataReader,
-    vtkXMLMultiBlockDataReader,
-    vtkXMLPolyDataReader,
-    vtkXMLRectilinearGridReader,
-    vtkXMLStructuredGridReader,
-    vtkXMLUnstructuredGridReader,
-)
 
 from pipeline.config import schema
 from pipeline.vtk_messages import captured_vtk_messages, message_text
@@ -90,23 +80,26 @@ def read_mesh(path: Path) -> pv.DataSet:
     return mesh
 
 
+#: VTK's reader of each format, as (module, class): imported when a file needs it
+#: (vtkIOXML alone takes ~50 ms to import).
 _VTK_READERS = {
-    ".ply": vtkPLYReader,
-    ".obj": vtkOBJReader,
-    ".stl": vtkSTLReader,
-    ".vtk": vtkDataSetReader,
-    ".vtp": vtkXMLPolyDataReader,
-    ".vtu": vtkXMLUnstructuredGridReader,
-    ".vts": vtkXMLStructuredGridReader,
-    ".vtr": vtkXMLRectilinearGridReader,
-    ".vti": vtkXMLImageDataReader,
-    ".vtm": vtkXMLMultiBlockDataReader,
+    ".ply": ("vtkmodules.vtkIOPLY", "vtkPLYReader"),
+    ".obj": ("vtkmodules.vtkIOGeometry", "vtkOBJReader"),
+    ".stl": ("vtkmodules.vtkIOGeometry", "vtkSTLReader"),
+    ".vtk": ("vtkmodules.vtkIOLegacy", "vtkDataSetReader"),
+    ".vtp": ("vtkmodules.vtkIOXML", "vtkXMLPolyDataReader"),
+    ".vtu": ("vtkmodules.vtkIOXML", "vtkXMLUnstructuredGridReader"),
+    ".vts": ("vtkmodules.vtkIOXML", "vtkXMLStructuredGridReader"),
+    ".vtr": ("vtkmodules.vtkIOXML", "vtkXMLRectilinearGridReader"),
+    ".vti": ("vtkmodules.vtkIOXML", "vtkXMLImageDataReader"),
+    ".vtm": ("vtkmodules.vtkIOXML", "vtkXMLMultiBlockDataReader"),
 }
 
 
 def _read_vtk(path: Path, suffix: str):
     """Read with VTK's own reader, so that its messages come to us (PyVista's reader logs them)."""
-    reader = _VTK_READERS[suffix]()
+    module, name = _VTK_READERS[suffix]
+    reader = getattr(importlib.import_module(module), name)()
     reader.SetFileName(str(path))
     reader.Update()
     return pv.wrap(reader.GetOutput())
@@ -143,11 +136,18 @@ def check_mesh(mesh: pv.PolyData) -> None:
         raise SourceError(f"the mesh has {bad} point(s) with non-finite coordinates")
 
 
-def check_faces_have_area(mesh: pv.PolyData) -> None:
-    """Refuse a triangle mesh whose every face has zero area: it would render as nothing."""
-    p = np.asarray(mesh.points, dtype=np.float64)[mesh.regular_faces]
-    if not np.any(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]).any(axis=1)):
-        raise SourceError(f"all {len(p)} faces of the mesh have zero area")
+def check_faces_have_area(mesh: pv.PolyData, block: int = 1 << 16) -> None:
+    """Refuse a triangle mesh whose every face has zero area: it would render as nothing.
+
+    Faces are tried ``block`` at a time (in float64), stopping at the first block with a
+    face that has area: for a usable mesh that is the first block.
+    """
+    points, faces = np.asarray(mesh.points), mesh.regular_faces
+    for start in range(0, len(faces), block):
+        p = points[faces[start : start + block]].astype(np.float64)
+        if np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]).any():
+            return
+    raise SourceError(f"all {len(faces)} faces of the mesh have zero area")
 
 
 def is_volume(data: pv.DataSet) -> bool:
