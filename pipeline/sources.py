@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import importlib.util
+import os
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,7 @@ from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from pipeline.config import schema
+from pipeline.file_checks import FileCheckError, check_mesh_file
 from pipeline.vtk_messages import captured_vtk_messages, message_text
 
 #: Mesh file extensions read, by PyVista's VTK readers.
@@ -51,7 +53,7 @@ def build_primitive(src) -> pv.PolyData:
 def resolve_mesh_path(src: schema.MeshFile, base_dir: Path) -> Path:
     """The mesh file a source names: relative to the pipeline file, or inside a package."""
     if src.package is None:
-        return (base_dir / src.file).resolve()
+        return Path(os.path.realpath(base_dir / src.file))  # realpath: a symlink loop is reported when read
     try:
         spec = importlib.util.find_spec(src.package)
     except (ImportError, ValueError):
@@ -65,14 +67,20 @@ def read_mesh(path: Path) -> pv.PolyData:
     """Read a mesh file as surface ``PolyData``; raise :class:`SourceError` with the reason."""
     if path.suffix.lower() not in MESH_EXTENSIONS:
         raise SourceError(f"unsupported mesh format {path.suffix!r}; expected one of {', '.join(MESH_EXTENSIONS)}")
-    if not path.is_file():
-        raise SourceError(f"mesh file not found: {path}")
+    try:
+        check_mesh_file(path)
+    except FileCheckError as exc:
+        message = str(exc)
+        raise SourceError(message if str(path) in message else f"cannot read mesh file {path}: {message}") from None
     suffix = path.suffix.lower()
     with captured_vtk_messages() as vtk_messages:
         try:
             mesh = _read_off(path) if suffix == ".off" else _read_vtk(path, suffix)
         except Exception as exc:  # pymeshlab raises its own kinds; all mean an unreadable file
             raise SourceError(f"cannot read mesh file {path}: {exc}") from None
+    if mesh is None:
+        reason = message_text(vtk_messages[0]).splitlines()[0] if vtk_messages else "not a mesh VTK can read"
+        raise SourceError(f"cannot read mesh file {path}: {reason}")
     if not isinstance(mesh, pv.PolyData):
         mesh = mesh.extract_surface(algorithm=None)
     if vtk_messages and mesh.n_points == 0:
@@ -95,7 +103,24 @@ def _read_vtk(path: Path, suffix: str):
     reader = _VTK_READERS[suffix]()
     reader.SetFileName(str(path))
     reader.Update()
-    return pv.wrap(reader.GetOutput())
+    output = reader.GetOutput()
+    if output is None:
+        return None  # vtkDataSetReader on garbage: no dataset type, no output
+    _drop_misfit_arrays(output)
+    return pv.wrap(output)
+
+
+def _drop_misfit_arrays(data) -> None:
+    """Remove point and cell arrays whose length is not the point or cell count.
+
+    vtkOBJReader gives ``GroupIds`` one value per face, not per cell, when a file also has
+    lines; PyVista would warn about (and filters could read past) such an array.
+    """
+    for arrays, count in ((data.GetPointData(), data.GetNumberOfPoints()), (data.GetCellData(), data.GetNumberOfCells())):
+        for i in reversed(range(arrays.GetNumberOfArrays())):
+            array = arrays.GetAbstractArray(i)
+            if array is not None and array.GetNumberOfTuples() != count:
+                arrays.RemoveArray(i)
 
 
 def _read_off(path: Path) -> pv.PolyData:

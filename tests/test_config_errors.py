@@ -189,7 +189,8 @@ def test_bad_face_indices_and_all_degenerate_faces_are_input_errors(tmp_path):
     (tmp_path / "flat.obj").write_text("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n")
     path = write(tmp_path, "objects:\n  - source: {file: badidx.ply}\n  - source: {file: flat.obj}\n")
     assert problems_of(path) == [
-        f"{path}:2 objects[0].source: 1 face corner(s) refer to points that do not exist (the mesh has 3 points)",
+        f"{path}:2 objects[0].source: cannot read mesh file {tmp_path / 'badidx.ply'}: "
+        "1 face corner(s) refer to points that do not exist (the file has 3 points)",
         f"{path}:3 objects[1].source: all 1 faces of the mesh have zero area",
     ]
 
