@@ -14,6 +14,8 @@ import colour
 import numpy as np
 import pyvista as pv
 
+from pipeline.errors import short
+
 #: Blackbody temperatures accepted, in kelvin (colour-science's CIE 1931 tables cover these well).
 TEMPERATURE_RANGE = (1000.0, 40000.0)
 
@@ -79,7 +81,7 @@ def parse_color(value) -> Color:
             return replace(Color.from_encoded(pv.Color(value).float_rgb), spec=value)
         except ValueError:
             raise ValueError(
-                f"unknown colour {value!r}: expected a CSS/matplotlib name (e.g. 'tan'), "
+                f"unknown colour {short(value)}: expected a CSS/matplotlib name (e.g. 'tan'), "
                 "a hex string ('#ff8800'), [r, g, b] in 0..1 or {temperature: K}"
             ) from None
     if isinstance(value, dict):
@@ -87,18 +89,18 @@ def parse_color(value) -> Color:
             raise ValueError(f"a colour mapping takes exactly one key, 'temperature' (kelvin); got {sorted(value)}")
         kelvin = value["temperature"]
         if isinstance(kelvin, bool) or not isinstance(kelvin, (int, float)):
-            raise ValueError(f"temperature must be a number of kelvin, got {kelvin!r}")
+            raise ValueError(f"temperature must be a number of kelvin, got {short(kelvin)}")
         lo, hi = TEMPERATURE_RANGE
         if not lo <= kelvin <= hi:
             raise ValueError(f"temperature must be between {lo:g} and {hi:g} K, got {kelvin:g}")
         return replace(Color.from_temperature(kelvin), spec={"temperature": kelvin})
     if isinstance(value, (list, tuple)):
         if len(value) != 3 or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value):
-            raise ValueError(f"an RGB colour is a list of three numbers in 0..1, got {value!r}")
+            raise ValueError(f"an RGB colour is a list of three numbers in 0..1, got {short(value)}")
         if any(not (0.0 <= c <= 1.0) for c in value):
             raise ValueError(f"RGB components must be in 0..1 (sRGB-encoded), got {list(value)}")
         return replace(Color.from_encoded(value), spec=list(value))
-    raise ValueError(f"expected a colour (name, hex, [r, g, b] or {{temperature: K}}), got {value!r}")
+    raise ValueError(f"expected a colour (name, hex, [r, g, b] or {{temperature: K}}), got {short(value)}")
 
 
 def encode_output(linear: np.ndarray, color_space: str) -> np.ndarray:

@@ -1,7 +1,25 @@
 """Errors that shadepipe reports to users, as opposed to internal failures."""
 from __future__ import annotations
 
+import reprlib
 from dataclasses import dataclass
+
+#: Longest quoted value in a message: a value as long as the file must not make the message so.
+MAX_QUOTED = 80
+
+_repr = reprlib.Repr()
+_repr.maxlevel, _repr.maxdict, _repr.maxlist, _repr.maxtuple = 3, 4, 6, 6
+_repr.maxstring = _repr.maxother = MAX_QUOTED
+
+
+def short(value: object) -> str:
+    """``repr(value)`` cut to about :data:`MAX_QUOTED` characters, for quoting in a message.
+
+    Built by :mod:`reprlib`, so a huge or deeply shared value (a YAML alias bomb) is never
+    expanded to be cut.
+    """
+    text = _repr.repr(value)
+    return text if len(text) <= MAX_QUOTED else text[: MAX_QUOTED - 3] + "..."
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,11 @@ READER_MEMORY_FACTOR = 4
 
 
 class FileCheckError(ValueError):
-    """A file that must not be handed to a reader; the message says why."""
+    """A file that must not be handed to a reader; the message says why (the caller names the file)."""
+
+
+class FileMissing(FileCheckError):
+    """The file does not exist."""
 
 
 def regular_file_size(path: Path, what: str = "file") -> int:
@@ -37,13 +41,13 @@ def regular_file_size(path: Path, what: str = "file") -> int:
     try:
         st = os.stat(path)
     except FileNotFoundError:
-        raise FileCheckError(f"{what} not found: {path}") from None
+        raise FileMissing(f"{what} not found") from None
     except OSError as exc:  # ELOOP (a symlink loop), EACCES, ENAMETOOLONG, ...
-        raise FileCheckError(f"cannot open {what} {path}: {exc.strerror or exc}") from None
+        raise FileCheckError(f"cannot open the {what}: {exc.strerror or exc}") from None
     if stat.S_ISDIR(st.st_mode):
-        raise FileCheckError(f"{what} {path} is a directory")
+        raise FileCheckError(f"the {what} is a directory")
     if not stat.S_ISREG(st.st_mode):
-        raise FileCheckError(f"{what} {path} is not a regular file (a device, FIFO or socket)")
+        raise FileCheckError(f"the {what} is not a regular file (a device, FIFO or socket)")
     return st.st_size
 
 
@@ -51,12 +55,12 @@ def read_bounded(path: Path, limit: int, what: str) -> bytes:
     """The bytes of regular file ``path``, refusing one larger than ``limit``."""
     size = regular_file_size(path, what)
     if size > limit:
-        raise FileCheckError(f"{what} {path} is {size} bytes; at most {limit} are read")
+        raise FileCheckError(f"the {what} is {size} bytes; at most {limit} are read")
     try:
         with open(path, "rb") as f:
             return f.read(limit + 1)[:limit]
     except OSError as exc:
-        raise FileCheckError(f"cannot read {what} {path}: {exc.strerror or exc}") from None
+        raise FileCheckError(f"cannot read the {what}: {exc.strerror or exc}") from None
 
 
 def check_mesh_file(path: Path) -> None:

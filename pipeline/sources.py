@@ -14,7 +14,8 @@ from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from pipeline.config import schema
-from pipeline.file_checks import FileCheckError, check_mesh_file
+from pipeline.errors import short
+from pipeline.file_checks import FileCheckError, FileMissing, check_mesh_file
 from pipeline.vtk_messages import captured_vtk_messages, message_text
 
 #: Mesh file extensions read, by PyVista's VTK readers.
@@ -59,19 +60,20 @@ def resolve_mesh_path(src: schema.MeshFile, base_dir: Path) -> Path:
     except (ImportError, ValueError):
         spec = None
     if spec is None or not spec.submodule_search_locations:
-        raise SourceError(f"package {src.package!r} is not installed (or is not a package)")
+        raise SourceError(f"package {short(src.package)} is not installed (or is not a package)")
     return Path(next(iter(spec.submodule_search_locations))) / src.file
 
 
 def read_mesh(path: Path) -> pv.PolyData:
     """Read a mesh file as surface ``PolyData``; raise :class:`SourceError` with the reason."""
     if path.suffix.lower() not in MESH_EXTENSIONS:
-        raise SourceError(f"unsupported mesh format {path.suffix!r}; expected one of {', '.join(MESH_EXTENSIONS)}")
+        raise SourceError(f"unsupported mesh format {short(path.suffix)}; expected one of {', '.join(MESH_EXTENSIONS)}")
     try:
         check_mesh_file(path)
+    except FileMissing:
+        raise SourceError(f"mesh file not found: {path}") from None
     except FileCheckError as exc:
-        message = str(exc)
-        raise SourceError(message if str(path) in message else f"cannot read mesh file {path}: {message}") from None
+        raise SourceError(f"cannot read mesh file {path}: {exc}") from None
     suffix = path.suffix.lower()
     with captured_vtk_messages() as vtk_messages:
         try:

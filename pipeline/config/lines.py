@@ -6,19 +6,58 @@ from typing import Any
 
 import yaml
 
+from pipeline.errors import short
+
 Path_ = tuple[str | int, ...]
 
 
+#: Deepest nesting of mappings and lists accepted (a pipeline file needs about 8 levels);
+#: PyYAML's composer recurses per level and would exhaust Python's stack near 300.
+MAX_DEPTH = 64
+#: Most values a file may expand to through its aliases (a "billion laughs" file of 500
+#: bytes expands to 10⁹); a pipeline file has a few hundred.
+MAX_EXPANDED_VALUES = 100_000
+
+
+class RefusedYAML(yaml.MarkedYAMLError):
+    """Valid YAML that a pipeline file must not be (too deep, an alias bomb, a non-string key)."""
+
+
 class _UniqueKeyLoader(yaml.SafeLoader):
-    """SafeLoader that rejects a key given twice in one mapping (YAML allows the last to win)."""
+    """SafeLoader that rejects a key given twice in one mapping (YAML allows the last to win),
+    keys that are not strings, nesting deeper than :data:`MAX_DEPTH`; merge keys (``<<``) work."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self._depth = 0
+
+    def compose_node(self, parent, index):
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise RefusedYAML(None, None, f"nested deeper than {MAX_DEPTH} levels", self.peek_event().start_mark)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
     def construct_mapping(self, node, deep=False):
+        own = {id(key_node) for key_node, _ in node.value}
+        if isinstance(node, yaml.MappingNode):
+            self.flatten_mapping(node)  # merge keys: merged entries come first, so the file's own win
         seen: dict[Any, int] = {}
         for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=deep)
+            if not isinstance(key_node, yaml.ScalarNode):
+                raise RefusedYAML(None, None, f"keys must be strings, got a {key_node.id}", key_node.start_mark)
+            if key_node.tag != "tag:yaml.org,2002:str":
+                kind = key_node.tag.rsplit(":", 1)[-1]
+                message = f"keys must be strings, got {short(key_node.value)} (read as {kind}; quote it)"
+                raise RefusedYAML(None, None, message, key_node.start_mark)
+            key = key_node.value
+            if id(key_node) not in own:
+                continue  # merged in: a key the file's own entries may override
             if key in seen:
                 raise yaml.constructor.ConstructorError(
-                    None, None, f"duplicate key {key!r} (first on line {seen[key] + 1})", key_node.start_mark
+                    None, None, f"duplicate key {short(key)} (first on line {seen[key] + 1})", key_node.start_mark
                 )
             seen[key] = key_node.start_mark.line
         return super().construct_mapping(node, deep=deep)
@@ -41,12 +80,37 @@ _UniqueKeyLoader.add_implicit_resolver(
 
 def load_yaml_with_lines(text: str) -> tuple[Any, dict[Path_, int]]:
     """Parse YAML (or JSON) text; return the data and a map from field path to 1-based line."""
-    node = yaml.compose(text, Loader=_UniqueKeyLoader)
-    data = yaml.load(text, Loader=_UniqueKeyLoader)
+    loader = _UniqueKeyLoader(text)
+    try:
+        node = loader.get_single_node()
+        if node is not None:
+            _check_expansion(node)
+        data = loader.construct_document(node) if node is not None else None
+    finally:
+        loader.dispose()
     lines: dict[Path_, int] = {}
     if node is not None:
         _walk(node, (), lines)
     return data, lines
+
+
+def _check_expansion(root: yaml.Node) -> None:
+    """Refuse a document whose aliases expand to more than :data:`MAX_EXPANDED_VALUES` values.
+
+    Counted per node once (memoised), so an alias bomb is measured without being expanded.
+    """
+    sizes: dict[int, int] = {}
+
+    def size(node: yaml.Node) -> int:
+        if id(node) not in sizes:
+            sizes[id(node)] = 1  # a node met again inside itself (a recursive alias) counts once
+            children = node.value if isinstance(node, yaml.SequenceNode) else (
+                [n for pair in node.value for n in pair] if isinstance(node, yaml.MappingNode) else [])
+            sizes[id(node)] = min(1 + sum(size(c) for c in children), MAX_EXPANDED_VALUES + 1)
+        return sizes[id(node)]
+
+    if size(root) > MAX_EXPANDED_VALUES:
+        raise RefusedYAML(None, None, f"its aliases expand to more than {MAX_EXPANDED_VALUES} values", root.start_mark)
 
 
 def _walk(node: yaml.Node, path: Path_, lines: dict[Path_, int], seen: set[int] | None = None) -> None:

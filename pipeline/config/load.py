@@ -4,17 +4,21 @@ Every problem is reported at once, as ``file:line field.path: what was expected`
 """
 from __future__ import annotations
 
+import os
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pydantic
 import yaml
 
-from pipeline.config.lines import line_of, load_yaml_with_lines
+from pipeline.config.lines import RefusedYAML, line_of, load_yaml_with_lines
 from pipeline.config.schema import SOURCE_TAGS, PipelineConfig, light_link_problems
-from pipeline.errors import PipelineError, Problem
+from pipeline.config.lines import MAX_DEPTH
+from pipeline.errors import PipelineError, Problem, short
+from pipeline.file_checks import MAX_PIPELINE_FILE_BYTES, FileCheckError, read_bounded
 from pipeline.lighting import MODELS, get_model
 from pipeline.lights import LIGHT_TYPES
 
@@ -37,28 +41,60 @@ class LoadedConfig:
         return Problem(self.source, format_path(path), message, line_of(self.lines, path))
 
 
-def load_config(spec: str | Path | dict) -> LoadedConfig:
+def load_config(spec: str | os.PathLike | dict) -> LoadedConfig:
     """Validate a pipeline file path or an already-parsed mapping; raise :class:`PipelineError`."""
     if isinstance(spec, dict):
-        return _validate(spec, {}, "<dict>", Path.cwd())
+        return _validate(plain_data(spec, "<dict>"), {}, "<dict>", Path.cwd())
+    if not isinstance(spec, (str, os.PathLike)):
+        message = f"expected a pipeline file's path or a mapping, got {type(spec).__name__}"
+        raise PipelineError([Problem("pipeline.load", "", message)])
     path = Path(spec)
     source = str(spec)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise PipelineError([Problem(source, "", "pipeline file not found")]) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise PipelineError([Problem(source, "", f"cannot read pipeline file: {exc}")]) from None
+        text = read_bounded(path, MAX_PIPELINE_FILE_BYTES, "pipeline file").decode("utf-8")
+    except FileCheckError as exc:
+        raise PipelineError([Problem(source, "", str(exc))]) from None
+    except UnicodeDecodeError as exc:
+        raise PipelineError([Problem(source, "", f"cannot read pipeline file: not UTF-8 text ({exc.reason} at byte {exc.start})")]) from None
     kind = "JSON" if path.suffix.lower() == ".json" else "YAML"  # JSON is read as the YAML it also is
     try:
         data, lines = load_yaml_with_lines(text)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark else None
-        raise PipelineError([Problem(source, "", f"not valid {kind}: {exc.problem or exc}", line)]) from None
+        what = exc.problem if isinstance(exc, RefusedYAML) else f"not valid {kind}: {_yaml_reason(exc)}"
+        raise PipelineError([Problem(source, "", what, line)]) from None
     except yaml.YAMLError as exc:
         raise PipelineError([Problem(source, "", f"not valid {kind}: {exc}")]) from None
-    return _validate(data, lines, source, path.resolve().parent)
+    return _validate(data, lines, source, Path(os.path.realpath(path)).parent)
+
+
+def _yaml_reason(exc: yaml.MarkedYAMLError) -> str:
+    """PyYAML's problem, with its context (and the context's line) when it has one."""
+    if exc.context and exc.context_mark and exc.problem:
+        return f"{exc.context} (line {exc.context_mark.line + 1}), {exc.problem}"
+    return str(exc.problem or exc.context or exc)
+
+
+def plain_data(value: Any, source: str, depth: int = 0, memo: dict | None = None) -> Any:
+    """``value`` with NumPy scalars and arrays made Python numbers and lists, as a PyVista user
+    passes them; shared parts stay shared (an alias bomb is not expanded), a mapping that
+    contains itself is an error."""
+    memo = {} if memo is None else memo
+    if isinstance(value, np.generic):
+        return value.item()
+    if not isinstance(value, (dict, list, tuple, np.ndarray)):
+        return value
+    if depth > MAX_DEPTH:
+        raise PipelineError([Problem(source, "", f"nested deeper than {MAX_DEPTH} levels (or contains itself)")])
+    if id(value) not in memo:
+        if isinstance(value, np.ndarray):
+            memo[id(value)] = value.tolist()
+        elif isinstance(value, dict):
+            memo[id(value)] = {k: plain_data(v, source, depth + 1, memo) for k, v in value.items()}
+        else:
+            memo[id(value)] = type(value)(plain_data(v, source, depth + 1, memo) for v in value)
+    return memo[id(value)]
 
 
 def _validate(data: Any, lines: dict, source: str, base_dir: Path) -> LoadedConfig:
@@ -115,13 +151,13 @@ def _message(err: dict, loc: tuple, data: Any) -> str:
         return "required field is missing"
     if kind == "extra_forbidden":
         allowed = _allowed_keys(loc[:-1], data)
-        return f"unknown key {loc[-1]!r}" + (f"; expected one of: {', '.join(allowed)}" if allowed else "")
+        return f"unknown key {short(loc[-1])}" + (f"; expected one of: {', '.join(allowed)}" if allowed else "")
     if kind in ("greater_than_equal", "greater_than", "less_than_equal", "less_than"):
         op = {"greater_than_equal": ">=", "greater_than": ">", "less_than_equal": "<=", "less_than": "<"}[kind]
         bound = next(iter(ctx.values()))
-        return f"must be {op} {bound}, got {value!r}"
+        return f"must be {op} {bound}, got {short(value)}"
     if kind == "literal_error":
-        return f"expected {ctx['expected']}, got {value!r}"
+        return f"expected {ctx['expected']}, got {short(value)}"
     if kind in ("union_tag_invalid", "union_tag_not_found"):
         return _tag_message(kind, ctx, loc)
     if kind == "too_short" and loc == ("objects",):
@@ -129,10 +165,10 @@ def _message(err: dict, loc: tuple, data: Any) -> str:
     if kind == "value_error":
         return str(ctx.get("error", err["msg"]))
     if kind == "finite_number":
-        return f"must be a finite number, got {value!r}"
+        return f"must be a finite number, got {short(value)}"
     message = err["msg"].replace("Input should be", "must be")
     if value is not None and not isinstance(value, (dict, list)) and kind != "model_type":
-        message += f", got {value!r}"
+        message += f", got {short(value)}"
     return message
 
 
@@ -148,7 +184,7 @@ def _tag_message(kind: str, ctx: dict, loc: tuple) -> str:
     if "lights" in loc:
         if kind == "union_tag_not_found":
             return f"a light needs 'type', one of: {', '.join(LIGHT_TYPES)}"
-        return f"unknown light type {tag!r}; choose from {', '.join(LIGHT_TYPES)}"
+        return f"unknown light type {short(tag)}; choose from {', '.join(LIGHT_TYPES)}"
     return f"expected one of {ctx.get('expected_tags')}"
 
 

@@ -13,6 +13,7 @@ from pydantic.json_schema import GenerateJsonSchema
 
 from pipeline.colors import Color, parse_color
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
+from pipeline.errors import short
 from pipeline.lighting import MODELS
 from pipeline.lights import DirectionalLight, PointLight, SpotLight
 
@@ -170,7 +171,7 @@ class FilterStep(StrictModel):
             raise ValueError(f"each filter is a mapping with one key, one of {', '.join(FILTERS)}")
         (name, params), = value.items()
         if name not in FILTERS:
-            raise ValueError(f"unknown filter {name!r}; choose from {', '.join(FILTERS)}")
+            raise ValueError(f"unknown filter {short(name)}; choose from {', '.join(FILTERS)}")
         return {name: params if params is not None else {}}
 
     @property
@@ -220,7 +221,7 @@ class PipelineConfig(StrictModel):
     @classmethod
     def _not_a_bool(cls, v):
         if isinstance(v, bool):  # True == 1 would pass the literal
-            raise ValueError(f"expected 1, got {v!r}")
+            raise ValueError(f"expected 1, got {short(v)}")
         return v
     render: RenderConfig = RenderConfig()
     camera: CameraConfig = CameraConfig()
@@ -241,7 +242,7 @@ def light_link_problems(data: dict) -> list[tuple[tuple, str]]:
     lights = lights if isinstance(lights, list) else []
     names = [l.get("name") if isinstance(l, dict) else None for l in lights]
     named = [n for n in names if isinstance(n, str)]
-    problems = [(("lights", i, "name"), f"light name {n!r} is used twice") for i, n in enumerate(names)
+    problems = [(("lights", i, "name"), f"light name {short(n)} is used twice") for i, n in enumerate(names)
                 if isinstance(n, str) and named.count(n) > 1]
     known = ", ".join(dict.fromkeys(named)) or "none"
     objects = data.get("objects")
@@ -249,7 +250,7 @@ def light_link_problems(data: dict) -> list[tuple[tuple, str]]:
         links = obj.get("lights") if isinstance(obj, dict) else None
         for j, name in enumerate(links if isinstance(links, list) else []):
             if isinstance(name, str) and name not in named:
-                problems.append((("objects", i, "lights", j), f"unknown light {name!r}; lights named in this file: {known}"))
+                problems.append((("objects", i, "lights", j), f"unknown light {short(name)}; lights named in this file: {known}"))
     return problems
 
 

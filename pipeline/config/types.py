@@ -7,6 +7,7 @@ from typing import Annotated
 from pydantic import AfterValidator, BaseModel, ConfigDict, PlainValidator, WithJsonSchema
 
 from pipeline.colors import Color, parse_color
+from pipeline.errors import short
 
 
 #: Largest material coefficient, exponent or ambient intensity, and largest |light intensity|
@@ -46,9 +47,9 @@ ColorField = Annotated[
 
 def _finite_vec3(value) -> tuple[float, float, float]:
     if not isinstance(value, (list, tuple)) or len(value) != 3:
-        raise ValueError(f"expected a list of three numbers, got {value!r}")
+        raise ValueError(f"expected a list of three numbers, got {short(value)}")
     if any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value):
-        raise ValueError(f"expected a list of three numbers, got {value!r}")
+        raise ValueError(f"expected a list of three numbers, got {short(value)}")
     try:
         floats = tuple(float(c) for c in value)
     except OverflowError:  # an integer too large for a float

@@ -1,6 +1,7 @@
 """Lighting models, one module each (parameters + GLSL + float64 reference), by ``model:`` name."""
 from __future__ import annotations
 
+from pipeline.errors import short
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.blinn_phong import BlinnPhong
 from pipeline.lighting.lambert import Lambert
@@ -19,5 +20,5 @@ def get_model(name: str) -> LightingModel:
         return MODELS[name]
     except KeyError:
         if name in PLANNED_MODELS:
-            raise ValueError(f"model {name!r} is not implemented yet; available: {', '.join(MODELS)}") from None
-        raise ValueError(f"unknown model {name!r}; choose from {', '.join(MODELS)}") from None
+            raise ValueError(f"model {short(name)} is not implemented yet; available: {', '.join(MODELS)}") from None
+        raise ValueError(f"unknown model {short(name)}; choose from {', '.join(MODELS)}") from None
