@@ -19,7 +19,7 @@ from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import CENTROID_ATTRIBUTE, ComposedShader, compose
-from pipeline.sources import SourceError, load_source
+from pipeline.sources import SourceError, check_coordinates, load_source
 from pipeline.transforms import is_identity, object_matrix
 
 
@@ -144,6 +144,9 @@ def load(spec: str | Path | dict) -> Scene:
         except SourceError as exc:
             problems.append(loaded.problem(("objects", i, "source"), str(exc)))
             continue
+        except TransformError as exc:
+            problems.append(loaded.problem(("objects", i, "transform"), str(exc)))
+            continue
         except FilterError as exc:
             problems.append(loaded.problem(("objects", i, "filters", exc.index, exc.name), str(exc)))
             continue
@@ -152,6 +155,10 @@ def load(spec: str | Path | dict) -> Scene:
     if problems:
         raise PipelineError(problems)
     return Scene(loaded, objects)
+
+
+class TransformError(ValueError):
+    """An object's transform cannot be applied to its mesh."""
 
 
 class FilterError(ValueError):
@@ -173,7 +180,11 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
     """
     mesh = load_source(obj.source, base_dir)
     if not is_identity(obj.transform):
-        mesh = filters.transform(mesh, object_matrix(obj.transform))
+        try:
+            mesh = filters.transform(mesh, object_matrix(obj.transform))
+            check_coordinates(mesh)
+        except ValueError as exc:  # a singular matrix, or points carried out of range
+            raise TransformError(str(exc)) from None
     for j, step in enumerate(obj.filters):
         try:
             mesh = getattr(filters, step.name)(mesh, **step.params.model_dump())

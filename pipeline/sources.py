@@ -14,6 +14,7 @@ from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from pipeline.config import schema
+from pipeline.config.types import MAX_COORDINATE
 from pipeline.errors import short
 from pipeline.file_checks import FileCheckError, FileMissing, check_mesh_file
 from pipeline.vtk_messages import captured_vtk_messages, message_text
@@ -150,6 +151,14 @@ def check_mesh(mesh: pv.PolyData) -> None:
     bad = int(np.count_nonzero(~np.isfinite(np.asarray(mesh.points)).all(axis=1)))
     if bad:
         raise SourceError(f"the mesh has {bad} point(s) with non-finite coordinates")
+    check_coordinates(mesh)
+
+
+def check_coordinates(mesh: pv.PolyData) -> None:
+    """Refuse points beyond ±MAX_COORDINATE: float32 shading of them overflows or collapses."""
+    largest = float(np.abs(np.asarray(mesh.points, dtype=np.float64)).max(initial=0.0))
+    if not largest <= MAX_COORDINATE:
+        raise SourceError(f"the mesh reaches coordinate {largest:.3g}; coordinates must be within ±{MAX_COORDINATE:g}")
 
 
 def check_faces_have_area(mesh: pv.PolyData) -> None:

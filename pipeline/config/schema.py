@@ -141,6 +141,8 @@ class TransformConfig(StrictModel):
     def _no_zero_scale(cls, v):
         if any(c == 0 for c in v):
             raise ValueError("scale components must be non-zero (a zero scale flattens the mesh)")
+        if any(not 1 / MAX_MAGNITUDE <= abs(c) <= MAX_MAGNITUDE for c in v):
+            raise ValueError(f"scale components must be between {1 / MAX_MAGNITUDE:g} and {MAX_MAGNITUDE:g} in size, got {list(v)}")
         return v
 
 

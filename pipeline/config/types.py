@@ -16,6 +16,9 @@ from pipeline.errors import short
 #: inputs can overflow to inf, and inf·0 (a light at grazing incidence) to NaN.
 MAX_MAGNITUDE = 1e6
 MAX_INTENSITY = 1e12
+#: Largest coordinate of a position, offset or mesh point: far inside float32's range (3.4e38)
+#: once scaled (at most MAX_MAGNITUDE) and multiplied by VTK's view matrices.
+MAX_COORDINATE = 1e15
 
 
 class StrictModel(BaseModel):
@@ -59,15 +62,29 @@ def _finite_vec3(value) -> tuple[float, float, float]:
     return floats
 
 
-def _nonzero(v: tuple[float, float, float]) -> tuple[float, float, float]:
-    if not any(v):
-        raise ValueError("must not be the zero vector")
+def _coordinates(v: tuple[float, float, float]) -> tuple[float, float, float]:
+    if max(abs(c) for c in v) > MAX_COORDINATE:
+        raise ValueError(f"components must be within ±{MAX_COORDINATE:g}, got {list(v)}")
     return v
+
+
+def _direction(v: tuple[float, float, float]) -> tuple[float, float, float]:
+    """A direction scaled so that its largest component is ±1: the same direction, and its
+    length is then finite and at least 1 however large or small the numbers given
+    (``[1e308, 1e308, 0]`` would overflow a norm, ``[5e-324, 0, 0]`` underflow one)."""
+    largest = max(abs(c) for c in v)
+    if largest == 0:
+        raise ValueError("must not be the zero vector")
+    return tuple(c / largest for c in v)
 
 
 _VEC3_JSON_SCHEMA = {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3}
 
-#: Three finite numbers.
-Vec3 = Annotated[tuple[float, float, float], PlainValidator(_finite_vec3), WithJsonSchema(_VEC3_JSON_SCHEMA)]
-#: Three finite numbers, not all zero (a direction).
-Direction = Annotated[Vec3, AfterValidator(_nonzero)]
+#: Three finite numbers within ±MAX_COORDINATE (positions, offsets, angles).
+Vec3 = Annotated[
+    tuple[float, float, float], PlainValidator(_finite_vec3), AfterValidator(_coordinates), WithJsonSchema(_VEC3_JSON_SCHEMA)
+]
+#: Three finite numbers, not all zero (a direction); stored with its largest component ±1.
+Direction = Annotated[
+    tuple[float, float, float], PlainValidator(_finite_vec3), AfterValidator(_direction), WithJsonSchema(_VEC3_JSON_SCHEMA)
+]
