@@ -1,6 +1,7 @@
 """A loaded scene: meshes ready to shade, and the renders made from them (SPEC §5)."""
 from __future__ import annotations
 
+import operator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -12,9 +13,10 @@ from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper
 import filters
 from pipeline.camera import Camera, fit_camera
 from pipeline.config import LoadedConfig, load_config
-from pipeline.config.schema import ObjectConfig
+from pipeline.config.schema import MAX_PIXELS, ObjectConfig
 from pipeline.edges import SURFACE_OFFSET, edge_actors
-from pipeline.errors import PipelineError
+from pipeline.errors import PipelineError, Problem, short
+from pipeline.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
 from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
@@ -53,7 +55,17 @@ class Scene:
         return self.config.render.color_space
 
     def size(self, size: tuple[int, int] | None = None) -> tuple[int, int]:
-        return tuple(size) if size is not None else tuple(self.config.render.size)
+        """``size`` (width, height) checked, or the file's ``render.size``."""
+        if size is None:
+            return tuple(self.config.render.size)
+        try:
+            w, h = (operator.index(c) for c in size)
+        except (TypeError, ValueError):
+            w = h = 0
+        if isinstance(size, (str, bytes)) or not (0 < w <= MAX_PIXELS and 0 < h <= MAX_PIXELS):
+            message = f"expected (width, height) in pixels, each 1..{MAX_PIXELS}, got {short(size)}"
+            raise PipelineError([Problem("Scene", "size", message)])
+        return w, h
 
     def bounds(self) -> np.ndarray:
         b = np.array([obj.mesh.bounds for obj in self.objects], dtype=np.float64)
@@ -107,9 +119,28 @@ class Scene:
         self._set_camera(pl, self.camera((w, h)))
         # Keep the whole scene between the clipping planes however the camera is moved later.
         pl.renderer.AddObserver("StartEvent", lambda ren, _event: ren.ResetCameraClippingRange())
-        with compile_errors_raised():
-            pl.ren_win.Render()
+        gl_errors()  # earlier flags are not this frame's
+        try:
+            with compile_errors_raised():
+                pl.ren_win.Render()
+            self._check_frame_drawn(pl, (w, h))
+        except BaseException:
+            pl.close()
+            raise
         return pl
+
+    def _check_frame_drawn(self, pl: pv.Plotter, size: tuple[int, int]) -> None:
+        """Refuse a frame the driver could not allocate: it would read back all black."""
+        lost = gl_errors() & FRAME_LOST
+        if not lost:
+            return
+        limits = ", ".join(f"{k} {v}" for k, v in gl_limits(pl.ren_win).items())
+        samples = self.config.render.samples
+        what = f"{size[0]}x{size[1]} pixels" + (f" with {samples} samples" if samples else "")
+        path = ("render", "samples") if samples else ("render", "size")
+        fix = "lower render.samples (0 = off) or the size" if samples else "render a smaller size"
+        reason = ", ".join(GL_ERROR_NAMES.get(c, hex(c)) for c in sorted(lost))
+        raise PipelineError([self.loaded.problem(path, f"the GL cannot draw a frame of {what} ({reason}; {limits}): {fix}")])
 
     @staticmethod
     def _set_camera(pl: pv.Plotter, cam: Camera) -> None:

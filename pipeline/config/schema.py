@@ -20,7 +20,9 @@ from pipeline.lights import DirectionalLight, PointLight, SpotLight
 WHITE = parse_color("white")
 BLACK = parse_color("black")
 Resolution = Annotated[int, Field(ge=3, le=4096)]
-Pixels = Annotated[int, Strict(), Field(ge=1, le=16384)]
+#: Largest width or height of an image (OpenGL drivers allow renderbuffers up to 16384).
+MAX_PIXELS = 16384
+Pixels = Annotated[int, Strict(), Field(ge=1, le=MAX_PIXELS)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 
 
