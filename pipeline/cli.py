@@ -1,7 +1,7 @@
 """The ``shadepipe`` command: render, validate, schema (SPEC §5).
 
 Exit status: 0 ok, 2 invalid input (one line per problem: file, field path, what was
-expected), 1 internal error.
+expected), 1 internal error, 130 interrupted.
 """
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import sys
 import time
 from pathlib import Path
 
-EXIT_OK, EXIT_INTERNAL, EXIT_INVALID = 0, 1, 2
+EXIT_OK, EXIT_INTERNAL, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -27,7 +27,8 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("render", help="render a pipeline file to a PNG, off-screen")
     r.add_argument("file", help="pipeline file (YAML or JSON)")
-    r.add_argument("-o", "--output", help="PNG to write (default: render.output, else FILE's name with .png)")
+    r.add_argument("-o", "--output", help="PNG to write, '-' for stdout (default: render.output, else FILE's name with .png)")
+    r.add_argument("--force", action="store_true", help="replace an existing output file even if it is not a PNG")
     r.add_argument("--size", type=_size, help="WIDTHxHEIGHT, overrides render.size")
     r.add_argument("-v", "--verbose", action="store_true", help="also print what the filters did")
     v = sub.add_parser("validate", help="check a pipeline file and the meshes it names, without rendering")
@@ -44,6 +45,15 @@ def _output_path(args, scene) -> Path:
     return Path(Path(args.file).stem + ".png")
 
 
+def _output_where(args, scene) -> str:
+    """Where the output path was given, for messages: ``-o OUT``, or the file's ``render.output`` line."""
+    if args.output:
+        return f"-o {args.output}"
+    if scene.config.render.output:
+        return str(scene.loaded.problem(("render", "output"), "")).rstrip(": ")
+    return f"{args.file}: the default output"
+
+
 def _report_filters(scene) -> None:
     """What the filters reported in the meshes' field data (counts of removed items, fallbacks)."""
     for obj in scene.objects:
@@ -54,20 +64,26 @@ def _report_filters(scene) -> None:
 
 def _render(args) -> int:
     import pipeline
-    from pipeline.png import write_png
+    from pipeline.png import output_problem, png_bytes, write_png
 
     start = time.perf_counter()
     scene = pipeline.load(args.file)
-    out = _output_path(args, scene)
-    if not out.parent.is_dir():
-        where = f"-o {args.output}" if args.output else str(scene.loaded.problem(("render", "output"), "")).rstrip(": ")
-        print(f"{where}: the output folder {out.parent} does not exist", file=sys.stderr)
-        return EXIT_INVALID
+    to_stdout = args.output == "-"
+    out = None if to_stdout else _output_path(args, scene)
+    if out is not None:
+        problem = output_problem(out, [Path(args.file)], args.force)
+        if problem:
+            print(f"{_output_where(args, scene)}: {problem}", file=sys.stderr)
+            return EXIT_INVALID
     image = scene.render(args.size)
     try:
+        if to_stdout:
+            sys.stdout.buffer.write(png_bytes(image))
+            sys.stdout.flush()
+            return EXIT_OK
         write_png(out, image)
     except OSError as exc:
-        print(f"{out}: cannot write the image: {exc}", file=sys.stderr)
+        print(f"{out or '-o -'}: cannot write the image: {exc}", file=sys.stderr)
         return EXIT_INVALID
     if args.verbose:
         _report_filters(scene)
@@ -105,6 +121,9 @@ def main(argv: list[str] | None = None) -> int:
     except pipeline.ShaderCompileError as exc:
         print(f"internal error: {exc}", file=sys.stderr)
         return EXIT_INTERNAL
+    except KeyboardInterrupt:
+        print("interrupted; nothing written", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

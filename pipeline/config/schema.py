@@ -37,6 +37,13 @@ class RenderConfig(StrictModel):
     samples: Literal[0, 2, 4, 8] = Field(0, description="MSAA samples; 0 = off (bit-identical output)")
     output: str | None = Field(None, description="PNG path, relative to the pipeline file; the CLI's -o wins")
 
+    @field_validator("output")
+    @classmethod
+    def _png(cls, v):
+        if v is not None and not v.lower().endswith(".png"):
+            raise ValueError(f"the output must be a .png file, got {short(v)}")
+        return v
+
 
 class CameraConfig(StrictModel):
     position: Vec3 | None = Field(None, description="omitted: fitted to the scene along +z of the focal point")
