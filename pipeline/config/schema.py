@@ -266,7 +266,11 @@ def light_link_problems(data: dict) -> list[tuple[tuple, str]]:
 
 
 class _JsonSchema(GenerateJsonSchema):
-    """Writes colour defaults as a user would write them (``"white"``), not as parsed triples."""
+    """Writes colour defaults as a user would write them (``"white"``), not as parsed triples.
+
+    A colour inside a model default (``edges``) is serialised by :data:`ColorField`'s own
+    serialiser; a bare colour default needs this.
+    """
 
     def encode_default(self, dft):
         if isinstance(dft, Color):

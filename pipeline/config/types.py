@@ -4,7 +4,7 @@ from __future__ import annotations
 import math
 from typing import Annotated
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, PlainValidator, WithJsonSchema
+from pydantic import AfterValidator, BaseModel, ConfigDict, PlainSerializer, PlainValidator, WithJsonSchema
 
 from pipeline.colors import Color, parse_color
 from pipeline.errors import short
@@ -42,9 +42,14 @@ _COLOR_JSON_SCHEMA = {
     ],
 }
 
+def _color_as_written(color: Color):
+    """A colour serialised (schema defaults, dumps) as the user wrote it, else its encoded triple."""
+    return color.spec if color.spec is not None else list(color.encoded)
+
+
 #: A colour as written in a pipeline file, parsed to a :class:`~pipeline.colors.Color`.
 ColorField = Annotated[
-    Color, PlainValidator(parse_color), WithJsonSchema(_COLOR_JSON_SCHEMA)
+    Color, PlainValidator(parse_color), PlainSerializer(_color_as_written), WithJsonSchema(_COLOR_JSON_SCHEMA)
 ]
 
 
