@@ -5,7 +5,8 @@ from dataclasses import replace
 
 import numpy as np
 import pyvista as pv
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkRenderer
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkRenderingCore import VTK_SURFACE, vtkActor, vtkLight, vtkRenderer
 
 from pipeline.config import load_config
 from pipeline.errors import PipelineError, Problem
@@ -35,6 +36,7 @@ def apply_material(
     which only :class:`~pipeline.Scene` builds. Invalid values raise
     :class:`~pipeline.errors.PipelineError` naming the field.
     """
+    _check_draws_surfaces(actor)
     if interpolation not in ("phong", "gouraud"):
         message = f"expected 'phong' or 'gouraud', got {interpolation!r} (flat shading needs a Scene's exploded faces)"
         raise PipelineError([Problem("apply_material", "interpolation", message)])
@@ -63,6 +65,27 @@ def apply_material(
         _ensure_normals_passed(renderer)
         binding.attach(renderer)
     return binding
+
+
+def _check_draws_surfaces(actor: vtkActor) -> None:
+    """Refuse an actor that draws lines or points: shader replacements go into every
+    primitive's program (FACTS.md), and the lighting code needs the normals only faces have,
+    so VTK would print its whole failed line shader and draw the lines unshaded."""
+    if actor.GetProperty().GetRepresentation() != VTK_SURFACE:
+        message = "shades surfaces only; this actor is drawn as wireframe or points (style='surface' is needed)"
+        raise PipelineError([Problem("apply_material", "actor", message)])
+    mapper = actor.GetMapper()
+    if mapper is not None and mapper.GetInputAlgorithm() is not None:
+        mapper.GetInputAlgorithm().Update()  # PyVista's mapper input is empty until its pipeline runs
+    data = mapper.GetInput() if mapper is not None else None
+    if isinstance(data, vtkPolyData):
+        lines, verts = data.GetNumberOfLines(), data.GetNumberOfVerts()
+        if lines or verts or not (data.GetNumberOfPolys() or data.GetNumberOfStrips()):
+            message = (f"shades faces only; this actor's mesh has {data.GetNumberOfPolys() + data.GetNumberOfStrips()} "
+                       f"faces, {lines} lines and {verts} vertices; give it a mesh of faces only")
+            raise PipelineError([Problem("apply_material", "actor", message)])
+    elif data is not None and data.GetNumberOfCells() and data.GetMaxSpatialDimension() < 2:
+        raise PipelineError([Problem("apply_material", "actor", "shades faces only; this actor's dataset has only lines or points")])
 
 
 def _ensure_normals_passed(renderer: vtkRenderer) -> None:
