@@ -1,6 +1,7 @@
 """Shared test helpers. Importing pipeline first selects VTK's EGL window (no display here)."""
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -15,10 +16,19 @@ ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = sorted((ROOT / "configs").glob("*.yaml"))
 
 
-def run_cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
-    """Run the installed ``shadepipe`` command as a user would, capturing its output."""
+def cli_env() -> dict[str, str]:
+    """The environment for ``shadepipe`` subprocesses: this checkout's code first on the path,
+    whatever their working directory (an installed copy may be another checkout's)."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
+    return env
+
+
+def run_cli(*args: str, cwd: Path | None = None, text: bool = True, **kwargs) -> subprocess.CompletedProcess:
+    """Run the ``shadepipe`` command as a user would, capturing its output."""
     return subprocess.run(
-        [sys.executable, "-m", "pipeline.cli", *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=300
+        [sys.executable, "-m", "pipeline.cli", *map(str, args)],
+        capture_output=True, text=text, cwd=cwd, timeout=300, env=cli_env(), **kwargs,
     )
 
 
