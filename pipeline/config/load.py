@@ -137,11 +137,19 @@ def _is_source_tag(part: str) -> bool:
     return part in SOURCE_TAGS
 
 
+#: Longest key quoted in a field path (a key as long as the file must not make the message so).
+MAX_KEY = 40
+
+
 def format_path(loc: tuple) -> str:
     """``('objects', 0, 'material')`` → ``objects[0].material``."""
     text = ""
     for part in loc:
-        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+        if isinstance(part, int):
+            text += f"[{part}]"
+            continue
+        part = str(part) if len(str(part)) <= MAX_KEY else str(part)[: MAX_KEY - 3] + "..."
+        text += f".{part}" if text else part
     return text
 
 
