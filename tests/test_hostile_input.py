@@ -77,6 +77,12 @@ def test_yaml_a_pipeline_file_cannot_be(tmp_path, text, line, message):
     assert problems_of(path) == [f"{path}:{line}: {message}"]
 
 
+def test_a_control_character_is_one_located_line(tmp_path):
+    path = tmp_path / "scene.yaml"
+    path.write_bytes(b"objects:\n  - a\x07\n")
+    assert problems_of(path) == [f"{path}:2: not valid YAML: character U+0007 is not allowed (special characters are not allowed)"]
+
+
 def test_deep_nesting_through_the_command_exits_2(tmp_path):
     path = write(tmp_path, "objects: " + "[" * 900 + "]" * 900 + "\n")
     result = run_cli("validate", path)

@@ -64,8 +64,13 @@ def load_config(spec: str | os.PathLike | dict) -> LoadedConfig:
         line = mark.line + 1 if mark else None
         what = exc.problem if isinstance(exc, RefusedYAML) else f"not valid {kind}: {_yaml_reason(exc)}"
         raise PipelineError([Problem(source, "", what, line)]) from None
+    except yaml.reader.ReaderError as exc:  # a character YAML does not allow, e.g. a control character
+        line = text.count("\n", 0, exc.position) + 1
+        code = exc.character if isinstance(exc.character, int) else ord(exc.character)
+        what = f"not valid {kind}: character U+{code:04X} is not allowed ({exc.reason})"
+        raise PipelineError([Problem(source, "", what, line)]) from None
     except yaml.YAMLError as exc:
-        raise PipelineError([Problem(source, "", f"not valid {kind}: {exc}")]) from None
+        raise PipelineError([Problem(source, "", f"not valid {kind}: {str(exc).splitlines()[0]}")]) from None
     return _validate(data, lines, source, Path(os.path.realpath(path)).parent)
 
 
