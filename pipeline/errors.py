@@ -32,8 +32,10 @@ class Problem:
     line: int | None = None
 
     def __str__(self) -> str:
+        """One line, ``file:line field.path: message`` (a message of several lines is joined)."""
         where = self.source if self.line is None else f"{self.source}:{self.line}"
-        return f"{where} {self.path}: {self.message}" if self.path else f"{where}: {self.message}"
+        message = "; ".join(line.strip() for line in self.message.splitlines() if line.strip())
+        return f"{where} {self.path}: {message}" if self.path else f"{where}: {message}"
 
 
 class PipelineError(ValueError):

@@ -1,6 +1,6 @@
 """Checks on files before anything reads them: regular files only, headers that match the size.
 
-VTK's PLY, legacy and XML readers trust their headers: a truncated binary PLY or a face index
+VTK's PLY, legacy and XML readers (and pymeshlab's OFF reader) trust their headers: a truncated binary PLY or a face index
 far past the points segfaults, a header claiming 2e9 faces aborts (``bad_alloc``) and a legacy
 ``.vtk`` declaring 2e9 points allocates them (FACTS.md, "Measured 2026-12-14"). These
 functions read the file themselves, bounded by its real size, and raise :class:`FileCheckError`
@@ -75,6 +75,8 @@ def check_mesh_file(path: Path) -> None:
         _check_legacy_vtk(path.read_bytes())
     elif suffix == ".vtp":
         _check_xml(path.read_bytes())
+    elif suffix == ".off":
+        _check_off(path.read_bytes())
 
 
 def _check_promise(values: int, bytes_each: float, size: int, what: str) -> None:
@@ -291,6 +293,23 @@ def _vtk_section_values(keyword: str, first: str, second: str, binary: bool) -> 
         return count * per_item, 2  # a digit and a separator at least
     dtype = first if keyword in ("OFFSETS", "CONNECTIVITY") else (second if keyword == "POINTS" else "int")
     return count * per_item, _VTK_TYPE_BYTES.get(dtype, 1)
+
+
+# -- OFF --------------------------------------------------------------------------------------
+
+def _check_off(data: bytes) -> None:
+    """An OFF file's vertex and face counts must fit in it (pymeshlab allocates them first)."""
+    words = re.sub(rb"#[^\n]*", b"", data[:4096]).split()
+    if not words or not words[0].endswith(b"OFF"):
+        raise FileCheckError("not an OFF file (no 'OFF' line)")
+    try:
+        n_vertices, n_faces = int(words[1]), int(words[2])
+    except (IndexError, ValueError):
+        raise FileCheckError("the OFF header has no vertex and face counts") from None
+    if n_vertices < 0 or n_faces < 0:
+        raise FileCheckError("the OFF header has a negative count")
+    # ASCII: at least "0 " per coordinate and "3 0 0 0 " per face
+    _check_promise(3 * n_vertices + 4 * n_faces, 2, len(data), f"{n_vertices} vertices and {n_faces} faces")
 
 
 # -- VTK XML --------------------------------------------------------------------------------

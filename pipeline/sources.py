@@ -80,7 +80,7 @@ def read_mesh(path: Path) -> pv.PolyData:
         try:
             mesh = _read_off(path) if suffix == ".off" else _read_vtk(path, suffix)
         except Exception as exc:  # pymeshlab raises its own kinds; all mean an unreadable file
-            raise SourceError(f"cannot read mesh file {path}: {exc}") from None
+            raise SourceError(f"cannot read mesh file {path}: {_reason(exc)}") from None
     if mesh is None:
         reason = message_text(vtk_messages[0]).splitlines()[0] if vtk_messages else "not a mesh VTK can read"
         raise SourceError(f"cannot read mesh file {path}: {reason}")
@@ -90,6 +90,13 @@ def read_mesh(path: Path) -> pv.PolyData:
         # A VTK reader that failed leaves an empty output and an error message.
         raise SourceError(f"cannot read mesh file {path}: {message_text(vtk_messages[0]).splitlines()[0]}")
     return mesh
+
+
+def _reason(exc: Exception) -> str:
+    """One line of a reader's exception: pymeshlab's ``Error details:`` line, else its first."""
+    lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
+    details = [line.removeprefix("Error details:").strip() for line in lines if line.startswith("Error details:")]
+    return (details or lines or [type(exc).__name__])[0]
 
 
 _VTK_READERS = {

@@ -40,6 +40,8 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
     pv.Icosphere(nsub=1).save(tmp_path / "whole.vtp")
     text = (tmp_path / "whole.vtp").read_text()
     (tmp_path / "lying.vtp").write_text(text.replace('NumberOfPoints="42"', 'NumberOfPoints="2000000000"'))
+    (tmp_path / "lying.off").write_text("OFF\n2000000000 1 0\n0 0 0\n")
+    (tmp_path / "not_off.off").write_text("OFX\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
     os.symlink("loop.ply", tmp_path / "loop.ply")
     os.mkfifo(tmp_path / "fifo.ply")
     (tmp_path / "folder.ply").mkdir()
@@ -53,6 +55,8 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
         "garbage.vtk": "not a legacy VTK file",
         "empty.vtk": "the mesh file is empty",
         "lying.vtp": "the header promises 2000000000 points or cells",
+        "lying.off": "the header promises 2000000000 vertices and 1 faces",
+        "not_off.off": "not an OFF file",
         "loop.ply": "cannot open the mesh file: Too many levels of symbolic links",
         "fifo.ply": "is not a regular file",
         "folder.ply": "the mesh file is a directory",
