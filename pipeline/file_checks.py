@@ -258,6 +258,17 @@ _VTK_SECTION = re.compile(
     re.M,
 )
 
+_VTK_TYPES = b"|".join(k.encode() for k in _VTK_TYPE_BYTES)
+#: A lookup table given in the file (``LOOKUP_TABLE name size``: size RGBA values).
+_VTK_TABLE = re.compile(rb"^LOOKUP_TABLE[ \t]+\S+[ \t]+(\d+)[ \t]*\r?$", re.M)
+#: An array of a FIELD: ``name ncomp ntuples type``, a name not being a keyword.
+_VTK_FIELD_ARRAY = re.compile(
+    rb"^(?!(?:POINTS|POLYGONS|CELLS|VERTICES|LINES|TRIANGLE_STRIPS|CELL_TYPES|POINT_DATA|CELL_DATA|OFFSETS|CONNECTIVITY"
+    rb"|FIELD|SCALARS|VECTORS|NORMALS|TENSORS|TEXTURE_COORDINATES|COLOR_SCALARS|LOOKUP_TABLE|METADATA)\b)"
+    rb"\S+[ \t]+(\d+)[ \t]+(\d+)[ \t]+(" + _VTK_TYPES + rb")[ \t]*\r?$",
+    re.M,
+)
+
 
 def _check_legacy_vtk(data: bytes) -> None:
     """Every count a legacy ``.vtk`` header announces must fit in the file."""
@@ -274,6 +285,13 @@ def _check_legacy_vtk(data: bytes) -> None:
         values, bytes_each = _vtk_section_values(keyword, first, second, binary)
         total += values * bytes_each
         _check_promise(values, bytes_each, size, f"{values} values in its {keyword} section")
+    arrays = [(4 * int(m[1]), 1, f"a lookup table of {int(m[1])} colours") for m in _VTK_TABLE.finditer(data)]
+    arrays += [(int(m[1]) * int(m[2]), _VTK_TYPE_BYTES[m[3].decode()], f"a field array of {int(m[1])}×{int(m[2])} values")
+               for m in _VTK_FIELD_ARRAY.finditer(data)]
+    for values, bytes_each, what in arrays:
+        bytes_each = bytes_each if binary else 2
+        total += values * bytes_each
+        _check_promise(values, bytes_each, size, what)
     if total > size:
         raise FileCheckError(f"the header's sections need more than the file's {size} bytes (truncated or corrupt)")
 

@@ -35,6 +35,11 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
     (tmp_path / "billion_faces.ply").write_text(HEADER + FACE_HEADER.format(n=2_000_000_000) + TRIANGLE + "3 0 1 2\n")
     (tmp_path / "billion_faces_binary.ply").write_bytes(binary_ply(np.array([[0, 1, 2]]), n_faces=2_000_000_000))
     (tmp_path / "billion_points.vtk").write_text("# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 2000000000 float\n")
+    pv.Icosphere(nsub=1).save(tmp_path / "whole.vtk", binary=False)
+    legacy = (tmp_path / "whole.vtk").read_text()
+    (tmp_path / "lying_field.vtk").write_text(legacy + "FIELD FieldData 1\nfoo 1 2000000000 float\n0\n")
+    (tmp_path / "lying_table.vtk").write_text(legacy + "POINT_DATA 42\nSCALARS s float 1\nLOOKUP_TABLE t\n" + "0 " * 42
+                                              + "\nLOOKUP_TABLE t 2000000000\n0 0 0 0\n")
     (tmp_path / "garbage.vtk").write_bytes(bytes(range(256)) * 2)
     (tmp_path / "empty.vtk").write_bytes(b"")
     pv.Icosphere(nsub=1).save(tmp_path / "whole.vtp")
@@ -52,6 +57,8 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
         "billion_faces.ply": "the header promises 2000000000 face records",
         "billion_faces_binary.ply": "the header promises 2000000000 face records",
         "billion_points.vtk": "the header promises 6000000000 values in its POINTS section",
+        "lying_field.vtk": "the header promises a field array of 1×2000000000 values",
+        "lying_table.vtk": "the header promises a lookup table of 2000000000 colours",
         "garbage.vtk": "not a legacy VTK file",
         "empty.vtk": "the mesh file is empty",
         "lying.vtp": "the header promises 2000000000 points or cells",
@@ -78,6 +85,9 @@ def test_hostile_mesh_files_are_located_errors_not_crashes(tmp_path):
 
 def test_the_checks_pass_good_files(tmp_path):
     mesh = pv.Icosphere(nsub=2)
+    mesh.point_data["height"] = mesh.points[:, 2]
+    mesh.cell_data["id"] = np.arange(mesh.n_cells)
+    mesh.field_data["note"] = np.arange(7.0)
     paths = []
     for name, binary in (("a.ply", True), ("b.ply", False), ("c.vtk", True), ("d.vtk", False), ("e.vtp", True)):
         mesh.save(tmp_path / name, binary=binary)
