@@ -86,7 +86,7 @@ def parse_color(value) -> Color:
             ) from None
     if isinstance(value, dict):
         if set(value) != {"temperature"}:
-            raise ValueError(f"a colour mapping takes exactly one key, 'temperature' (kelvin); got {sorted(value)}")
+            raise ValueError(f"a colour mapping takes exactly one key, 'temperature' (kelvin); got {short(list(value))}")
         kelvin = value["temperature"]
         if isinstance(kelvin, bool) or not isinstance(kelvin, (int, float)):
             raise ValueError(f"temperature must be a number of kelvin, got {short(kelvin)}")

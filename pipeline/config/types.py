@@ -42,6 +42,7 @@ _COLOR_JSON_SCHEMA = {
     ],
 }
 
+
 def _color_as_written(color: Color):
     """A colour serialised (schema defaults, dumps) as the user wrote it, else its encoded triple."""
     return color.spec if color.spec is not None else list(color.encoded)
