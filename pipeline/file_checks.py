@@ -157,30 +157,58 @@ def _walk_ply_ascii(body: bytes, elements, n_vertices: int) -> None:
     at = 0
     for name, count, props in elements:
         _check_promise(count * len(props), 2, len(body) + 1, f"{count} {name} records")
-        scalars_only = all(len(p) == 2 for p in props)
-        if scalars_only:
+        if all(len(p) == 2 for p in props):
             at += count * len(props)
-            if at > len(tokens):
-                raise FileCheckError(f"the PLY file ends inside its {name} records (truncated)")
-            continue
-        for _ in range(count):
-            for prop in props:
-                if len(prop) == 2:
-                    at += 1
-                    continue
-                if at >= len(tokens):
-                    raise FileCheckError(f"the PLY file ends inside its {name} records (truncated)")
-                try:
-                    n = int(tokens[at])
-                    values = np.array([int(t) for t in tokens[at + 1:at + 1 + n]], dtype=np.int64)
-                except ValueError:
-                    raise FileCheckError(f"a {name} list in the PLY file is not made of integers") from None
-                if n < 0 or values.size != n:
-                    raise FileCheckError(f"the PLY file ends inside its {name} records (truncated)")
-                _check_indices(name, prop[0], values, n_vertices)
-                at += 1 + n
+        else:
+            at = _ascii_lists(tokens, at, name, count, props, n_vertices)
         if at > len(tokens):
             raise FileCheckError(f"the PLY file ends inside its {name} records (truncated)")
+
+
+def _ascii_lists(tokens: list[bytes], at: int, name: str, count: int, props, n_vertices: int) -> int:
+    """Walk ``count`` ASCII records holding list properties; returns the token after them.
+
+    Fast path: records whose lists all have the first record's lengths are one 2D array of
+    tokens; otherwise record by record.
+    """
+    truncated = FileCheckError(f"the PLY file ends inside its {name} records (truncated)")
+    columns, pos = [], at  # (first column, list length) of each list property, in the first record
+    for prop in props:
+        if len(prop) == 3:
+            if pos >= len(tokens) or not tokens[pos].isdigit():
+                raise truncated if pos >= len(tokens) else FileCheckError(f"a {name} list length in the PLY file is not a count")
+            columns.append((pos - at, int(tokens[pos])))
+            pos += 1 + columns[-1][1]
+        else:
+            pos += 1
+    width = pos - at
+    if count and at + count * width <= len(tokens):
+        table = np.array(tokens[at:at + count * width]).reshape(count, width)
+        if all((table[:, c] == str(n).encode()).all() for c, n in columns):
+            for (c, n), prop in zip(columns, (p for p in props if len(p) == 3)):
+                _check_indices(name, prop[0], _ints(table[:, c + 1:c + 1 + n], name), n_vertices)
+            return at + count * width
+    for _ in range(count):
+        for prop in props:
+            if len(prop) == 2:
+                at += 1
+                continue
+            if at >= len(tokens):
+                raise truncated
+            n = int(_ints(np.array(tokens[at:at + 1]), name)[0])
+            values = _ints(np.array(tokens[at + 1:at + 1 + n]), name) if n > 0 else np.empty(0, dtype=np.int64)
+            if n < 0 or values.size != n:
+                raise truncated
+            _check_indices(name, prop[0], values, n_vertices)
+            at += 1 + n
+    return at
+
+
+def _ints(tokens: np.ndarray, name: str) -> np.ndarray:
+    try:
+        return tokens.astype(np.int64).ravel()
+    except (ValueError, OverflowError):
+        raise FileCheckError(f"a {name} list in the PLY file is not made of integers") from None
 
 
 def _walk_ply_binary(body: bytes, elements, n_vertices: int, order: str) -> None:
@@ -251,22 +279,22 @@ _VTK_TYPE_BYTES = {
     "bit": 1 / 8, "char": 1, "unsigned_char": 1, "short": 2, "unsigned_short": 2, "int": 4, "unsigned_int": 4,
     "long": 8, "unsigned_long": 8, "vtktypeint64": 8, "vtktypeuint64": 8, "float": 4, "double": 8,
 }
-#: Keywords of a legacy file that announce ``count`` items, and how many values each item has.
+#: A line that starts with a letter: only those can be keyword lines (data lines are numbers
+#: or binary), and finding them is fast where a multi-line ``^`` pattern tries every byte.
+_VTK_WORD_LINE = re.compile(rb"\n([A-Za-z_][^\n]*)")
+#: Keywords of a legacy file that announce ``count`` items.
 _VTK_SECTION = re.compile(
-    rb"^(POINTS|POLYGONS|CELLS|VERTICES|LINES|TRIANGLE_STRIPS|CELL_TYPES|POINT_DATA|CELL_DATA|OFFSETS|CONNECTIVITY)"
-    rb"[ \t]+(\S+)(?:[ \t]+(\S+))?",
-    re.M,
+    rb"(POINTS|POLYGONS|CELLS|VERTICES|LINES|TRIANGLE_STRIPS|CELL_TYPES|POINT_DATA|CELL_DATA|OFFSETS|CONNECTIVITY)"
+    rb"[ \t]+(\S+)(?:[ \t]+(\S+))?"
 )
-
 _VTK_TYPES = b"|".join(k.encode() for k in _VTK_TYPE_BYTES)
 #: A lookup table given in the file (``LOOKUP_TABLE name size``: size RGBA values).
-_VTK_TABLE = re.compile(rb"^LOOKUP_TABLE[ \t]+\S+[ \t]+(\d+)[ \t]*\r?$", re.M)
+_VTK_TABLE = re.compile(rb"LOOKUP_TABLE[ \t]+\S+[ \t]+(\d+)[ \t]*\r?$")
 #: An array of a FIELD: ``name ncomp ntuples type``, a name not being a keyword.
 _VTK_FIELD_ARRAY = re.compile(
-    rb"^(?!(?:POINTS|POLYGONS|CELLS|VERTICES|LINES|TRIANGLE_STRIPS|CELL_TYPES|POINT_DATA|CELL_DATA|OFFSETS|CONNECTIVITY"
+    rb"(?!(?:POINTS|POLYGONS|CELLS|VERTICES|LINES|TRIANGLE_STRIPS|CELL_TYPES|POINT_DATA|CELL_DATA|OFFSETS|CONNECTIVITY"
     rb"|FIELD|SCALARS|VECTORS|NORMALS|TENSORS|TEXTURE_COORDINATES|COLOR_SCALARS|LOOKUP_TABLE|METADATA)\b)"
-    rb"\S+[ \t]+(\d+)[ \t]+(\d+)[ \t]+(" + _VTK_TYPES + rb")[ \t]*\r?$",
-    re.M,
+    rb"\S+[ \t]+(\d+)[ \t]+(\d+)[ \t]+(" + _VTK_TYPES + rb")[ \t]*\r?$"
 )
 
 
@@ -280,24 +308,28 @@ def _check_legacy_vtk(data: bytes) -> None:
         raise FileCheckError("line 3 of a legacy VTK file must say ASCII or BINARY")
     size = len(data)
     total = 0.0
-    for match in _VTK_SECTION.finditer(data):
-        keyword, first, second = match[1].decode(), match[2].decode("ascii", "replace"), (match[3] or b"").decode("ascii", "replace")
-        values, bytes_each = _vtk_section_values(keyword, first, second, binary)
-        total += values * bytes_each
-        _check_promise(values, bytes_each, size, f"{values} values in its {keyword} section")
-    arrays = [(4 * int(m[1]), 1, f"a lookup table of {int(m[1])} colours") for m in _VTK_TABLE.finditer(data)]
-    arrays += [(int(m[1]) * int(m[2]), _VTK_TYPE_BYTES[m[3].decode()], f"a field array of {int(m[1])}×{int(m[2])} values")
-               for m in _VTK_FIELD_ARRAY.finditer(data)]
-    for values, bytes_each, what in arrays:
-        bytes_each = bytes_each if binary else 2
-        total += values * bytes_each
+    for line in _VTK_WORD_LINE.findall(data, len(lines[0]) + len(lines[1]) + 1):  # after the title
+        if m := _VTK_SECTION.match(line):
+            keyword = m[1].decode()
+            values, bytes_each = _vtk_section_values(keyword, m[2].decode("ascii", "replace"), (m[3] or b"").decode("ascii", "replace"))
+            what = f"{values} values in its {keyword} section"
+        elif m := _VTK_TABLE.match(line):
+            values, bytes_each, what = 4 * int(m[1]), 1, f"a lookup table of {int(m[1])} colours"
+        elif m := _VTK_FIELD_ARRAY.match(line):
+            values, bytes_each = int(m[1]) * int(m[2]), _VTK_TYPE_BYTES[m[3].decode()]
+            what = f"a field array of {int(m[1])}×{int(m[2])} values"
+        else:
+            continue
+        bytes_each = bytes_each if binary else 2  # ASCII: a digit and a separator at least
         _check_promise(values, bytes_each, size, what)
+        if not what.endswith(("POINT_DATA section", "CELL_DATA section")):  # those hold nothing themselves
+            total += values * bytes_each
     if total > size:
         raise FileCheckError(f"the header's sections need more than the file's {size} bytes (truncated or corrupt)")
 
 
-def _vtk_section_values(keyword: str, first: str, second: str, binary: bool) -> tuple[int, float]:
-    """How many values a section line promises, and the fewest bytes each can take."""
+def _vtk_section_values(keyword: str, first: str, second: str) -> tuple[int, float]:
+    """How many values a section line promises, and the fewest bytes each takes in binary."""
     try:
         count = int(first) if keyword not in ("OFFSETS", "CONNECTIVITY") else 0
         if keyword in ("POLYGONS", "CELLS", "VERTICES", "LINES", "TRIANGLE_STRIPS"):
@@ -307,8 +339,6 @@ def _vtk_section_values(keyword: str, first: str, second: str, binary: bool) -> 
     if count < 0:
         raise FileCheckError(f"the {keyword} line of the legacy VTK file has a negative count")
     per_item = 3 if keyword == "POINTS" else 1
-    if not binary:
-        return count * per_item, 2  # a digit and a separator at least
     dtype = first if keyword in ("OFFSETS", "CONNECTIVITY") else (second if keyword == "POINTS" else "int")
     return count * per_item, _VTK_TYPE_BYTES.get(dtype, 1)
 
