@@ -170,6 +170,8 @@ def check_coordinates(mesh: pv.PolyData) -> None:
 
 def check_faces_have_area(mesh: pv.PolyData) -> None:
     """Refuse a triangle mesh whose every face has zero area: it would render as nothing."""
+    if mesh.n_cells == 0:  # faces of fewer than three corners triangulate to nothing
+        raise SourceError("the mesh has no face with three or more corners")
     p = np.asarray(mesh.points, dtype=np.float64)[mesh.regular_faces]
     if not np.any(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]).any(axis=1)):
         raise SourceError(f"all {len(p)} faces of the mesh have zero area")
