@@ -16,7 +16,7 @@ import numpy as np
 import pyvista as pv
 from pydantic import Discriminator, Field, Tag, field_validator
 
-from pipeline.colors import Color, parse_color, srgb_to_linear
+from pipeline.colors import parse_color, srgb_to_linear
 from pipeline.config.types import ColorField, StrictModel
 
 GRAY = parse_color("gray")
@@ -34,13 +34,8 @@ class ColorMap(StrictModel):
     range: tuple[float, float] | None = Field(None, strict=False, description="[lo, hi]; omitted = the array's min/max")
     component: Literal["magnitude", 0, 1, 2] = Field("magnitude", description="for vector arrays")
     n_colors: int = Field(256, ge=2, le=65536, description="N, the colormap's number of entries")
-    nan_color: Color = Field(GRAY, description="the colour of NaN values")
+    nan_color: ColorField = Field(GRAY, description="the colour of NaN values")
     scalar_bar: bool | ScalarBar = Field(False, description="draw PyVista's scalar bar of the unlit colormap")
-
-    @field_validator("nan_color", mode="before")
-    @classmethod
-    def _colour(cls, value):
-        return parse_color(value)
 
     @field_validator("cmap")
     @classmethod

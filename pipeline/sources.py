@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import importlib
 import importlib.util
+import os
 from pathlib import Path
 
 import numpy as np
@@ -10,6 +11,9 @@ import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from pipeline.config import schema
+from pipeline.config.types import MAX_COORDINATE
+from pipeline.errors import short
+from pipeline.file_checks import FileCheckError, FileMissing, check_mesh_file
 from pipeline.vtk_messages import captured_vtk_messages, message_text
 
 #: Mesh and dataset file extensions read, by VTK's readers (.off through pymeshlab).
@@ -48,13 +52,13 @@ def build_primitive(src) -> pv.PolyData:
 def resolve_mesh_path(src: schema.MeshFile, base_dir: Path) -> Path:
     """The mesh file a source names: relative to the pipeline file, or inside a package."""
     if src.package is None:
-        return (base_dir / src.file).resolve()
+        return Path(os.path.realpath(base_dir / src.file))  # realpath: a symlink loop is reported when read
     try:
         spec = importlib.util.find_spec(src.package)
     except (ImportError, ValueError):
         spec = None
     if spec is None or not spec.submodule_search_locations:
-        raise SourceError(f"package {src.package!r} is not installed (or is not a package)")
+        raise SourceError(f"package {short(src.package)} is not installed (or is not a package)")
     return Path(next(iter(spec.submodule_search_locations))) / src.file
 
 
@@ -63,21 +67,33 @@ def read_mesh(path: Path) -> pv.DataSet:
     :class:`SourceError` with the reason. Grids and volumes are returned as they are: the
     object's filters, or :func:`surface_of`, turn them into a surface."""
     if path.suffix.lower() not in MESH_EXTENSIONS:
-        raise SourceError(f"unsupported mesh format {path.suffix!r}; expected one of {', '.join(MESH_EXTENSIONS)}")
-    if not path.is_file():
-        raise SourceError(f"mesh file not found: {path}")
+        raise SourceError(f"unsupported mesh format {short(path.suffix)}; expected one of {', '.join(MESH_EXTENSIONS)}")
+    try:
+        check_mesh_file(path)
+    except FileMissing:
+        raise SourceError(f"mesh file not found: {path}") from None
+    except FileCheckError as exc:
+        raise SourceError(f"cannot read mesh file {path}: {exc}") from None
     suffix = path.suffix.lower()
     with captured_vtk_messages() as vtk_messages:
         try:
             mesh = _read_off(path) if suffix == ".off" else _read_vtk(path, suffix)
         except Exception as exc:  # pymeshlab raises its own kinds; all mean an unreadable file
-            raise SourceError(f"cannot read mesh file {path}: {exc}") from None
-    if isinstance(mesh, pv.MultiBlock):
-        mesh = mesh.combine(merge_points=False) if mesh.n_blocks else pv.PolyData()
+            raise SourceError(f"cannot read mesh file {path}: {_reason(exc)}") from None
+    if mesh is None:
+        reason = message_text(vtk_messages[0]).splitlines()[0] if vtk_messages else "not a mesh VTK can read"
+        raise SourceError(f"cannot read mesh file {path}: {reason}")
     if vtk_messages and mesh.n_points == 0:
         # A VTK reader that failed leaves an empty output and an error message.
         raise SourceError(f"cannot read mesh file {path}: {message_text(vtk_messages[0]).splitlines()[0]}")
     return mesh
+
+
+def _reason(exc: Exception) -> str:
+    """One line of a reader's exception: pymeshlab's ``Error details:`` line, else its first."""
+    lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
+    details = [line.removeprefix("Error details:").strip() for line in lines if line.startswith("Error details:")]
+    return (details or lines or [type(exc).__name__])[0]
 
 
 #: VTK's reader of each format, as (module, class): imported when a file needs it
@@ -102,7 +118,27 @@ def _read_vtk(path: Path, suffix: str):
     reader = getattr(importlib.import_module(module), name)()
     reader.SetFileName(str(path))
     reader.Update()
-    return pv.wrap(reader.GetOutput())
+    output = reader.GetOutput()
+    if output is None:
+        return None  # vtkDataSetReader on garbage: no dataset type, no output
+    if output.IsA("vtkMultiBlockDataSet"):
+        blocks = pv.wrap(output)
+        output = blocks.combine(merge_points=False) if blocks.n_blocks else pv.PolyData()
+    _drop_misfit_arrays(output)  # before PyVista sees them (it warns about misfits)
+    return pv.wrap(output)
+
+
+def _drop_misfit_arrays(data) -> None:
+    """Remove point and cell arrays whose length is not the point or cell count.
+
+    vtkOBJReader gives ``GroupIds`` one value per face, not per cell, when a file also has
+    lines; PyVista would warn about (and filters could read past) such an array.
+    """
+    for arrays, count in ((data.GetPointData(), data.GetNumberOfPoints()), (data.GetCellData(), data.GetNumberOfCells())):
+        for i in reversed(range(arrays.GetNumberOfArrays())):
+            array = arrays.GetAbstractArray(i)
+            if array is not None and array.GetNumberOfTuples() != count:
+                arrays.RemoveArray(i)
 
 
 def _read_off(path: Path) -> pv.PolyData:
@@ -134,6 +170,14 @@ def check_mesh(mesh: pv.PolyData) -> None:
     bad = int(np.count_nonzero(~np.isfinite(np.asarray(mesh.points)).all(axis=1)))
     if bad:
         raise SourceError(f"the mesh has {bad} point(s) with non-finite coordinates")
+    check_coordinates(mesh)
+
+
+def check_coordinates(mesh: pv.PolyData) -> None:
+    """Refuse points beyond ±MAX_COORDINATE: float32 shading of them overflows or collapses."""
+    largest = float(np.abs(np.asarray(mesh.points, dtype=np.float64)).max(initial=0.0))
+    if not largest <= MAX_COORDINATE:
+        raise SourceError(f"the mesh reaches coordinate {largest:.3g}; coordinates must be within ±{MAX_COORDINATE:g}")
 
 
 def check_faces_have_area(mesh: pv.PolyData, block: int = 1 << 16) -> None:
@@ -142,6 +186,8 @@ def check_faces_have_area(mesh: pv.PolyData, block: int = 1 << 16) -> None:
     Faces are tried ``block`` at a time (in float64), stopping at the first block with a
     face that has area: for a usable mesh that is the first block.
     """
+    if mesh.n_cells == 0:  # faces of fewer than three corners triangulate to nothing
+        raise SourceError("the mesh has no face with three or more corners")
     points, faces = np.asarray(mesh.points), mesh.regular_faces
     for start in range(0, len(faces), block):
         p = points[faces[start : start + block]].astype(np.float64)

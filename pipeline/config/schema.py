@@ -13,6 +13,7 @@ from pydantic.json_schema import GenerateJsonSchema
 
 from pipeline.colors import TRANSPARENT, Color, parse_color
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
+from pipeline.errors import short
 from pipeline.lighting import MODELS
 from pipeline.lights import DirectionalLight, PointLight, SpotLight
 
@@ -21,7 +22,9 @@ ILLUSTRATION_MODELS = ("gooch", "gooch_metal")
 WHITE = parse_color("white")
 BLACK = parse_color("black")
 Resolution = Annotated[int, Field(ge=3, le=4096)]
-Pixels = Annotated[int, Strict(), Field(ge=1, le=16384)]
+#: Largest width or height of an image (OpenGL drivers allow renderbuffers up to 16384).
+MAX_PIXELS = 16384
+Pixels = Annotated[int, Strict(), Field(ge=1, le=MAX_PIXELS)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 
 
@@ -40,6 +43,13 @@ class RenderConfig(StrictModel):
     @classmethod
     def _transparent(cls, value):
         return TRANSPARENT if value == "transparent" else value
+
+    @field_validator("output")
+    @classmethod
+    def _png(cls, v):
+        if v is not None and not v.lower().endswith(".png"):
+            raise ValueError(f"the output must be a .png file, got {short(v)}")
+        return v
 
 
 class CameraConfig(StrictModel):
@@ -161,6 +171,8 @@ class TransformConfig(StrictModel):
     def _no_zero_scale(cls, v):
         if any(c == 0 for c in v):
             raise ValueError("scale components must be non-zero (a zero scale flattens the mesh)")
+        if any(not 1 / MAX_MAGNITUDE <= abs(c) <= MAX_MAGNITUDE for c in v):
+            raise ValueError(f"scale components must be between {1 / MAX_MAGNITUDE:g} and {MAX_MAGNITUDE:g} in size, got {list(v)}")
         return v
 
 
@@ -233,7 +245,7 @@ class FilterStep(StrictModel):
             raise ValueError(f"each filter is a mapping with one key, one of {', '.join(FILTERS)}")
         (name, params), = value.items()
         if name not in FILTERS:
-            raise ValueError(f"unknown filter {name!r}; choose from {', '.join(FILTERS)}")
+            raise ValueError(f"unknown filter {short(name)}; choose from {', '.join(FILTERS)}")
         return {name: params if params is not None else {}}
 
     @property
@@ -294,7 +306,7 @@ class PipelineConfig(StrictModel):
     @classmethod
     def _not_a_bool(cls, v):
         if isinstance(v, bool):  # True == 1 would pass the literal
-            raise ValueError(f"expected 1, got {v!r}")
+            raise ValueError(f"expected 1, got {short(v)}")
         return v
     render: RenderConfig = RenderConfig()
     camera: CameraConfig = CameraConfig()
@@ -315,7 +327,7 @@ def light_link_problems(data: dict) -> list[tuple[tuple, str]]:
     lights = lights if isinstance(lights, list) else []
     names = [l.get("name") if isinstance(l, dict) else None for l in lights]
     named = [n for n in names if isinstance(n, str)]
-    problems = [(("lights", i, "name"), f"light name {n!r} is used twice") for i, n in enumerate(names)
+    problems = [(("lights", i, "name"), f"light name {short(n)} is used twice") for i, n in enumerate(names)
                 if isinstance(n, str) and named.count(n) > 1]
     known = ", ".join(dict.fromkeys(named)) or "none"
     objects = data.get("objects")
@@ -323,12 +335,16 @@ def light_link_problems(data: dict) -> list[tuple[tuple, str]]:
         links = obj.get("lights") if isinstance(obj, dict) else None
         for j, name in enumerate(links if isinstance(links, list) else []):
             if isinstance(name, str) and name not in named:
-                problems.append((("objects", i, "lights", j), f"unknown light {name!r}; lights named in this file: {known}"))
+                problems.append((("objects", i, "lights", j), f"unknown light {short(name)}; lights named in this file: {known}"))
     return problems
 
 
 class _JsonSchema(GenerateJsonSchema):
-    """Writes colour defaults as a user would write them (``"white"``), not as parsed triples."""
+    """Writes colour defaults as a user would write them (``"white"``), not as parsed triples.
+
+    A colour inside a model default (``edges``) is serialised by :data:`ColorField`'s own
+    serialiser; a bare colour default needs this.
+    """
 
     def encode_default(self, dft):
         if isinstance(dft, Color):

@@ -4,9 +4,10 @@ from __future__ import annotations
 import math
 from typing import Annotated
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, PlainValidator, WithJsonSchema
+from pydantic import AfterValidator, BaseModel, ConfigDict, PlainSerializer, PlainValidator, WithJsonSchema
 
 from pipeline.colors import Color, parse_color
+from pipeline.errors import short
 
 
 #: Largest material coefficient, exponent or ambient intensity, and largest |light intensity|
@@ -15,6 +16,9 @@ from pipeline.colors import Color, parse_color
 #: inputs can overflow to inf, and inf·0 (a light at grazing incidence) to NaN.
 MAX_MAGNITUDE = 1e6
 MAX_INTENSITY = 1e12
+#: Largest coordinate of a position, offset or mesh point: far inside float32's range (3.4e38)
+#: once scaled (at most MAX_MAGNITUDE) and multiplied by VTK's view matrices.
+MAX_COORDINATE = 1e15
 
 
 class StrictModel(BaseModel):
@@ -38,17 +42,23 @@ _COLOR_JSON_SCHEMA = {
     ],
 }
 
+
+def _color_as_written(color: Color):
+    """A colour serialised (schema defaults, dumps) as the user wrote it, else its encoded triple."""
+    return color.spec if color.spec is not None else list(color.encoded)
+
+
 #: A colour as written in a pipeline file, parsed to a :class:`~pipeline.colors.Color`.
 ColorField = Annotated[
-    Color, PlainValidator(parse_color), WithJsonSchema(_COLOR_JSON_SCHEMA)
+    Color, PlainValidator(parse_color), PlainSerializer(_color_as_written), WithJsonSchema(_COLOR_JSON_SCHEMA)
 ]
 
 
 def _finite_vec3(value) -> tuple[float, float, float]:
     if not isinstance(value, (list, tuple)) or len(value) != 3:
-        raise ValueError(f"expected a list of three numbers, got {value!r}")
+        raise ValueError(f"expected a list of three numbers, got {short(value)}")
     if any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value):
-        raise ValueError(f"expected a list of three numbers, got {value!r}")
+        raise ValueError(f"expected a list of three numbers, got {short(value)}")
     try:
         floats = tuple(float(c) for c in value)
     except OverflowError:  # an integer too large for a float
@@ -58,18 +68,32 @@ def _finite_vec3(value) -> tuple[float, float, float]:
     return floats
 
 
-def _nonzero(v: tuple[float, float, float]) -> tuple[float, float, float]:
-    if not any(v):
-        raise ValueError("must not be the zero vector")
+def _coordinates(v: tuple[float, float, float]) -> tuple[float, float, float]:
+    if max(abs(c) for c in v) > MAX_COORDINATE:
+        raise ValueError(f"components must be within ±{MAX_COORDINATE:g}, got {list(v)}")
     return v
+
+
+def _direction(v: tuple[float, float, float]) -> tuple[float, float, float]:
+    """A direction scaled so that its largest component is ±1: the same direction, and its
+    length is then finite and at least 1 however large or small the numbers given
+    (``[1e308, 1e308, 0]`` would overflow a norm, ``[5e-324, 0, 0]`` underflow one)."""
+    largest = max(abs(c) for c in v)
+    if largest == 0:
+        raise ValueError("must not be the zero vector")
+    return tuple(c / largest for c in v)
 
 
 _VEC3_JSON_SCHEMA = {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3}
 
-#: Three finite numbers.
-Vec3 = Annotated[tuple[float, float, float], PlainValidator(_finite_vec3), WithJsonSchema(_VEC3_JSON_SCHEMA)]
-#: Three finite numbers, not all zero (a direction).
-Direction = Annotated[Vec3, AfterValidator(_nonzero)]
+#: Three finite numbers within ±MAX_COORDINATE (positions, offsets, angles).
+Vec3 = Annotated[
+    tuple[float, float, float], PlainValidator(_finite_vec3), AfterValidator(_coordinates), WithJsonSchema(_VEC3_JSON_SCHEMA)
+]
+#: Three finite numbers, not all zero (a direction); stored with its largest component ±1.
+Direction = Annotated[
+    tuple[float, float, float], PlainValidator(_finite_vec3), AfterValidator(_direction), WithJsonSchema(_VEC3_JSON_SCHEMA)
+]
 
 
 def _direction_or_name(names: tuple[str, ...]):
@@ -78,7 +102,7 @@ def _direction_or_name(names: tuple[str, ...]):
             if value in names:
                 return value
             raise ValueError(f"expected a vector [x, y, z] or one of {', '.join(names)}, got {value!r}")
-        return _nonzero(_finite_vec3(value))
+        return _direction(_finite_vec3(value))
 
     return parse
 

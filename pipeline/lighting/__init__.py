@@ -1,6 +1,7 @@
 """Lighting models, one module each (parameters + GLSL + float64 reference), by ``model:`` name."""
 from __future__ import annotations
 
+from pipeline.errors import short
 from pipeline.lighting.anisotropic import Anisotropic
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.blinn_phong import BlinnPhong
@@ -22,4 +23,4 @@ def get_model(name: str) -> LightingModel:
     try:
         return MODELS[name]
     except KeyError:
-        raise ValueError(f"unknown model {name!r}; choose from {', '.join(MODELS)}") from None
+        raise ValueError(f"unknown model {short(name)}; choose from {', '.join(MODELS)}") from None
