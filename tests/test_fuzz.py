@@ -3,7 +3,8 @@ with a whole image, lit wherever the float64 reference is lit, or in exit 2 with
 never a traceback, a crash, a hang, a runaway allocation or a partial file (issue 10).
 
 Each example runs the real command in a subprocess, with a timeout and an address-space cap.
-The example budget is fixed and the examples derandomised, so CI time and results are stable.
+The example budget is fixed (15 of each kind: about a minute of CPU, 2 s a subprocess; more with
+``SHADEPIPE_FUZZ_EXAMPLES=N``) and the examples derandomised, so CI time and results are stable.
 """
 from __future__ import annotations
 
@@ -34,7 +35,7 @@ TIMEOUT_S = 60
 #: Address space per example: VTK, llvmpipe and Python need about 1 GiB for small frames.
 MEMORY_CAP = 2 * 2**30
 FUZZ = settings(
-    max_examples=int(os.environ.get("SHADEPIPE_FUZZ_EXAMPLES", 18)),
+    max_examples=int(os.environ.get("SHADEPIPE_FUZZ_EXAMPLES", 15)),
     deadline=timedelta(seconds=TIMEOUT_S + 30),  # the subprocess timeout fails first
     derandomize=True,
     database=None,
