@@ -1,19 +1,36 @@
-"""shadepipe materials on actors of ordinary PyVista/VTK plotting code (SPEC §5)."""
+"""shadepipe materials in ordinary PyVista/VTK plotting code (SPEC §5): :func:`apply_material`,
+:func:`remove_material` and the one-call :func:`add_mesh`."""
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkMapper, vtkPolyDataMapper, vtkRenderer
 
+import filters as shadepipe_filters
 from pipeline.config import load_config
-from pipeline.errors import PipelineError, Problem
-from pipeline.shaders.binding import ShaderBinding
+from pipeline.errors import PipelineError, Problem, ShaderCompileError
+from pipeline.lighting import get_model
+from pipeline.plotter_lights import lights_layout, renderer_lights
 from pipeline.scene import MaterialInputError, with_tangent_field
-from pipeline.shaders.compose import TANGENT, compose
+from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
+from pipeline.shaders.compose import CENTROID, TANGENT, compose
+
+_SOURCE = "apply_material"
+
+
+@dataclass
+class _Applied:
+    """What :func:`apply_material` changed on an actor, so :func:`remove_material` can undo it."""
+
+    binding: ShaderBinding
+    renderer: vtkRenderer | None = None
+    mapper: vtkMapper | None = None  # the actor's own mapper, when it was swapped
+    tangent_source: vtkPolyData | None = None  # the mesh a Tangent array was added to
+    added_lights: list[vtkLight] = field(default_factory=list)  # zero-intensity lights that keep normals flowing
 
 
 def apply_material(
@@ -29,99 +46,215 @@ def apply_material(
 ) -> ShaderBinding:
     """Shade ``actor`` with a shadepipe ``material`` (a pipeline file's ``material:`` mapping).
 
-    ``lights`` and ``ambient`` are written as in a pipeline file; without ``lights`` the actor
-    is lit by one camera-frame headlight. World-frame lights need ``renderer`` (a
-    ``vtkRenderer`` or ``pyvista.Plotter``), whose camera moves them into view space every
-    frame. ``interpolation`` is ``phong`` (per pixel) or ``gouraud`` (per vertex; the actor
-    must be smooth-shaded, e.g. ``add_mesh(..., smooth_shading=True)``, for VTK to hand the
-    vertex shader its normals). ``flat`` needs faces that carry their own normal and centroid,
-    which only :class:`~pipeline.Scene` builds. Invalid values raise
-    :class:`~pipeline.errors.PipelineError` naming the field.
+    Without ``lights``, the actor is lit by ``renderer``'s own lights (``pyvista.Light`` /
+    ``vtkLight``; see :mod:`pipeline.plotter_lights` for how they map), re-read at every
+    render, so lights the user moves, recolours or switches still count; without ``renderer``
+    either, by one camera-frame headlight. ``lights`` and ``ambient`` are written as in a
+    pipeline file; world-frame lights need ``renderer`` (a ``vtkRenderer`` or
+    ``pyvista.Plotter``), whose camera moves them into view space every frame.
+
+    ``interpolation`` is ``phong`` (per pixel), ``gouraud`` (per vertex; the actor must be
+    smooth-shaded, e.g. ``add_mesh(..., smooth_shading=True)``, for VTK to hand the vertex shader
+    its normals) or ``flat`` (faces exploded by :func:`filters.explode_faces`, as
+    :func:`add_mesh` does). A second call replaces the first. When the actor is in an off-screen
+    (or already shown) ``renderer``, the window renders once here, so a shader that fails to
+    compile raises :class:`~pipeline.errors.ShaderCompileError` here and leaves the actor as it
+    was. Invalid values raise :class:`~pipeline.errors.PipelineError` naming the field.
     """
-    if interpolation not in ("phong", "gouraud"):
-        message = f"expected 'phong' or 'gouraud', got {interpolation!r} (flat shading needs a Scene's exploded faces)"
-        raise PipelineError([Problem("apply_material", "interpolation", message)])
-    spec: dict = {
-        "objects": [{"source": {"primitive": "sphere"}, "material": material, "two_sided": two_sided}],
-        "render": {"color_space": color_space},
-    }
-    if lights is not None:
+    remove_material(actor)
+    if interpolation not in ("phong", "gouraud", "flat"):
+        raise _error("interpolation", f"expected 'phong', 'gouraud' or 'flat', got {interpolation!r}")
+    cfg = _config({"material": material, "two_sided": two_sided}, lights, ambient, color_space)
+    if isinstance(renderer, pv.Plotter):
+        renderer = renderer.renderer
+    if renderer is None and any(light.frame == "world" for light in cfg.lights):
+        raise _error("lights", "world-frame lights need renderer= (the plotter or vtkRenderer that shows the actor)")
+    obj = cfg.objects[0]
+    own_lights = lights is None and renderer is not None
+    scene_lights = renderer_lights(renderer) if own_lights else list(cfg.lights)
+    amb = np.asarray(cfg.ambient.intensity * cfg.ambient.color.values(color_space))
+
+    def shader_for(lights_now):
+        try:
+            return compose(obj.material, lights_now, amb, two_sided, color_space, interpolation)
+        except ValueError as exc:  # e.g. a key-light model and no light
+            raise _error("lights", str(exc) + (" (the renderer has no light on)" if own_lights else "")) from None
+
+    shader = shader_for(scene_lights)
+    if shader.textures and renderer is None:
+        raise _error("renderer", f"{obj.material.model} needs renderer= to upload its table")
+    applied = _Applied(binding=None, renderer=renderer)  # type: ignore[arg-type]
+    if interpolation == "flat" and not _mesh_of(actor).GetPointData().HasArray(CENTROID.array):
+        message = "flat shading needs exploded faces: filters.explode_faces(mesh), or pipeline.add_mesh(..., interpolation='flat')"
+        raise _error("interpolation", message)
+    if TANGENT in shader.attributes:
+        applied.tangent_source = _add_tangent_field(actor, obj.material)
+    if shader.attributes or shader.textures:
+        applied.mapper = _use_poly_data_mapper(actor)
+    applied.binding = binding = ShaderBinding(actor, shader)
+    actor._shadepipe = applied  # what remove_material undoes
+    if renderer is None:
+        return binding
+    applied.added_lights += _ensure_normals_passed(renderer)
+
+    def follow_lights(ren: vtkRenderer) -> None:
+        applied.added_lights += _ensure_normals_passed(ren)
+        now = renderer_lights(ren)
+        if lights_layout(now) == lights_layout(binding.shader.lights):
+            binding.set_lights(now, color_space)
+        else:  # another number or kind of light: a new shader
+            binding.install(shader_for(now))
+
+    binding.attach(renderer, follow_lights if own_lights else None)
+    window = renderer.GetRenderWindow()
+    if renderer.HasViewProp(actor) and window is not None and (window.GetOffScreenRendering() or window.GetMapped()):
+        try:
+            with compile_errors_raised():
+                window.Render()
+        except ShaderCompileError:
+            remove_material(actor)
+            raise
+    return binding
+
+
+def remove_material(actor: vtkActor) -> None:
+    """Undo :func:`apply_material` on ``actor``: VTK's own lighting (and mapper) again. No-op otherwise."""
+    applied: _Applied | None = getattr(actor, "_shadepipe", None)
+    if applied is None:
+        return
+    binding = applied.binding
+    binding.detach()
+    binding.remove_replacements()
+    if applied.mapper is not None:
+        actor.SetMapper(applied.mapper)
+    else:
+        for attribute in binding.shader.attributes:
+            actor.GetMapper().RemoveVertexAttributeMapping(attribute.glsl_name)
+    if applied.tangent_source is not None:
+        applied.tangent_source.GetPointData().RemoveArray(TANGENT.array)
+    for light in applied.added_lights:
+        applied.renderer.RemoveLight(light)
+    del actor._shadepipe
+
+
+def add_mesh(
+    plotter: pv.Plotter,
+    mesh: pv.DataSet,
+    material: dict | None = None,
+    *,
+    filters: list | None = None,
+    interpolation: str = "phong",
+    lights: list[dict] | None = None,
+    ambient: dict | None = None,
+    color_space: str = "linear",
+    two_sided: bool = False,
+    **add_mesh_kwargs,
+) -> pv.Actor:
+    """``plotter.add_mesh`` with a shadepipe material; returns the actor as ``Plotter.add_mesh`` does.
+
+    ``filters`` are a pipeline file's ``filters:`` steps (``[{"clean": {}}, {"normals":
+    {"crease_angle": 30}}]``), run in order on a copy of ``mesh`` (grids: their outer surface).
+    As in a pipeline file, a lit model gets ``normals`` with its defaults when the filters
+    left none, and ``interpolation="flat"`` explodes the faces. ``material`` defaults to
+    ``{"model": "blinn_phong"}``; the other keywords go to :func:`apply_material` (lit by
+    the plotter's own lights unless ``lights`` is given), the rest to ``Plotter.add_mesh``.
+    """
+    material = {"model": "blinn_phong"} if material is None else material
+    if interpolation not in ("phong", "gouraud", "flat"):
+        raise _error("interpolation", f"expected 'phong', 'gouraud' or 'flat', got {interpolation!r}", "add_mesh")
+    cfg = _config({"material": material, "filters": filters or []}, [], None, color_space, source="add_mesh")
+    obj = cfg.objects[0]
+    surface = mesh if isinstance(mesh, pv.PolyData) else pv.wrap(mesh).extract_surface()
+    for j, step in enumerate(obj.filters):
+        try:
+            surface = getattr(shadepipe_filters, step.name)(surface, **step.params.model_dump())
+        except ValueError as exc:  # the filter refusing its input
+            raise _error(f"filters[{j}].{step.name}", str(exc), "add_mesh") from None
+    lit = get_model(obj.material.model).lights != "none"
+    if interpolation == "flat":
+        surface = shadepipe_filters.explode_faces(surface)
+    elif lit and "Normals" not in surface.point_data:
+        surface = shadepipe_filters.normals(surface)
+    if "Normals" in surface.point_data:
+        surface.point_data.active_normals_name = "Normals"
+    add_mesh_kwargs.setdefault("smooth_shading", lit)  # VTK hands normals to the vertex shader only then
+    actor = plotter.add_mesh(surface, **add_mesh_kwargs)
+    apply_material(actor, material, lights=lights, ambient=ambient, renderer=plotter, color_space=color_space,
+                   two_sided=two_sided, interpolation=interpolation)
+    return actor
+
+
+def _config(obj: dict, lights, ambient, color_space: str, source: str = _SOURCE):
+    """The validated one-object pipeline config of these arguments, errors named as arguments."""
+    spec: dict = {"objects": [{"source": {"primitive": "sphere"}, **obj}], "render": {"color_space": color_space}}
+    if lights is not None:  # else the pipeline file's default: one camera-frame headlight
         spec["lights"] = lights
     if ambient is not None:
         spec["ambient"] = ambient
     try:
-        cfg = load_config(spec).config
+        return load_config(spec).config
     except PipelineError as exc:
-        raise PipelineError([_rename(p) for p in exc.problems]) from None
-    if isinstance(renderer, pv.Plotter):
-        renderer = renderer.renderer
-    if renderer is None and any(light.frame == "world" for light in cfg.lights):
-        message = "world-frame lights need renderer= (the plotter or vtkRenderer that shows the actor)"
-        raise PipelineError([Problem("apply_material", "lights", message)])
-    obj = cfg.objects[0]
-    amb = cfg.ambient.intensity * cfg.ambient.color.values(color_space)
-    try:
-        shader = compose(obj.material, cfg.lights, np.asarray(amb), two_sided, color_space, interpolation)
-    except ValueError as exc:  # e.g. a key-light model with lights=[]
-        raise PipelineError([Problem("apply_material", "lights", str(exc))]) from None
-    if shader.textures and renderer is None:
-        raise PipelineError([Problem("apply_material", "renderer", f"{obj.material.model} needs renderer= to upload its table")])
-    if TANGENT in shader.attributes:
-        _add_tangent_field(actor, obj.material)
-    if shader.attributes or shader.textures:
-        _use_poly_data_mapper(actor)
-    binding = ShaderBinding(actor, shader)
-    if renderer is not None:
-        _ensure_normals_passed(renderer)
-        binding.attach(renderer)
-    return binding
+        raise PipelineError([_rename(p, source) for p in exc.problems]) from None
 
 
-def _add_tangent_field(actor: vtkActor, material) -> None:
-    """Compute the material's direction field as the ``Tangent`` point array of the actor's own mesh."""
+def _error(path: str, message: str, source: str = _SOURCE) -> PipelineError:
+    return PipelineError([Problem(source, path, message)])
+
+
+def _mesh_of(actor: vtkActor):
     mapper = actor.GetMapper()
     mapper.Update()  # PyVista's mappers may read through a producer that has not run yet
-    source = mapper.GetInput()
+    return mapper.GetInput()
+
+
+def _add_tangent_field(actor: vtkActor, material) -> vtkPolyData:
+    """Compute the material's direction field as the ``Tangent`` point array of the actor's own
+    mesh; returns that mesh."""
+    source = _mesh_of(actor)
     mesh = pv.wrap(source)  # a shallow copy: arrays added to it do not reach ``source``
     if not isinstance(mesh, pv.PolyData):
-        raise PipelineError([Problem("apply_material", "material", "a tangent field from the mesh needs a PolyData actor")])
+        raise _error("material", "a tangent field from the mesh needs a PolyData actor")
     try:
-        tangent = with_tangent_field(mesh, material).point_data["Tangent"]
+        tangent = with_tangent_field(mesh, material).point_data[TANGENT.array]
     except MaterialInputError as exc:
-        raise PipelineError([Problem("apply_material", f"material.{exc.field}", str(exc))]) from None
+        raise _error(f"material.{exc.field}", str(exc)) from None
     array = numpy_to_vtk(np.ascontiguousarray(tangent, dtype=np.float32), deep=True)
-    array.SetName("Tangent")
+    array.SetName(TANGENT.array)
     source.GetPointData().AddArray(array)
+    return source
 
 
-def _use_poly_data_mapper(actor: vtkActor) -> None:
+def _use_poly_data_mapper(actor: vtkActor) -> vtkMapper | None:
     """Vertex attributes and shader events need the ``vtkPolyDataMapper`` that draws: PyVista's
     ``vtkDataSetMapper`` makes one only at its first render (FACTS.md), so it is swapped for a
-    ``vtkPolyDataMapper`` with the same settings and input."""
+    ``vtkPolyDataMapper`` with the same settings and input. Returns the swapped-out mapper."""
     mapper = actor.GetMapper()
     if isinstance(mapper, vtkPolyDataMapper):
-        return
-    mapper.Update()
-    mesh = mapper.GetInput()
+        return None
+    mesh = _mesh_of(actor)
     if not isinstance(mesh, vtkPolyData):
-        raise PipelineError([Problem("apply_material", "actor", "this material needs an actor showing a PolyData mesh")])
+        raise _error("actor", "this material needs an actor showing a PolyData mesh")
     poly_mapper = vtkPolyDataMapper()
     poly_mapper.ShallowCopy(mapper)
     poly_mapper.SetInputData(mesh)
     actor.SetMapper(poly_mapper)
+    return mapper
 
 
-def _ensure_normals_passed(renderer: vtkRenderer) -> None:
-    """VTK hands normals to the fragment shader only when the renderer has a light on."""
+def _ensure_normals_passed(renderer: vtkRenderer) -> list[vtkLight]:
+    """VTK hands normals to the shaders only when the renderer has a light on: add a
+    zero-intensity headlight when none is; returns the lights added."""
     lights = renderer.GetLights()
-    if not any(lights.GetItemAsObject(i).GetSwitch() for i in range(lights.GetNumberOfItems())):
-        light = vtkLight()
-        light.SetLightTypeToHeadlight()
-        light.SetIntensity(0.0)
-        renderer.AddLight(light)
+    if any(lights.GetItemAsObject(i).GetSwitch() for i in range(lights.GetNumberOfItems())):
+        return []
+    light = vtkLight()
+    light.SetLightTypeToHeadlight()
+    light.SetIntensity(0.0)
+    renderer.AddLight(light)
+    return [light]
 
 
-def _rename(problem):
+def _rename(problem: Problem, source: str) -> Problem:
     path = problem.path.replace("objects[0].material", "material", 1).replace("render.color_space", "color_space", 1)
-    path = path.replace("objects[0].two_sided", "two_sided", 1)
-    return replace(problem, source="apply_material", path=path, line=None)
+    path = path.replace("objects[0].two_sided", "two_sided", 1).replace("objects[0].filters", "filters", 1)
+    return replace(problem, source=source, path=path, line=None)

@@ -110,7 +110,8 @@ def test_apply_material_gouraud_on_a_pyvista_actor_matches_the_scene_pixels():
                      "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": 24},
                                   "interpolation": "gouraud", "material": {"model": "blinn_phong", "color": "tan"}}]})
     expected = scene.render()
-    pl = pv.Plotter(off_screen=True, window_size=(64, 64))
+    pl = pv.Plotter(off_screen=True, window_size=(64, 64), lighting=None)
+    pl.add_light(pv.Light(light_type="headlight"))  # the plotter's own light: the scene's default headlight
     pl.ren_win.SetMultiSamples(0)
     pl.set_background("black")
     actor = pl.add_mesh(pv.Sphere(radius=1, theta_resolution=24, phi_resolution=24), smooth_shading=True)
@@ -119,5 +120,5 @@ def test_apply_material_gouraud_on_a_pyvista_actor_matches_the_scene_pixels():
     got = pl.screenshot(return_img=True)
     pl.close()
     assert np.abs(got.astype(int) - expected).max() <= 1
-    with pytest.raises(sp.PipelineError, match="interpolation: expected 'phong' or 'gouraud'"):
+    with pytest.raises(sp.PipelineError, match="interpolation: flat shading needs exploded faces"):
         sp.apply_material(actor, {"model": "lambert"}, interpolation="flat")

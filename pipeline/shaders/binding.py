@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from contextlib import contextmanager
+from dataclasses import replace
 from typing import Iterator
 
 import numpy as np
@@ -31,6 +32,12 @@ def set_uniforms(uniforms, values: dict) -> None:
             uniforms.SetUniformf(name, float(value))
 
 
+#: The key under which PyVista (0.48+) tracks shadepipe's replacements, so that PyVista's own
+#: shader features (camera distortion, point sprites, MIP) keep theirs.
+FEATURE = "shadepipe"
+_STAGES = {vtkShader.Vertex: "vertex", vtkShader.Fragment: "fragment"}
+
+
 class ShaderBinding:
     """A composed shader on one actor; :meth:`update_view` moves lights (and a constant
     direction field) into view space."""
@@ -39,8 +46,19 @@ class ShaderBinding:
         self.actor = actor
         self.shader = shader
         self._tables: list[vtkTextureObject] = []
-        prop = actor.GetShaderProperty()
-        prop.ClearAllShaderReplacements()
+        self._observers: list[tuple[object, int]] = []
+        self.install(shader)
+        mapper = actor.GetMapper()
+        for attribute in shader.attributes:
+            mapper.MapDataArrayToVertexAttribute(
+                attribute.glsl_name, attribute.array, vtkDataObject.FIELD_ASSOCIATION_POINTS, -1
+            )
+
+    def install(self, shader: ComposedShader) -> None:
+        """Put ``shader``'s replacements and uniforms on the actor in place of this binding's
+        previous ones; other replacements and uniforms on the actor are left alone."""
+        self.remove_replacements()
+        self.shader = shader
         # replace-first: ours runs before VTK's own substitutions. Dec tags and CustomEnd keep
         # their tag (VTK's text then lands in front of ours); Light::Impl loses it, so VTK's
         # lighting code is never inserted.
@@ -52,18 +70,44 @@ class ShaderBinding:
             (Fragment, "//VTK::Light::Impl", shader.fragment_impl, False),
         ):
             if text or not keep:
-                prop.AddShaderReplacement(stage, tag, True, (tag + "\n" if keep else "") + text, False)
-        for uniforms in (prop.GetVertexCustomUniforms(), prop.GetFragmentCustomUniforms()):
-            uniforms.RemoveAllUniforms()
-        self.uniforms = prop.GetVertexCustomUniforms() if shader.shading_stage == "vertex" else prop.GetFragmentCustomUniforms()
+                self._add_replacement(stage, tag, (tag + "\n" if keep else "") + text)
+        self.uniforms = self._custom_uniforms()[0 if shader.shading_stage == "vertex" else 1]
         set_uniforms(self.uniforms, shader.uniforms)
         # Declare the view-space uniforms now, so later updates change values, never the list.
         set_uniforms(self.uniforms, shader.view_uniforms(np.eye(4), parallel=False))
-        mapper = actor.GetMapper()
-        for attribute in shader.attributes:
-            mapper.MapDataArrayToVertexAttribute(
-                attribute.glsl_name, attribute.array, vtkDataObject.FIELD_ASSOCIATION_POINTS, -1
-            )
+
+    def _custom_uniforms(self):
+        prop = self.actor.GetShaderProperty()
+        return prop.GetVertexCustomUniforms(), prop.GetFragmentCustomUniforms()
+
+    def _add_replacement(self, stage: int, tag: str, text: str) -> None:
+        if hasattr(self.actor, "add_shader_replacement"):  # PyVista >= 0.48: tracked by feature
+            self.actor.add_shader_replacement(_STAGES[stage], tag, text, replace_first=True, _feature_name=FEATURE)
+        else:
+            self.actor.GetShaderProperty().AddShaderReplacement(stage, tag, True, text, False)
+
+    def remove_replacements(self) -> None:
+        """Take this binding's replacements and ``sp_*`` uniforms off the actor."""
+        if hasattr(self.actor, "clear_shader_replacements"):
+            self.actor.clear_shader_replacements(_feature_name=FEATURE)
+        else:
+            prop = self.actor.GetShaderProperty()
+            for stage, tag in ((vtkShader.Vertex, "//VTK::Light::Dec"), (vtkShader.Vertex, "//VTK::CustomEnd::Impl"),
+                               (vtkShader.Fragment, "//VTK::Light::Dec"), (vtkShader.Fragment, "//VTK::Light::Impl")):
+                prop.ClearShaderReplacement(stage, tag, True)
+        for uniforms in self._custom_uniforms():
+            names = [uniforms.GetNthUniformName(i) for i in range(uniforms.GetNumberOfUniforms())]
+            for name in names:
+                if name.startswith("sp_"):
+                    uniforms.RemoveUniform(name)
+
+    def set_lights(self, lights: tuple, color_space: str) -> None:
+        """New values for lights of the same layout (kinds, falloffs) as the installed ones."""
+        self.shader = replace(self.shader, lights=tuple(lights))
+        values: dict = {}
+        for i, light in enumerate(lights):
+            values |= light.static_uniforms(i, color_space)
+        set_uniforms(self.uniforms, values)
 
     def update_view(self, renderer: vtkRenderer) -> None:
         camera = renderer.GetActiveCamera()
@@ -71,12 +115,29 @@ class ShaderBinding:
         model = pv.array_from_vtkmatrix(self.actor.GetMatrix())
         set_uniforms(self.uniforms, self.shader.view_uniforms(view, bool(camera.GetParallelProjection()), model))
 
-    def attach(self, renderer: vtkRenderer) -> int:
-        """Update the view uniforms at the start of every render of ``renderer`` and bind the
-        shader's tables whenever its program is used; returns the render observer's id."""
+    def attach(self, renderer: vtkRenderer, on_render=None) -> int:
+        """Update the view uniforms at the start of every render of ``renderer`` (after
+        ``on_render(renderer)``, if given) and bind the shader's tables whenever its program is
+        used; returns the render observer's id. :meth:`detach` removes both observers."""
         if self.shader.textures:
-            self.actor.GetMapper().AddObserver(vtkCommand.UpdateShaderEvent, self._table_binder(renderer))
-        return renderer.AddObserver("StartEvent", lambda *_: self.update_view(renderer))
+            mapper = self.actor.GetMapper()
+            self._observers.append((mapper, mapper.AddObserver(vtkCommand.UpdateShaderEvent, self._table_binder(renderer))))
+
+        def start(*_):
+            if on_render is not None:
+                on_render(renderer)
+            self.update_view(renderer)
+
+        tag = renderer.AddObserver("StartEvent", start)
+        self._observers.append((renderer, tag))
+        return tag
+
+    def detach(self) -> None:
+        """Remove the observers :meth:`attach` added and free the tables."""
+        for subject, tag in self._observers:
+            subject.RemoveObserver(tag)
+        self._observers.clear()
+        self.release()
 
     def _table_binder(self, renderer: vtkRenderer):
         """An UpdateShaderEvent callback that uploads the float tables once (GL_RGB32F, nearest:
