@@ -1,7 +1,8 @@
 """shadepipe: classic local illumination through VTK shader replacements, off-screen.
 
-Public API (SPEC §5): :func:`load` → :class:`Scene` (``render()``, ``plotter()``), and
-:func:`apply_material` for any PyVista/VTK actor.
+Public API (SPEC §5): :func:`load` → :class:`Scene` (``render()``, ``plotter()``);
+:func:`apply_material` / :func:`remove_material` for any PyVista/VTK actor, and
+:func:`add_mesh` for a PyVista plotter.
 """
 import os as _os
 
@@ -11,7 +12,7 @@ if not _os.environ.get("DISPLAY"):
     _os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
 from pipeline.errors import PipelineError, Problem, ShaderCompileError  # noqa: E402
-from pipeline.plotting import apply_material  # noqa: E402
+from pipeline.plotting import add_mesh, apply_material, remove_material  # noqa: E402
 from pipeline.scene import Scene, load  # noqa: E402
 
-__all__ = ["PipelineError", "Problem", "Scene", "ShaderCompileError", "apply_material", "load"]
+__all__ = ["PipelineError", "Problem", "Scene", "ShaderCompileError", "add_mesh", "apply_material", "load", "remove_material"]

@@ -1,0 +1,209 @@
+"""apply_material lit by the plotter's own lights, against VTK lighting the same actor.
+
+One actor in one plotter: VTK's pixels, then shadepipe's phong (``color_space: display``,
+VTK's legacy behaviour) with the same lights read from the plotter, then VTK's again after
+``remove_material``. VTK's general lighting path is SPEC §4's Phong (tests/test_vtk_peer.py),
+so the two agree to one 8-bit level (measured: max 1 level in every case here).
+
+VTK draws a *lone headlight* by a shortcut: ``df = n_z``, ``sf = n_z^p`` (a Blinn highlight
+for a viewer at infinity), not Phong. Its diffuse part is exact, so lambert is compared with
+the shortcut; phong with a highlight is compared with VTK's general path, which VTK takes once
+a second light (here of intensity 0) is on.
+"""
+import numpy as np
+import pytest
+import pyvista as pv
+from vtkmodules.vtkRenderingCore import vtkLight
+
+import pipeline
+from pipeline.colors import parse_color
+
+SIZE = (160, 120)
+PHONG = {"model": "phong", "color": "steelblue", "ambient": 0, "specular": 0.5, "shininess": 20}
+LAMBERT = {"model": "lambert", "color": "tan", "ambient": 0}
+
+
+def plotter(lighting=None) -> pv.Plotter:
+    pl = pv.Plotter(off_screen=True, window_size=SIZE, lighting=lighting)
+    pl.ren_win.SetMultiSamples(0)  # pixels are compared (FACTS.md)
+    pl.set_background("black")
+    return pl
+
+
+def vtk_lit_sphere(pl: pv.Plotter, material: dict) -> pv.Actor:
+    """A sphere whose VTK property matches ``material`` (ambient 0, white highlight)."""
+    actor = pl.add_mesh(pv.Sphere(radius=1, theta_resolution=96, phi_resolution=96), smooth_shading=True)
+    prop = actor.GetProperty()
+    prop.SetColor(*parse_color(material["color"]).encoded)
+    prop.SetAmbient(0.0)
+    prop.SetDiffuse(material.get("diffuse", 1.0))
+    prop.SetSpecular(material.get("specular", 0.0))
+    prop.SetSpecularColor(1.0, 1.0, 1.0)
+    prop.SetSpecularPower(material.get("shininess", 1.0))
+    pl.camera_position = [(0, 0.4, 4), (0, 0, 0), (0, 1, 0)]
+    pl.camera.view_angle = 30
+    return actor
+
+
+def shot(pl: pv.Plotter) -> np.ndarray:
+    pl.ren_win.Render()  # screenshot() alone may return the previous frame (FACTS.md)
+    return pl.screenshot(return_img=True).astype(int)
+
+
+def assert_same(ours: np.ndarray, theirs: np.ndarray) -> None:
+    assert (theirs > 0).any(), "VTK rendered nothing"
+    diff = np.abs(ours - theirs)
+    assert diff.max() <= 1, (diff.max(), (diff > 1).sum())  # one level of 8-bit rounding
+
+
+def scene_light(**kw) -> pv.Light:
+    return pv.Light(light_type="scene light", **kw)
+
+
+def positional_spot() -> pv.Light:
+    light = scene_light(position=(0.8, 1.5, 2.5), focal_point=(0, 0, 0), color="lightyellow", intensity=6.0,
+                        positional=True, cone_angle=25, exponent=3)
+    light.attenuation_values = (0, 0, 1)  # 1/r²: inverse_square
+    return light
+
+
+CASES = {
+    "headlight_lambert": (LAMBERT, [pv.Light(light_type="headlight")]),
+    "headlight_phong": (PHONG, [pv.Light(light_type="headlight"), scene_light(intensity=0.0)]),
+    "scene_light": (PHONG, [scene_light(position=(2, 3, 1.5), focal_point=(0, 0, 0), color="orange", intensity=0.8)]),
+    "positional_spot": (PHONG, [positional_spot()]),
+    "camera_light_and_off_light": (PHONG, [pv.Light(light_type="camera light", position=(1, 1, 1), intensity=0.9),
+                                            scene_light(position=(0, -3, 1), color="red", intensity=5.0)]),
+    "light_kit": (PHONG, "light kit"),
+}
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_phong_under_the_plotters_lights_gives_vtks_pixels(case):
+    material, lights = CASES[case]
+    pl = plotter("light kit" if lights == "light kit" else None)
+    for light in [] if lights == "light kit" else lights:
+        pl.add_light(light)
+    if case == "camera_light_and_off_light":
+        pl.renderer.lights[1].switch_off()
+    actor = vtk_lit_sphere(pl, material)
+    theirs = shot(pl)
+    pipeline.apply_material(actor, material, renderer=pl, color_space="display")
+    ours = shot(pl)
+    assert_same(ours, theirs)
+    pipeline.remove_material(actor)
+    assert np.array_equal(shot(pl), theirs)  # VTK's own lighting again, to the bit
+    pl.close()
+
+
+def test_lights_the_user_moves_recolours_adds_or_switches_still_count():
+    pl = plotter()
+    key = scene_light(position=(2, 3, 1.5), intensity=0.9)
+    pl.add_light(key)
+    actor = vtk_lit_sphere(pl, PHONG)
+    binding = pipeline.apply_material(actor, PHONG, renderer=pl, color_space="display")
+    shader = actor.GetShaderProperty()
+    built = shader.GetShaderMTime()
+    steps = [
+        lambda: setattr(key, "position", (-2, 1, 2)),
+        lambda: setattr(key, "diffuse_color", "skyblue"),
+        lambda: pl.camera.Azimuth(40),
+    ]
+    for step in steps:  # values only: the shader is not rebuilt
+        step()
+        ours = shot(pl)
+        assert shader.GetShaderMTime() == built
+        pipeline.remove_material(actor)
+        theirs = shot(pl)
+        binding = pipeline.apply_material(actor, PHONG, renderer=pl, color_space="display")
+        built = shader.GetShaderMTime()
+        assert_same(ours, theirs)
+    pl.add_light(positional_spot())  # one more light, of another kind: a new shader, same pixels as VTK's
+    ours = shot(pl)
+    assert len(binding.shader.lights) == 2 and binding.shader.lights[1].kind == "spot"
+    pipeline.remove_material(actor)
+    assert_same(ours, shot(pl))
+    pipeline.apply_material(actor, PHONG, renderer=pl, color_space="display")
+    key.switch_off()
+    ours = shot(pl)
+    pipeline.remove_material(actor)
+    assert_same(ours, shot(pl))
+    pl.close()
+
+
+def test_a_light_with_mixed_attenuation_is_an_input_error_naming_it():
+    pl = plotter()
+    pl.add_light(pv.Light(light_type="headlight"))
+    light = scene_light(position=(1, 1, 1), positional=True)
+    light.attenuation_values = (1, 0.5, 0)
+    pl.add_light(light)
+    actor = pl.add_mesh(pv.Sphere())
+    with pytest.raises(pipeline.PipelineError, match=r"apply_material renderer.lights\[1\]: attenuation values"):
+        pipeline.apply_material(actor, PHONG, renderer=pl)
+    pl.close()
+
+
+def test_a_shader_that_fails_to_compile_raises_at_apply_and_leaves_vtks_lighting():
+    pl = plotter()
+    pl.add_light(pv.Light(light_type="headlight"))
+    actor = vtk_lit_sphere(pl, LAMBERT)
+    theirs = shot(pl)
+    # another feature declaring one of shadepipe's uniform names: GLSL rejects the redeclaration
+    actor.add_shader_replacement("fragment", "//VTK::Color::Dec", "//VTK::Color::Dec\nuniform vec3 sp_Cd;\n")
+    with pytest.raises(pipeline.ShaderCompileError, match="sp_Cd"):
+        pipeline.apply_material(actor, LAMBERT, renderer=pl, color_space="display")
+    actor.clear_shader_replacements(_feature_name="_user")
+    assert np.array_equal(shot(pl), theirs)
+    pl.close()
+
+
+def test_coexists_with_pyvistas_camera_distortion():
+    """PyVista's camera distortion keeps its vertex replacement (keyed by feature) beside
+    shadepipe's; both show: the distorted shadepipe image equals the distorted VTK one."""
+    pl = plotter()
+    pl.add_light(scene_light(position=(2, 3, 1.5)))
+    actor = vtk_lit_sphere(pl, PHONG)
+    plain = shot(pl)
+    pl.enable_camera_distortion((0.5, 0.2, 0.0, 0.0))
+    theirs = shot(pl)
+    assert np.abs(theirs - plain).max() > 100  # the distortion shows
+    pipeline.apply_material(actor, PHONG, renderer=pl, color_space="display")
+    ours = shot(pl)
+    assert set(actor._shader_replacements) == {"camera_distortion", "shadepipe"}
+    assert_same(ours, theirs)
+    pipeline.remove_material(actor)
+    assert set(actor._shader_replacements) == {"camera_distortion"}
+    assert np.array_equal(shot(pl), theirs)
+    pl.close()
+
+
+def test_plain_vtk_lights_and_actors_work_too():
+    """A bare vtkActor (no PyVista bookkeeping) under a bare vtkLight: the direct VTK path."""
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
+
+    pl = plotter()
+    light = vtkLight()
+    light.SetLightTypeToSceneLight()
+    light.SetPosition(1, 2, 3)
+    light.SetFocalPoint(0, 0, 0)
+    pl.renderer.AddLight(light)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputData(pv.Sphere(radius=1, theta_resolution=96, phi_resolution=96))
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetInterpolationToPhong()
+    prop = actor.GetProperty()
+    prop.SetColor(*parse_color("steelblue").encoded)  # also the specular colour: white again below
+    prop.SetSpecularColor(1.0, 1.0, 1.0)
+    prop.SetAmbient(0.0)
+    prop.SetSpecular(0.5)
+    prop.SetSpecularPower(20.0)
+    pl.renderer.AddActor(actor)
+    pl.camera_position = [(0, 0.4, 4), (0, 0, 0), (0, 1, 0)]
+    pl.camera.view_angle = 30
+    theirs = shot(pl)
+    pipeline.apply_material(actor, PHONG, renderer=pl, color_space="display")
+    assert_same(shot(pl), theirs)
+    pipeline.remove_material(actor)
+    assert np.array_equal(shot(pl), theirs)
+    pl.close()
