@@ -1,4 +1,4 @@
-"""A renderer's own lights (``pyvista.Light`` / ``vtkLight``) as shadepipe lights (SPEC §3, §4).
+"""A renderer's own lights (``pyvista.Light`` / ``vtkLight``) as shadepipe lights (SPEC §3, §4), and back.
 
 How VTK's lights map (vtkOpenGLPolyDataMapper's lighting code, VTK 9.7):
 
@@ -102,3 +102,48 @@ def _message(exc: ValueError) -> str:
     if isinstance(exc, ValidationError):
         return "; ".join(f"{'.'.join(map(str, e['loc']))}: {e['msg']}" for e in exc.errors())
     return str(exc)
+
+
+def vtk_light(light: Light, camera_distance: float) -> vtkLight:
+    """The VTK light that lights like ``light`` (SPEC's sRGB-encoded colour, VTK's legacy
+    shading): the inverse of the mapping above, so ``renderer_lights`` reads it back. A
+    camera-frame point or spot light is placed for a camera ``camera_distance`` from its
+    focal point (VTK scales camera-light positions with that distance)."""
+    out = vtkLight()
+    out.SetColor(*light.color.encoded)
+    out.SetIntensity(light.intensity)
+    if light.frame == "camera":
+        out.SetLightTypeToCameraLight()
+        to_vtk = lambda p: np.asarray(p, dtype=np.float64) / camera_distance + np.array([0.0, 0.0, 1.0])  # noqa: E731
+    else:
+        out.SetLightTypeToSceneLight()
+        to_vtk = lambda p: np.asarray(p, dtype=np.float64)  # noqa: E731
+    if light.kind == "directional":
+        out.SetPositional(False)
+        out.SetPosition(*to_vtk(-np.asarray(light.direction) * camera_distance))
+        out.SetFocalPoint(*to_vtk(np.zeros(3)))
+        return out
+    out.SetPositional(True)
+    out.SetPosition(*to_vtk(light.position))
+    out.SetAttenuationValues(*np.eye(3)[_FALLOFFS.index(light.falloff)])
+    if light.kind == "spot":
+        axis = np.asarray(light.direction) / np.linalg.norm(light.direction)
+        out.SetFocalPoint(*to_vtk(np.asarray(light.position) + axis * camera_distance))
+        out.SetConeAngle(light.cone_angle)
+        out.SetExponent(light.exponent)
+    else:
+        out.SetConeAngle(180.0)  # a positional light with a cone of 90° or more is a point light
+    return out
+
+
+def scene_vtk_lights(lights: list[Light], camera) -> list[vtkLight]:
+    """A scene's lights for VTK (:func:`vtk_light`) under ``camera`` (a :class:`pipeline.camera.Camera`);
+    one headlight of intensity 0 when there are none, so that VTK still hands normals to the shaders."""
+    distance = float(np.linalg.norm(np.subtract(camera.focal_point, camera.position)))
+    out = [vtk_light(light, distance) for light in lights]
+    if not out:
+        keep_normals = vtkLight()
+        keep_normals.SetLightTypeToHeadlight()
+        keep_normals.SetIntensity(0.0)
+        out.append(keep_normals)
+    return out

@@ -177,10 +177,17 @@ def add_mesh(
         surface = shadepipe_filters.normals(surface)
     if "Normals" in surface.point_data:
         surface.point_data.active_normals_name = "Normals"
+    if pv.wrap(mesh).active_scalars_name is None:  # arrays the filters added are not colours to map
+        surface.point_data.active_scalars_name = None
+        surface.cell_data.active_scalars_name = None
     add_mesh_kwargs.setdefault("smooth_shading", lit)  # VTK hands normals to the vertex shader only then
     actor = plotter.add_mesh(surface, **add_mesh_kwargs)
-    apply_material(actor, material, lights=lights, ambient=ambient, renderer=plotter, color_space=color_space,
-                   two_sided=two_sided, interpolation=interpolation)
+    try:
+        apply_material(actor, material, lights=lights, ambient=ambient, renderer=plotter, color_space=color_space,
+                       two_sided=two_sided, interpolation=interpolation)
+    except Exception:
+        plotter.remove_actor(actor, render=False)
+        raise
     return actor
 
 

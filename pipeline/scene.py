@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
-from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper
+from vtkmodules.vtkRenderingCore import vtkPolyDataMapper
 
 import filters
 from pipeline.camera import Camera, fit_camera
@@ -16,6 +16,7 @@ from pipeline.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError
 from pipeline.lighting import get_model
 from pipeline.lights import Light
+from pipeline.plotter_lights import scene_vtk_lights
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader, compose
 from pipeline.sources import SourceError, load_source
@@ -82,12 +83,11 @@ class Scene:
         pl = pv.Plotter(off_screen=off_screen, window_size=(w, h), lighting=None)
         pl.ren_win.SetMultiSamples(self.config.render.samples)
         pl.set_background(self.config.render.background.written)
-        # VTK passes normals and view positions to the fragment shader only when the renderer
-        # has a light; this one contributes nothing (our shaders replace VTK's lighting).
-        keep_normals = vtkLight()
-        keep_normals.SetLightTypeToHeadlight()
-        keep_normals.SetIntensity(0.0)
-        pl.renderer.AddLight(keep_normals)
+        # The scene's lights as VTK lights: meshes a user adds are lit by them too (our shaders
+        # replace VTK's lighting), and VTK passes normals and view positions to the shaders only
+        # when the renderer has a light on (hence one of intensity 0 when the scene has none).
+        for light in scene_vtk_lights(self.config.lights, self.camera((w, h))):
+            pl.renderer.AddLight(light)
         for obj in self.objects:
             mapper = vtkPolyDataMapper()
             mapper.SetInputData(obj.mesh)

@@ -1,0 +1,151 @@
+"""shadepipe in ordinary PyVista code: pipeline.add_mesh, several models in one plotter, and a
+Scene's plotter handed to a user who adds meshes, text and a scalar bar.
+
+Each API result is compared with the pipeline file that says the same thing: same mesh, same
+camera, same lights, so the same pixels (measured: max 0–1 levels; bound 1, 8-bit rounding).
+"""
+import numpy as np
+import pytest
+import pyvista as pv
+
+import pipeline
+
+SIZE = (160, 120)
+CAMERA = {"position": [0, 0.5, 6], "focal_point": [0, 0, 0], "view_up": [0, 1, 0], "view_angle": 30}
+LIGHTS = [{"type": "directional", "direction": [-1, -1, -1]},
+          {"type": "point", "position": [-2, 1, 2], "color": "lightyellow", "falloff": "inverse", "intensity": 2}]
+NO_EDGES = {"silhouette": False, "crease": False}
+OBJECTS = [  # three models side by side
+    {"source": {"primitive": "sphere", "radius": 0.8, "resolution": 48}, "transform": {"translate": [-1.8, 0, 0]},
+     "material": {"model": "gooch", "color": "tan"}, "edges": NO_EDGES},
+    {"source": {"primitive": "torus", "ring_radius": 0.6, "cross_section_radius": 0.25, "resolution": 48},
+     "transform": {"rotate": [70, 0, 0]}, "filters": [{"clean": {}}, {"normals": {"crease_angle": 30}}],
+     "material": {"model": "phong", "color": "steelblue", "specular": 0.6, "shininess": 30}},
+    {"source": {"primitive": "cube", "size": 1.0}, "transform": {"translate": [1.8, 0, 0], "rotate": [30, 40, 0]},
+     "interpolation": "flat", "material": {"model": "blinn_phong", "color": "indianred"}},
+]
+
+
+def scene(objects, lights=LIGHTS) -> pipeline.Scene:
+    return pipeline.load({"render": {"size": list(SIZE), "background": "black"}, "camera": CAMERA,
+                          "lights": lights, "objects": objects})
+
+
+def user_plotter() -> pv.Plotter:
+    pl = pv.Plotter(off_screen=True, window_size=SIZE, lighting=None)
+    pl.ren_win.SetMultiSamples(0)
+    pl.set_background("black")
+    return pl
+
+
+def set_camera(pl: pv.Plotter) -> None:
+    pl.camera_position = [CAMERA["position"], CAMERA["focal_point"], CAMERA["view_up"]]
+    pl.camera.view_angle = CAMERA["view_angle"]
+    pl.reset_camera_clipping_range()
+
+
+def shot(pl: pv.Plotter) -> np.ndarray:
+    pl.ren_win.Render()
+    return pl.screenshot(return_img=True)[..., :3].astype(int)
+
+
+def untransformed_source(obj: dict) -> pv.PolyData:
+    """The object's mesh as a user would have it: the primitive, transformed, no filters."""
+    bare = dict(obj, filters=[], interpolation="phong", material={"model": "unlit"})
+    mesh = pipeline.load({"objects": [bare]}).objects[0].mesh
+    mesh.point_data.clear()
+    return mesh
+
+
+def test_add_mesh_with_filters_and_several_models_gives_the_pipeline_files_pixels():
+    expected = scene(OBJECTS).render().astype(int)
+    pl = user_plotter()
+    actors = []
+    for obj in OBJECTS:
+        actor = pipeline.add_mesh(pl, untransformed_source(obj), obj["material"], filters=obj.get("filters"),
+                                  interpolation=obj.get("interpolation", "phong"), lights=LIGHTS)
+        actors.append(actor)
+    assert all(isinstance(a, pv.Actor) for a in actors) and len(pl.renderer.actors) == 3
+    set_camera(pl)
+    got = shot(pl)
+    pl.close()
+    assert (expected > 0).mean() > 0.1
+    assert np.abs(got - expected).max() <= 1
+
+
+def test_add_mesh_is_lit_by_the_plotters_lights_by_default():
+    """Plotter lights equal to the file's lights (pyvista.Light, world frame) give the file's pixels."""
+    obj = OBJECTS[1]
+    expected = scene([obj]).render().astype(int)
+    pl = user_plotter()
+    key = pv.Light(light_type="scene light", position=(1, 1, 1), focal_point=(0, 0, 0))
+    fill = pv.Light(light_type="scene light", position=(-2, 1, 2), color="lightyellow", intensity=2, positional=True,
+                    cone_angle=180)
+    fill.attenuation_values = (0, 1, 0)  # inverse
+    pl.add_light(key)
+    pl.add_light(fill)
+    pipeline.add_mesh(pl, untransformed_source(obj), obj["material"], filters=obj["filters"])
+    set_camera(pl)
+    got = shot(pl)
+    pl.close()
+    assert np.abs(got - expected).max() <= 1
+
+
+def test_a_scenes_plotter_takes_a_users_second_mesh_text_and_scalar_bar():
+    """The user's add_mesh reads the scene's lights from its plotter (Scene.plotter adds them as
+    VTK lights), so the two-object picture equals the two-object file; text and a scalar bar
+    added on top change only their own corners."""
+    first, second = OBJECTS[1], OBJECTS[0]
+    both = scene([first, second]).render().astype(int)
+    pl = scene([first]).plotter()
+    pipeline.add_mesh(pl, untransformed_source(second), second["material"])
+    got = shot(pl)
+    assert np.abs(got - both).max() <= 1
+    bar_mesh = pv.Plane(center=(0, -5, 0), i_size=0.1, j_size=0.1)  # off screen: only its scalar bar shows
+    bar_mesh["height"] = np.linspace(0, 1, bar_mesh.n_points)
+    pl.add_mesh(bar_mesh, scalars="height", scalar_bar_args={"title": "height", "vertical": True})
+    pl.add_text("shadepipe", position="upper_left", font_size=8, color="white")
+    annotated = shot(pl)
+    changed = np.abs(annotated - both).max(axis=-1) > 1
+    h, w = changed.shape
+    assert changed[: h // 4, : w // 2].any(), "no text in the upper left"
+    assert changed[:, 3 * w // 4:].any(), "no scalar bar at the right"
+    middle = np.s_[h // 4: 3 * h // 4, w // 4: 2 * w // 3]
+    assert not changed[middle].any()  # the shaded objects are untouched
+    image = pl.screenshot(return_img=True)
+    assert image.shape[:2] == (SIZE[1], SIZE[0])
+    pl.close()
+
+
+def test_a_users_vtk_lit_mesh_in_a_scenes_plotter_is_lit_by_the_scenes_lights():
+    """A plain PyVista mesh in Scene.plotter() is lit by VTK with the scene's lights: in
+    display mode it equals the same object shaded by shadepipe's phong."""
+    obj = dict(OBJECTS[1], material={"model": "phong", "color": "steelblue", "ambient": 0, "specular": 0.6,
+                                     "shininess": 30})
+    spec = {"render": {"size": list(SIZE), "background": "black", "color_space": "display"}, "camera": CAMERA,
+            "lights": LIGHTS, "objects": [obj]}
+    expected = pipeline.load(spec).render().astype(int)
+    spec_empty = dict(spec, objects=[dict(obj, transform={"translate": [0, 40, 0]})])  # the scene's own object off view
+    pl = pipeline.load(spec_empty).plotter()
+    mesh = scene([obj]).objects[0].mesh
+    actor = pl.add_mesh(mesh, color=pipeline.colors.parse_color("steelblue").encoded, smooth_shading=True, ambient=0.0,
+                        specular=0.6, specular_power=30)
+    actor.prop.specular_color = "white"
+    set_camera(pl)
+    got = shot(pl)
+    pl.close()
+    assert np.abs(got - expected).max() <= 1
+
+
+def test_add_mesh_input_errors_name_the_argument():
+    pl = user_plotter()
+    with pytest.raises(pipeline.PipelineError, match=r"add_mesh filters\[0\]"):
+        pipeline.add_mesh(pl, pv.Sphere(), {"model": "lambert"}, filters=[{"smoothen": {}}])
+    with pytest.raises(pipeline.PipelineError, match=r"add_mesh filters\[0\]\.normals\.crease_angle"):
+        pipeline.add_mesh(pl, pv.Sphere(), {"model": "lambert"}, filters=[{"normals": {"crease_angle": -3}}])
+    with pytest.raises(pipeline.PipelineError, match="add_mesh material.shininess"):
+        pipeline.add_mesh(pl, pv.Sphere(), {"model": "phong", "shininess": -1})
+    with pytest.raises(pipeline.PipelineError, match="add_mesh interpolation: expected"):
+        pipeline.add_mesh(pl, pv.Sphere(), interpolation="smooth")
+    assert len(pl.renderer.actors) == 0  # nothing half-added
+    pl.close()
