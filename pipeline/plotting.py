@@ -16,7 +16,7 @@ from pipeline.errors import PipelineError, Problem, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.plotter_lights import lights_layout, renderer_lights
 from pipeline.scene import MaterialInputError, with_tangent_field
-from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
+from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import CENTROID, TANGENT, compose
 
 _SOURCE = "apply_material"
@@ -91,7 +91,13 @@ def apply_material(
         applied.tangent_source = _add_tangent_field(actor, obj.material)
     if shader.attributes or shader.textures:
         applied.mapper = _use_poly_data_mapper(actor)
-    applied.binding = binding = ShaderBinding(actor, shader)
+    try:
+        applied.binding = binding = ShaderBinding(actor, shader)
+    except ValueError as exc:  # PyVista: another feature already replaces one of shadepipe's tags
+        actor.clear_shader_replacements(_feature_name=FEATURE)
+        if applied.mapper is not None:
+            actor.SetMapper(applied.mapper)
+        raise _error("actor", str(exc)) from None
     actor._shadepipe = applied  # what remove_material undoes
     if renderer is None:
         return binding

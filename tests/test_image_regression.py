@@ -108,3 +108,14 @@ def test_cached_images_stay_small():
     assert len(sizes) >= len(CONFIGS) + 4
     assert sum(sizes) < 2_000_000 and max(sizes) < 300_000, (sum(sizes), max(sizes))
     assert np.all(np.array(sizes) > 0)
+
+
+def test_readme_opens_with_the_gallery_after_the_set_up_commands():
+    root = Path(__file__).resolve().parents[1]
+    lines = (root / "README.md").read_text().splitlines()
+    fence = [i for i, line in enumerate(lines) if line.startswith("```")]
+    assert lines[fence[0] + 1].startswith("python3 -m pip install . && shadepipe render")
+    after = [line for line in lines[fence[1] + 1:] if line.strip()]
+    assert after[0].startswith("![") and "(benchmarks/gallery.png)" in after[0]
+    sheet = root / "benchmarks" / "gallery.png"
+    assert 10_000 < sheet.stat().st_size < 300_000

@@ -207,3 +207,13 @@ def test_plain_vtk_lights_and_actors_work_too():
     pipeline.remove_material(actor)
     assert np.array_equal(shot(pl), theirs)
     pl.close()
+
+
+def test_another_feature_replacing_the_lighting_is_an_input_error():
+    pl = plotter()
+    actor = pl.add_mesh(pv.Sphere())
+    actor.add_shader_replacement("fragment", "//VTK::Light::Impl", "fragOutput0 = vec4(1.0);\n")
+    with pytest.raises(pipeline.PipelineError, match="apply_material actor: Shader replacement conflict: feature '_user'"):
+        pipeline.apply_material(actor, LAMBERT, renderer=pl)
+    assert set(actor._shader_replacements) == {"_user"}
+    pl.close()
