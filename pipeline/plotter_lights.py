@@ -20,10 +20,13 @@ How VTK's lights map (vtkOpenGLPolyDataMapper's lighting code, VTK 9.7):
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from pydantic import ValidationError
 from vtkmodules.vtkRenderingCore import vtkLight, vtkRenderer
 
+from pipeline.colors import Color, parse_color
 from pipeline.errors import PipelineError, Problem
 from pipeline.lights import LIGHT_TYPES, Light
 
@@ -78,7 +81,7 @@ def _shadepipe_light(light: vtkLight, camera_distance: float) -> Light:
     axis = focal_point - position
     if not np.any(axis):
         raise ValueError("position equals focal point, so the light has no direction")
-    spec: dict = {"color": list(light.GetDiffuseColor()), "intensity": float(light.GetIntensity()), "frame": frame}
+    spec: dict = {"color": _color(light.GetDiffuseColor()), "intensity": float(light.GetIntensity()), "frame": frame}
     if not light.GetPositional():
         return LIGHT_TYPES["directional"].model_validate(spec | {"type": "directional", "direction": list(axis)})
     terms = np.asarray(light.GetAttenuationValues(), dtype=np.float64)
@@ -96,6 +99,13 @@ def _shadepipe_light(light: vtkLight, camera_distance: float) -> Light:
             "exponent": float(light.GetExponent()),
         })
     return LIGHT_TYPES["point"].model_validate(spec | {"type": "point"})
+
+
+@lru_cache(maxsize=256)
+def _color(rgb: tuple[float, float, float]) -> Color:
+    """A VTK light colour as a shadepipe colour; cached, as lights are read every frame and
+    the sRGB decoding costs most of a read."""
+    return parse_color(list(rgb))
 
 
 def _message(exc: ValueError) -> str:
