@@ -12,6 +12,7 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkMapper, vtkPolyDa
 
 import filters as shadepipe_filters
 from pipeline.config import load_config
+from pipeline.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError, Problem, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.plotter_lights import lights_layout, renderer_lights
@@ -154,6 +155,7 @@ def add_mesh(
     ambient: dict | None = None,
     color_space: str = "linear",
     two_sided: bool = False,
+    edges: dict | None = None,
     **add_mesh_kwargs,
 ) -> pv.Actor:
     """``plotter.add_mesh`` with a shadepipe material; returns the actor as ``Plotter.add_mesh`` does.
@@ -161,14 +163,17 @@ def add_mesh(
     ``filters`` are a pipeline file's ``filters:`` steps (``[{"clean": {}}, {"normals":
     {"crease_angle": 30}}]``), run in order on a copy of ``mesh`` (grids: their outer surface).
     As in a pipeline file, a lit model gets ``normals`` with its defaults when the filters
-    left none, and ``interpolation="flat"`` explodes the faces. ``material`` defaults to
+    left none, and ``interpolation="flat"`` explodes the faces. ``edges`` is a pipeline file's
+    ``edges:`` mapping (gooch and gooch_metal draw silhouettes and creases unless it says
+    otherwise), drawn as separate line actors added to the plotter. ``material`` defaults to
     ``{"model": "blinn_phong"}``; the other keywords go to :func:`apply_material` (lit by
     the plotter's own lights unless ``lights`` is given), the rest to ``Plotter.add_mesh``.
     """
     material = {"model": "blinn_phong"} if material is None else material
     if interpolation not in ("phong", "gouraud", "flat"):
         raise _error("interpolation", f"expected 'phong', 'gouraud' or 'flat', got {interpolation!r}", "add_mesh")
-    cfg = _config({"material": material, "filters": filters or []}, [], None, color_space, source="add_mesh")
+    given = {"material": material, "filters": filters or []} | ({"edges": edges} if edges is not None else {})
+    cfg = _config(given, [], None, color_space, source="add_mesh")
     obj = cfg.objects[0]
     surface = mesh if isinstance(mesh, pv.PolyData) else pv.wrap(mesh).extract_surface()
     for j, step in enumerate(obj.filters):
@@ -194,6 +199,11 @@ def add_mesh(
     except Exception:
         plotter.remove_actor(actor, render=False)
         raise
+    lines = edge_actors(obj, surface, plotter.renderer.GetActiveCamera())
+    if lines:  # push the surface back by its depth slope, so lines lying on it win the depth test
+        actor.GetMapper().SetRelativeCoincidentTopologyPolygonOffsetParameters(*SURFACE_OFFSET)
+    for line in lines:
+        plotter.add_actor(line, reset_camera=False)
     return actor
 
 
@@ -268,6 +278,6 @@ def _ensure_normals_passed(renderer: vtkRenderer) -> list[vtkLight]:
 
 
 def _rename(problem: Problem, source: str) -> Problem:
-    path = problem.path.replace("objects[0].material", "material", 1).replace("render.color_space", "color_space", 1)
-    path = path.replace("objects[0].two_sided", "two_sided", 1).replace("objects[0].filters", "filters", 1)
+    """A problem of the one-object config, named by the argument it came from."""
+    path = problem.path.removeprefix("objects[0].").replace("render.color_space", "color_space", 1)
     return replace(problem, source=source, path=path, line=None)

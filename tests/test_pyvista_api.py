@@ -63,7 +63,7 @@ def test_add_mesh_with_filters_and_several_models_gives_the_pipeline_files_pixel
     actors = []
     for obj in OBJECTS:
         actor = pipeline.add_mesh(pl, untransformed_source(obj), obj["material"], filters=obj.get("filters"),
-                                  interpolation=obj.get("interpolation", "phong"), lights=LIGHTS)
+                                  interpolation=obj.get("interpolation", "phong"), lights=LIGHTS, edges=obj.get("edges"))
         actors.append(actor)
     assert all(isinstance(a, pv.Actor) for a in actors) and len(pl.renderer.actors) == 3
     set_camera(pl)
@@ -98,7 +98,7 @@ def test_a_scenes_plotter_takes_a_users_second_mesh_text_and_scalar_bar():
     first, second = OBJECTS[1], OBJECTS[0]
     both = scene([first, second]).render().astype(int)
     pl = scene([first]).plotter()
-    pipeline.add_mesh(pl, untransformed_source(second), second["material"])
+    pipeline.add_mesh(pl, untransformed_source(second), second["material"], edges=second["edges"])
     got = shot(pl)
     assert np.abs(got - both).max() <= 1
     bar_mesh = pv.Plane(center=(0, -5, 0), i_size=0.1, j_size=0.1)  # off screen: only its scalar bar shows
@@ -137,6 +137,21 @@ def test_a_users_vtk_lit_mesh_in_a_scenes_plotter_is_lit_by_the_scenes_lights():
     assert np.abs(got - expected).max() <= 1
 
 
+def test_add_mesh_draws_a_gooch_objects_edges_as_the_file_does():
+    """gooch defaults to silhouettes and creases, in add_mesh as in a pipeline file: same pixels."""
+    obj = {"source": {"primitive": "cube", "size": 1.2}, "transform": {"rotate": [25, 35, 0]},
+           "material": {"model": "gooch", "color": "tan"}}
+    expected = scene([obj]).render().astype(int)
+    pl = user_plotter()
+    pipeline.add_mesh(pl, untransformed_source(obj), obj["material"], lights=LIGHTS)
+    assert len(pl.renderer.actors) == 3  # the surface, its creases, its silhouette
+    set_camera(pl)
+    got = shot(pl)
+    pl.close()
+    assert (expected == 0).all(axis=-1).mean() < 0.95
+    assert np.abs(got - expected).max() <= 1
+
+
 def test_add_mesh_input_errors_name_the_argument():
     pl = user_plotter()
     with pytest.raises(pipeline.PipelineError, match=r"add_mesh filters\[0\]"):
@@ -145,6 +160,8 @@ def test_add_mesh_input_errors_name_the_argument():
         pipeline.add_mesh(pl, pv.Sphere(), {"model": "lambert"}, filters=[{"normals": {"crease_angle": -3}}])
     with pytest.raises(pipeline.PipelineError, match="add_mesh material.shininess"):
         pipeline.add_mesh(pl, pv.Sphere(), {"model": "phong", "shininess": -1})
+    with pytest.raises(pipeline.PipelineError, match="add_mesh edges.width"):
+        pipeline.add_mesh(pl, pv.Sphere(), edges={"width": -1})
     with pytest.raises(pipeline.PipelineError, match="add_mesh interpolation: expected"):
         pipeline.add_mesh(pl, pv.Sphere(), interpolation="smooth")
     assert len(pl.renderer.actors) == 0  # nothing half-added
