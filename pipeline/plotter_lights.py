@@ -118,7 +118,8 @@ def vtk_light(light: Light, camera_distance: float) -> vtkLight:
     """The VTK light that lights like ``light`` (SPEC's sRGB-encoded colour, VTK's legacy
     shading): the inverse of the mapping above, so ``renderer_lights`` reads it back. A
     camera-frame point or spot light is placed for a camera ``camera_distance`` from its
-    focal point (VTK scales camera-light positions with that distance)."""
+    focal point (VTK scales camera-light positions with that distance). VTK has no spot light
+    with a cone of 90° or more: such a spot becomes a point light (its exponent is lost)."""
     out = vtkLight()
     out.SetColor(*light.color.encoded)
     out.SetIntensity(light.intensity)

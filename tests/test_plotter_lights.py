@@ -217,3 +217,38 @@ def test_another_feature_replacing_the_lighting_is_an_input_error():
         pipeline.apply_material(actor, LAMBERT, renderer=pl)
     assert set(actor._shader_replacements) == {"_user"}
     pl.close()
+
+
+ROUND_TRIP = [
+    {"type": "directional", "direction": [-1, -2, -3], "color": "orange", "intensity": 0.7},
+    {"type": "directional", "direction": [0.3, 0, -1], "frame": "camera"},
+    {"type": "point", "position": [1, 2, 3], "falloff": "inverse", "intensity": 4},
+    {"type": "point", "position": [0.5, 0.5, -1], "frame": "camera", "falloff": "inverse_square", "intensity": 9},
+    {"type": "spot", "position": [0, 3, 1], "direction": [0, -1, -0.2], "cone_angle": 35, "exponent": 8,
+     "color": [0.2, 0.4, 1.0]},
+    {"type": "spot", "position": [1, 0, 0], "direction": [-1, 0, -1], "cone_angle": 20, "frame": "camera"},
+]
+
+
+@pytest.mark.parametrize("spec", ROUND_TRIP, ids=lambda s: f"{s['type']}-{s.get('frame', 'world')}")
+def test_a_scene_light_given_to_vtk_reads_back_as_itself(spec):
+    from pipeline.lights import LIGHT_TYPES
+    from pipeline.plotter_lights import renderer_lights, vtk_light
+
+    light = LIGHT_TYPES[spec["type"]].model_validate(spec)
+    pl = plotter()
+    pl.camera_position = [(0, 1, 6), (0, 0, 0), (0, 1, 0)]
+    pl.renderer.AddLight(vtk_light(light, pl.camera.distance))
+    (back,) = renderer_lights(pl.renderer)
+    pl.close()
+    assert (back.kind, back.frame, getattr(back, "falloff", None)) == (light.kind, light.frame, getattr(light, "falloff", None))
+    assert back.intensity == pytest.approx(light.intensity)
+    assert np.allclose(back.color.encoded, light.color.encoded)
+    for name in ("direction", "position"):
+        if hasattr(light, name):
+            want, got = np.asarray(getattr(light, name)), np.asarray(getattr(back, name))
+            if name == "direction":
+                want, got = want / np.linalg.norm(want), got / np.linalg.norm(got)
+            assert np.allclose(got, want, atol=1e-9), name
+    if light.kind == "spot":
+        assert (back.cone_angle, back.exponent) == (light.cone_angle, light.exponent)
