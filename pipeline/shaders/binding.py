@@ -36,6 +36,14 @@ def set_uniforms(uniforms, values: dict) -> None:
 #: shader features (camera distortion, point sprites, MIP) keep theirs.
 FEATURE = "shadepipe"
 _STAGES = {vtkShader.Vertex: "vertex", vtkShader.Fragment: "fragment"}
+#: Where the parts of a ComposedShader go (stage, tag, whether the tag is kept), in the order
+#: vertex_dec, vertex_impl, fragment_dec, fragment_impl.
+_PLACES = (
+    (vtkShader.Vertex, "//VTK::Light::Dec", True),
+    (vtkShader.Vertex, "//VTK::CustomEnd::Impl", True),
+    (vtkShader.Fragment, "//VTK::Light::Dec", True),
+    (vtkShader.Fragment, "//VTK::Light::Impl", False),
+)
 
 
 class ShaderBinding:
@@ -62,13 +70,8 @@ class ShaderBinding:
         # replace-first: ours runs before VTK's own substitutions. Dec tags and CustomEnd keep
         # their tag (VTK's text then lands in front of ours); Light::Impl loses it, so VTK's
         # lighting code is never inserted.
-        Vertex, Fragment = vtkShader.Vertex, vtkShader.Fragment
-        for stage, tag, text, keep in (
-            (Vertex, "//VTK::Light::Dec", shader.vertex_dec, True),
-            (Vertex, "//VTK::CustomEnd::Impl", shader.vertex_impl, True),
-            (Fragment, "//VTK::Light::Dec", shader.fragment_dec, True),
-            (Fragment, "//VTK::Light::Impl", shader.fragment_impl, False),
-        ):
+        texts = (shader.vertex_dec, shader.vertex_impl, shader.fragment_dec, shader.fragment_impl)
+        for (stage, tag, keep), text in zip(_PLACES, texts):
             if text or not keep:
                 self._add_replacement(stage, tag, (tag + "\n" if keep else "") + text)
         self.uniforms = self._custom_uniforms()[0 if shader.shading_stage == "vertex" else 1]
@@ -92,8 +95,7 @@ class ShaderBinding:
             self.actor.clear_shader_replacements(_feature_name=FEATURE)
         else:
             prop = self.actor.GetShaderProperty()
-            for stage, tag in ((vtkShader.Vertex, "//VTK::Light::Dec"), (vtkShader.Vertex, "//VTK::CustomEnd::Impl"),
-                               (vtkShader.Fragment, "//VTK::Light::Dec"), (vtkShader.Fragment, "//VTK::Light::Impl")):
+            for stage, tag, _keep in _PLACES:
                 prop.ClearShaderReplacement(stage, tag, True)
         for uniforms in self._custom_uniforms():
             names = [uniforms.GetNthUniformName(i) for i in range(uniforms.GetNumberOfUniforms())]
