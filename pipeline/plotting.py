@@ -84,21 +84,21 @@ def apply_material(
     shader = shader_for(scene_lights)
     if shader.textures and renderer is None:
         raise _error("renderer", f"{obj.material.model} needs renderer= to upload its table")
-    applied = _Applied(binding=None, renderer=renderer)  # type: ignore[arg-type]
     if interpolation == "flat" and not _mesh_of(actor).GetPointData().HasArray(CENTROID.array):
         message = "flat shading needs exploded faces: filters.explode_faces(mesh), or pipeline.add_mesh(..., interpolation='flat')"
         raise _error("interpolation", message)
-    if TANGENT in shader.attributes:
-        applied.tangent_source = _add_tangent_field(actor, obj.material)
-    if shader.attributes or shader.textures:
-        applied.mapper = _use_poly_data_mapper(actor)
+    tangent_source = _add_tangent_field(actor, obj.material) if TANGENT in shader.attributes else None
+    own_mapper = _use_poly_data_mapper(actor) if shader.attributes or shader.textures else None
     try:
-        applied.binding = binding = ShaderBinding(actor, shader)
+        binding = ShaderBinding(actor, shader)
     except ValueError as exc:  # PyVista: another feature already replaces one of shadepipe's tags
         actor.clear_shader_replacements(_feature_name=FEATURE)
-        if applied.mapper is not None:
-            actor.SetMapper(applied.mapper)
+        if own_mapper is not None:
+            actor.SetMapper(own_mapper)
+        if tangent_source is not None:
+            tangent_source.GetPointData().RemoveArray(TANGENT.array)
         raise _error("actor", str(exc)) from None
+    applied = _Applied(binding, renderer, own_mapper, tangent_source)
     actor._shadepipe = applied  # what remove_material undoes
     if renderer is None:
         return binding

@@ -252,3 +252,24 @@ def test_a_scene_light_given_to_vtk_reads_back_as_itself(spec):
             assert np.allclose(got, want, atol=1e-9), name
     if light.kind == "spot":
         assert (back.cone_angle, back.exponent) == (light.cone_angle, light.exponent)
+
+
+def test_remove_material_undoes_a_swapped_mapper_and_an_added_tangent_field():
+    """A Ward material with a curvature tangent swaps PyVista's mapper and adds a Tangent array;
+    applying twice replaces, and remove_material puts mapper, mesh and pixels back."""
+    pl = plotter()
+    pl.add_light(scene_light(position=(2, 3, 1.5)))
+    actor = vtk_lit_sphere(pl, PHONG)
+    theirs = shot(pl)
+    mapper = actor.GetMapper()
+    ward = {"model": "anisotropic", "color": "silver", "specular": 0.6, "tangent": "curvature"}
+    pipeline.apply_material(actor, ward, renderer=pl)
+    first = shot(pl)
+    pipeline.apply_material(actor, ward, renderer=pl)  # replaces: the same picture, not a second layer
+    assert np.array_equal(shot(pl), first)
+    assert actor.GetMapper() is not mapper and np.abs(first - theirs).max() > 30
+    pipeline.remove_material(actor)
+    assert actor.GetMapper() is mapper
+    assert not mapper.GetInput().GetPointData().HasArray("Tangent")
+    assert np.array_equal(shot(pl), theirs)
+    pl.close()
