@@ -3,12 +3,14 @@
 One actor in one plotter: VTK's pixels, then shadepipe's phong (``color_space: display``,
 VTK's legacy behaviour) with the same lights read from the plotter, then VTK's again after
 ``remove_material``. VTK's general lighting path is SPEC §4's Phong (tests/test_vtk_peer.py),
-so the two agree to one 8-bit level (measured: max 1 level in every case here).
+so the two agree to one 8-bit level (measured on llvmpipe: identical pixels in every case but
+the positional spot, which differs by 1 level on under 0.01 % of pixels).
 
 VTK draws a *lone headlight* by a shortcut: ``df = n_z``, ``sf = n_z^p`` (a Blinn highlight
 for a viewer at infinity), not Phong. Its diffuse part is exact, so lambert is compared with
 the shortcut; phong with a highlight is compared with VTK's general path, which VTK takes once
-a second light (here of intensity 0) is on.
+a second light (here of intensity 0) is on. (Phong against the shortcut differs by up to 72
+levels in the highlight.)
 """
 import numpy as np
 import pytest
