@@ -18,7 +18,7 @@ from pipeline.lighting import get_model
 from pipeline.plotter_lights import lights_layout, renderer_lights
 from pipeline.scene import MaterialInputError, with_tangent_field
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
-from pipeline.shaders.compose import CENTROID, TANGENT, compose
+from pipeline.shaders.compose import CENTROID, TANGENT, compose, handed_lights
 
 _SOURCE = "apply_material"
 
@@ -104,11 +104,14 @@ def apply_material(
         return binding
     applied.added_lights += _ensure_normals_passed(renderer)
 
+    model = get_model(obj.material.model)
+
     def follow_lights(ren: vtkRenderer) -> None:
         applied.added_lights += _ensure_normals_passed(ren)
         now = renderer_lights(ren)
-        if lights_layout(now) == lights_layout(binding.shader.lights):
-            binding.set_lights(now, color_space)
+        handed = handed_lights(model, now) if now or model.lights != "key" else ()
+        if lights_layout(handed) == lights_layout(binding.shader.lights):
+            binding.set_lights(handed, color_space)
         else:  # another number or kind of light: a new shader
             binding.install(shader_for(now))
 

@@ -275,3 +275,20 @@ def test_remove_material_undoes_a_swapped_mapper_and_an_added_tangent_field():
     assert not mapper.GetInput().GetPointData().HasArray("Tangent")
     assert np.array_equal(shot(pl), theirs)
     pl.close()
+
+
+@pytest.mark.parametrize("material", [{"model": "gooch", "color": "tan"}, {"model": "unlit", "color": "tan"}, PHONG],
+                         ids=lambda m: m["model"])
+def test_camera_moves_under_the_light_kit_do_not_rebuild_the_shader(material):
+    """Models that take only the key light (gooch) or none (unlit) are handed fewer lights than
+    the plotter has; that is no change of layout."""
+    pl = plotter("light kit")
+    actor = vtk_lit_sphere(pl, PHONG)
+    pipeline.apply_material(actor, material, renderer=pl)
+    shot(pl)
+    built = actor.GetShaderProperty().GetShaderMTime()
+    for _ in range(3):
+        pl.camera.Azimuth(30)
+        shot(pl)
+    assert actor.GetShaderProperty().GetShaderMTime() == built
+    pl.close()
