@@ -2,7 +2,7 @@
 
     python3 benchmarks/gallery.py [-o benchmarks/gallery.png] [--columns 4] [--tile 240]
 
-Each scene renders at ``--tile`` pixels wide (its own aspect ratio), centred in a tile on
+Each scene is shown ``--tile`` pixels wide (its own aspect ratio), centred in a tile on
 a light grey sheet, its pipeline file's name beneath it.
 """
 from __future__ import annotations
@@ -26,9 +26,11 @@ def render_tile(config: Path, width: int, height: int) -> Image.Image:
     scene = pipeline.load(config)
     w, h = scene.config.render.size
     scale = min(width / w, height / h)
-    image = scene.render((max(1, round(w * scale)), max(1, round(h * scale))))
+    size = (max(1, round(w * scale)), max(1, round(h * scale)))
+    # rendered at twice the size and scaled down: scalar-bar labels (fixed in pixels) stay legible
+    image = Image.fromarray(scene.render((2 * size[0], 2 * size[1]))[..., :3]).resize(size, Image.Resampling.LANCZOS)
     tile = Image.new("RGB", (width, height), SHEET)
-    tile.paste(Image.fromarray(image), ((width - image.shape[1]) // 2, (height - image.shape[0]) // 2))
+    tile.paste(image, ((width - size[0]) // 2, (height - size[1]) // 2))
     return tile
 
 

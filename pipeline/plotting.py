@@ -12,13 +12,16 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkMapper, vtkPolyDa
 
 import filters as shadepipe_filters
 from pipeline.config import load_config
+from pipeline.config.schema import DATASET_FILTERS
 from pipeline.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError, Problem, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.plotter_lights import lights_layout, renderer_lights
-from pipeline.scene import MaterialInputError, with_tangent_field
+from pipeline.scene import FilterError, MaterialInputError, with_tangent_field
+from pipeline.scene import _run_filter as run_filter  # the file's filter step, errors named by entry
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import CENTROID, TANGENT, compose, handed_lights
+from pipeline.sources import SourceError, is_volume, prepared_surface, surface_of
 
 _SOURCE = "apply_material"
 
@@ -32,6 +35,7 @@ class _Applied:
     mapper: vtkMapper | None = None  # the actor's own mapper, when it was swapped
     tangent_source: vtkPolyData | None = None  # the mesh a Tangent array was added to
     added_lights: list[vtkLight] = field(default_factory=list)  # zero-intensity lights that keep normals flowing
+    interpolated_scalars: bool = False  # the mapper interpolated scalars before mapping (Gouraud turned it off)
 
 
 def apply_material(
@@ -46,6 +50,9 @@ def apply_material(
     interpolation: str = "phong",
 ) -> ShaderBinding:
     """Shade ``actor`` with a shadepipe ``material`` (a pipeline file's ``material:`` mapping).
+
+    An actor that shows scalars (``add_mesh(..., scalars=...)``) keeps its colours: the colours
+    its own lookup table and range map become ``C_d``.
 
     Without ``lights``, the actor is lit by ``renderer``'s own lights (``pyvista.Light`` /
     ``vtkLight``; see :mod:`pipeline.plotter_lights` for how they map), re-read at every
@@ -75,9 +82,12 @@ def apply_material(
     scene_lights = renderer_lights(renderer) if own_lights else list(cfg.lights)
     amb = np.asarray(cfg.ambient.intensity * cfg.ambient.color.values(color_space))
 
+    shows_scalars = bool(actor.GetMapper().GetScalarVisibility()) and _has_scalars(actor.GetMapper())
+
     def shader_for(lights_now):
         try:
-            return compose(obj.material, lights_now, amb, two_sided, color_space, interpolation)
+            return compose(obj.material, lights_now, amb, two_sided, color_space, interpolation,
+                           mapped_colors=shows_scalars)
         except ValueError as exc:  # e.g. a key-light model and no light
             raise _error("lights", str(exc) + (" (the renderer has no light on)" if own_lights else "")) from None
 
@@ -99,6 +109,10 @@ def apply_material(
             tangent_source.GetPointData().RemoveArray(TANGENT.array)
         raise _error("actor", str(exc)) from None
     applied = _Applied(binding, renderer, own_mapper, tangent_source)
+    mapper = actor.GetMapper()
+    if shows_scalars and interpolation == "gouraud" and mapper.GetInterpolateScalarsBeforeMapping():
+        mapper.SetInterpolateScalarsBeforeMapping(False)  # Gouraud maps at the vertices: VTK's vertex colours
+        applied.interpolated_scalars = True
     actor._shadepipe = applied  # what remove_material undoes
     if renderer is None:
         return binding
@@ -142,6 +156,8 @@ def remove_material(actor: vtkActor) -> None:
             actor.GetMapper().RemoveVertexAttributeMapping(attribute.glsl_name)
     if applied.tangent_source is not None:
         applied.tangent_source.GetPointData().RemoveArray(TANGENT.array)
+    if applied.interpolated_scalars:
+        actor.GetMapper().SetInterpolateScalarsBeforeMapping(True)
     for light in applied.added_lights:
         applied.renderer.RemoveLight(light)
     del actor._shadepipe
@@ -178,12 +194,7 @@ def add_mesh(
     given = {"material": material, "filters": filters or []} | ({"edges": edges} if edges is not None else {})
     cfg = _config(given, [], None, color_space, source="add_mesh")
     obj = cfg.objects[0]
-    surface = mesh if isinstance(mesh, pv.PolyData) else pv.wrap(mesh).extract_surface()
-    for j, step in enumerate(obj.filters):
-        try:
-            surface = getattr(shadepipe_filters, step.name)(surface, **step.params.model_dump())
-        except ValueError as exc:  # the filter refusing its input
-            raise _error(f"filters[{j}].{step.name}", str(exc), "add_mesh") from None
+    surface = _filtered_surface(pv.wrap(mesh), obj.filters)
     lit = get_model(obj.material.model).lights != "none"
     if interpolation == "flat":
         surface = shadepipe_filters.explode_faces(surface)
@@ -210,6 +221,29 @@ def add_mesh(
     return actor
 
 
+def _filtered_surface(data: pv.DataSet, steps) -> pv.PolyData:
+    """The filters on ``data`` as a pipeline file runs them: a grid's first dataset filters
+    (contour, threshold, extract_surface) make its surface, else its outer surface is taken."""
+    steps = list(enumerate(steps))
+    try:
+        while not isinstance(data, pv.PolyData):
+            if steps and steps[0][1].name in DATASET_FILTERS:
+                data = run_filter(*steps.pop(0), data)
+            elif is_volume(data):
+                raise _error("mesh", "an image volume has no surface to shade: add a filter that makes one first, "
+                             "e.g. {'contour': {'array': NAME, 'values': [...]}}", "add_mesh")
+            else:
+                data = surface_of(data)
+        data = prepared_surface(data)
+        for j, step in steps:
+            data = run_filter(j, step, data)
+    except FilterError as exc:
+        raise _error(f"filters[{exc.index}].{exc.name}", str(exc), "add_mesh") from None
+    except SourceError as exc:
+        raise _error("mesh", str(exc), "add_mesh") from None
+    return data
+
+
 def _config(obj: dict, lights, ambient, color_space: str, source: str = _SOURCE):
     """The validated one-object pipeline config of these arguments, errors named as arguments."""
     spec: dict = {"objects": [{"source": {"primitive": "sphere"}, **obj}], "render": {"color_space": color_space}}
@@ -225,6 +259,17 @@ def _config(obj: dict, lights, ambient, color_space: str, source: str = _SOURCE)
 
 def _error(path: str, message: str, source: str = _SOURCE) -> PipelineError:
     return PipelineError([Problem(source, path, message)])
+
+
+def _has_scalars(mapper) -> bool:
+    """Whether the mapper colours its input by an array (PyVista's ``add_mesh(scalars=...)``)."""
+    mapper.Update()
+    data = mapper.GetInput()
+    if data is None:
+        return False
+    if mapper.GetArrayName():
+        return True
+    return data.GetPointData().GetScalars() is not None or data.GetCellData().GetScalars() is not None
 
 
 def _mesh_of(actor: vtkActor):

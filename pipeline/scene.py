@@ -6,12 +6,15 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
-from vtkmodules.vtkRenderingCore import vtkPolyDataMapper
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkRenderingCore import vtkPolyDataMapper, vtkWindowToImageFilter
 
 import filters
 from pipeline.camera import Camera, fit_camera
+from pipeline.colormap import ColorMap, array_problem, data_range
+from pipeline.colors import TRANSPARENT
 from pipeline.config import LoadedConfig, load_config
-from pipeline.config.schema import ObjectConfig
+from pipeline.config.schema import DATASET_FILTERS, ObjectConfig
 from pipeline.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError
 from pipeline.lighting import get_model
@@ -19,7 +22,7 @@ from pipeline.lights import Light
 from pipeline.plotter_lights import scene_vtk_lights
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader, compose
-from pipeline.sources import SourceError, load_source
+from pipeline.sources import SourceError, is_volume, load_source, prepared_surface, surface_of
 from pipeline.transforms import is_identity, object_matrix
 
 
@@ -32,10 +35,22 @@ class SceneObject:
     mesh: pv.PolyData
     lights: list[Light]
     matrix: np.ndarray  # object-to-world, already applied to ``mesh``
+    scalar_range: tuple[float, float] | None = None  # of the colour-by-data array, before flat's averaging
 
     @property
     def label(self) -> str:
         return self.config.name or f"objects[{self.index}]"
+
+    @property
+    def color_map(self) -> ColorMap | None:
+        """The material's colormap, when it colours the surface by an array."""
+        return color_map_of(self.config.material)
+
+
+def color_map_of(material) -> ColorMap | None:
+    model = get_model(material.model)
+    color = model.diffuse_color(material) if "color" in model.needs(material) else None
+    return color if isinstance(color, ColorMap) else None
 
 
 class Scene:
@@ -83,6 +98,9 @@ class Scene:
         pl = pv.Plotter(off_screen=off_screen, window_size=(w, h), lighting=None)
         pl.ren_win.SetMultiSamples(self.config.render.samples)
         pl.set_background(self.config.render.background.written)
+        if self.config.render.background is TRANSPARENT:  # alpha 0 where nothing is drawn
+            pl.ren_win.SetAlphaBitPlanes(1)
+            pl.renderer.SetBackgroundAlpha(0.0)
         # The scene's lights as VTK lights: meshes a user adds are lit by them too (our shaders
         # replace VTK's lighting), and VTK passes normals and view positions to the shaders only
         # when the renderer has a light on (hence one of intensity 0 when the scene has none).
@@ -92,9 +110,16 @@ class Scene:
             mapper = vtkPolyDataMapper()
             mapper.SetInputData(obj.mesh)
             mapper.ScalarVisibilityOff()
+            if obj.color_map is not None:
+                per_fragment = obj.config.interpolation == "phong" or get_model(obj.config.material.model).lights == "none"
+                map_colors(mapper, obj.color_map, obj.mesh, obj.scalar_range, interpolate_before_map=per_fragment)
+                if obj.color_map.scalar_bar:
+                    pl.add_scalar_bar(title=obj.color_map.bar_title, mapper=mapper, color="black")
             actor = pv.Actor(mapper=mapper)
             actor.prop.interpolation = "phong"  # VTK passes normals to the vertex shader only when smooth
-            pl.add_actor(actor, reset_camera=False, name=f"shadepipe-object-{obj.index}")  # names may repeat
+            # Unnamed: PyVista then checks no name against its actor dictionary (a named add
+            # costs time that grows with the number of actors already there).
+            pl.add_actor(actor, reset_camera=False)
             ShaderBinding(actor, self.shader(obj)).attach(pl.renderer)
             if obj.config.edges.silhouette or obj.config.edges.crease:
                 # push the surface back by its depth slope, so edge lines lying on it (steepest
@@ -122,12 +147,32 @@ class Scene:
         pl.renderer.ResetCameraClippingRange()
 
     def render(self, size: tuple[int, int] | None = None) -> np.ndarray:
-        """Render off-screen; the ``(H, W, 3)`` uint8 image, the same pixels as the CLI's PNG."""
+        """Render off-screen; the ``(H, W, 3)`` uint8 image (``(H, W, 4)`` RGBA with a transparent
+        background), the same pixels as the CLI's PNG."""
         pl = self.plotter(size)  # already rendered, its shaders checked
         try:
-            return np.ascontiguousarray(pl.screenshot(return_img=True)[..., :3])
+            return window_pixels(pl.ren_win, alpha=self.config.render.background is TRANSPARENT)
         finally:
             pl.close()
+
+
+def window_pixels(ren_win, alpha: bool = False) -> np.ndarray:
+    """The ``(H, W, 3)`` uint8 image a render window last drew (row 0 at the top; ``(H, W, 4)``
+    with ``alpha``), read as ``Plotter.screenshot`` reads it (front buffer) but without drawing
+    the frame again."""
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(ren_win)
+    grab.ShouldRerenderOff()
+    grab.ReadFrontBufferOn()
+    if alpha:
+        grab.SetInputBufferTypeToRGBA()
+    else:
+        grab.SetInputBufferTypeToRGB()
+    grab.Update()
+    image = grab.GetOutput()
+    w, h, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4 if alpha else 3)
+    return np.ascontiguousarray(pixels[::-1])
 
 
 def load(spec: str | Path | dict) -> Scene:
@@ -138,7 +183,7 @@ def load(spec: str | Path | dict) -> Scene:
     objects = []
     for i, obj_cfg in enumerate(cfg.objects):
         try:
-            mesh = build_mesh(obj_cfg, loaded.base_dir)
+            mesh, scalar_range = build_mesh(obj_cfg, loaded.base_dir)
         except SourceError as exc:
             problems.append(loaded.problem(("objects", i, "source"), str(exc)))
             continue
@@ -154,7 +199,7 @@ def load(spec: str | Path | dict) -> Scene:
             message = f"{obj_cfg.material.model} shades from a key light (the first linked light), and no light reaches this object"
             problems.append(loaded.problem(where, message))
             continue
-        objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform)))
+        objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform), scalar_range))
     if problems:
         raise PipelineError(problems)
     return Scene(loaded, objects)
@@ -185,8 +230,11 @@ class FilterError(ValueError):
         super().__init__(message)
 
 
-def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
+def build_mesh(obj: ObjectConfig, base_dir: Path) -> tuple[pv.PolyData, tuple[float, float] | None]:
     """Source → transform (normals by the inverse transpose) → the object's filters → what shading needs.
+
+    Returns the mesh and, when the material colours by an array, that array's scalar range
+    (its ``range``, else its min/max before flat shading averages values per face).
 
     Smooth (gouraud, phong) lit objects get vertex normals if their filters left none; flat
     objects get exploded faces carrying face normals and centroids instead.
@@ -194,24 +242,75 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
     Filters run in world space, so ``clean``'s tolerance is in world units and creases are
     judged on the shape the user sees.
     """
-    mesh = load_source(obj.source, base_dir)
+    data = load_source(obj.source, base_dir)
+    steps = list(enumerate(obj.filters))
+    while not isinstance(data, pv.PolyData):  # a grid or volume: its first filters make the surface
+        if steps and steps[0][1].name in DATASET_FILTERS:
+            data = _run_filter(*steps.pop(0), data)
+        elif is_volume(data):
+            raise SourceError(
+                f"an image volume ({' x '.join(map(str, data.dimensions))} samples) has no surface to shade: add a "
+                f"filter that makes one first, e.g. {{contour: {{array: NAME, values: [...]}}}} (its arrays: "
+                f"{', '.join(data.point_data.keys()) or 'none'})"
+            )
+        else:
+            data = surface_of(data)
+    mesh = prepared_surface(data)
     if not is_identity(obj.transform):
         mesh = filters.transform(mesh, object_matrix(obj.transform))
-    for j, step in enumerate(obj.filters):
-        try:
-            mesh = getattr(filters, step.name)(mesh, **step.params.model_dump())
-        except ValueError as exc:  # the filter refusing its input
-            raise FilterError(j, step.name, str(exc)) from None
-        if mesh.n_cells == 0:
-            raise FilterError(j, step.name, f"{step.name} left no faces (all were degenerate, repeated or merged away)")
+    for j, step in steps:
+        mesh = _run_filter(j, step, mesh)
     mesh = with_tangent_field(mesh, obj.material)
+    cmap = color_map_of(obj.material)
+    scalar_range = None
+    if cmap is not None:
+        problem = array_problem(cmap, mesh)
+        if problem:
+            raise MaterialInputError("color.array", problem)
+        scalar_range = data_range(cmap, mesh)  # before flat's averaging narrows it
+        if cmap.array not in mesh.point_data and obj.interpolation == "gouraud":
+            raise MaterialInputError("color.array", f"{cmap.array!r} is a cell array (one colour per face): "
+                                     "use interpolation flat or phong, not gouraud")
     if obj.interpolation == "flat":
-        return filters.explode_faces(mesh)  # face normals only: no vertex normals needed
+        mesh = filters.explode_faces(mesh)  # face normals only: no vertex normals needed
+        if cmap is not None and cmap.array not in mesh.point_data:  # a cell array: its face's value at each corner
+            mesh.point_data[cmap.array] = np.repeat(np.asarray(mesh.cell_data[cmap.array]), 3, axis=0)
+        return mesh, scalar_range
     if get_model(obj.material.model).lights != "none" and "Normals" not in mesh.point_data:
         mesh = filters.normals(mesh)
     if "Normals" in mesh.point_data:
         mesh.point_data.active_normals_name = "Normals"
-    return mesh
+    return mesh, scalar_range
+
+
+def _run_filter(j: int, step, data: pv.DataSet) -> pv.DataSet:
+    """Filter ``j`` of an object on ``data``: a grid result becomes its surface (later filters and
+    shading want one); a refusal or an empty result is a :class:`FilterError` naming the entry."""
+    try:
+        out = getattr(filters, step.name)(data, **step.params.model_dump())
+        if isinstance(data, pv.PolyData) and not isinstance(out, pv.PolyData):
+            out = prepared_surface(surface_of(out))
+    except (ValueError, SourceError) as exc:  # the filter refusing its input
+        raise FilterError(j, step.name, str(exc)) from None
+    if out.n_cells == 0:
+        raise FilterError(j, step.name, f"{step.name} left no faces (all were degenerate, repeated or merged away)")
+    return out
+
+
+def map_colors(mapper: vtkPolyDataMapper, cmap: ColorMap, mesh: pv.PolyData, scalar_range, interpolate_before_map: bool) -> None:
+    """Let VTK map the array through the colormap: a colour texture interpolated per fragment
+    (the scalar interpolated before mapping), or per-vertex colours for the vertex stage."""
+    mapper.ScalarVisibilityOn()
+    if cmap.array in mesh.point_data:
+        mapper.SetScalarModeToUsePointFieldData()
+    else:
+        mapper.SetScalarModeToUseCellFieldData()
+    mapper.SelectColorArray(cmap.array)
+    mapper.SetLookupTable(cmap.lookup_table(scalar_range))
+    mapper.SetScalarRange(*scalar_range)
+    mapper.SetUseLookupTableScalarRange(True)
+    mapper.SetColorModeToMapScalars()
+    mapper.SetInterpolateScalarsBeforeMapping(interpolate_before_map)
 
 
 def with_tangent_field(mesh: pv.PolyData, material) -> pv.PolyData:

@@ -11,7 +11,7 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import Discriminator, Field, Strict, Tag, field_validator, model_validator
 from pydantic.json_schema import GenerateJsonSchema
 
-from pipeline.colors import Color, parse_color
+from pipeline.colors import TRANSPARENT, Color, parse_color
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
 from pipeline.lighting import MODELS
 from pipeline.lights import DirectionalLight, PointLight, SpotLight
@@ -29,12 +29,17 @@ class RenderConfig(StrictModel):
     size: tuple[Pixels, Pixels] = Field(
         (640, 480), strict=False, description="width, height in pixels"  # lax: a list becomes the tuple
     )
-    background: ColorField = Field(WHITE, description="not lit; written as given")
+    background: ColorField = Field(WHITE, description="not lit; written as given; transparent: an RGBA image")
     color_space: Literal["linear", "display"] = Field(
         "linear", description="linear: shade in linear RGB, sRGB-encode the result; display: VTK's legacy"
     )
     samples: Literal[0, 2, 4, 8] = Field(0, description="MSAA samples; 0 = off (bit-identical output)")
     output: str | None = Field(None, description="PNG path, relative to the pipeline file; the CLI's -o wins")
+
+    @field_validator("background", mode="before")
+    @classmethod
+    def _transparent(cls, value):
+        return TRANSPARENT if value == "transparent" else value
 
 
 class CameraConfig(StrictModel):
@@ -44,6 +49,18 @@ class CameraConfig(StrictModel):
     projection: Literal["perspective", "parallel"] = "perspective"
     view_angle: float = Field(30.0, gt=0, lt=180, allow_inf_nan=False, description="vertical field of view, degrees")
     parallel_scale: Positive | None = Field(None, description="half the viewport height (parallel); omitted: fitted")
+    view: Literal["iso", "xy", "-xy", "xz", "-xz", "yz", "-yz", "yx", "-yx", "zx", "-zx", "zy", "-zy"] | None = Field(
+        None, description="fit the scene looking along this view, as PyVista's view_* (position and view_up then fitted)"
+    )
+    azimuth: float = Field(0.0, ge=-360, le=360, allow_inf_nan=False, description="degrees about the view up, after fitting")
+    elevation: float = Field(0.0, ge=-360, le=360, allow_inf_nan=False, description="degrees up, after azimuth")
+    zoom: float = Field(1.0, gt=0, le=1000, allow_inf_nan=False, description="> 1 narrows the view (vtkCamera.Zoom)")
+
+    @model_validator(mode="after")
+    def _view_or_position(self):
+        if self.view is not None and (self.position is not None or "view_up" in self.model_fields_set):
+            raise ValueError("give either view or position/view_up, not both")
+        return self
 
 
 class AmbientConfig(StrictModel):
@@ -98,7 +115,9 @@ class Plane(StrictModel):
 
 
 class MeshFile(StrictModel):
-    file: str = Field(description="mesh path (.ply .obj .stl .vtk .vtp .off), relative to the pipeline file")
+    file: str = Field(
+        description="mesh or dataset path (.ply .obj .stl .off .vtk .vtp .vtu .vts .vtr .vti .vtm), relative to the pipeline file"
+    )
     package: str | None = Field(
         None, description="read `file` from inside this installed Python package (e.g. pyvista)"
     )
@@ -158,7 +177,39 @@ class CurvatureParams(StrictModel):
     """No parameters: principal curvatures and directions (filters.curvature)."""
 
 
-FILTERS: dict[str, type[StrictModel]] = {"clean": CleanParams, "normals": NormalsParams, "curvature": CurvatureParams}
+class ContourParams(StrictModel):
+    array: str = Field(description="point array of the data (a volume, a grid or a surface)")
+    values: list[Annotated[float, Field(allow_inf_nan=False)]] = Field(min_length=1, max_length=256, description="isovalues")
+
+
+class ThresholdParams(StrictModel):
+    array: str = Field(description="point or cell array")
+    range: tuple[Annotated[float, Field(allow_inf_nan=False)], Annotated[float, Field(allow_inf_nan=False)]] = Field(
+        strict=False, description="[lo, hi]: cells whose values lie in it are kept"
+    )
+
+
+class ExtractSurfaceParams(StrictModel):
+    """No parameters: the outer surface of a grid (filters.extract_surface)."""
+
+
+class SmoothParams(StrictModel):
+    iterations: int = Field(20, ge=1, le=10000)
+    pass_band: float = Field(0.1, gt=0, le=2, allow_inf_nan=False, description="smaller smooths more")
+
+
+class ElevationParams(StrictModel):
+    low: Vec3 = Field(description="where elevation is 0")
+    high: Vec3 = Field(description="where elevation is 1")
+
+
+FILTERS: dict[str, type[StrictModel]] = {
+    "clean": CleanParams, "normals": NormalsParams, "curvature": CurvatureParams, "contour": ContourParams,
+    "threshold": ThresholdParams, "extract_surface": ExtractSurfaceParams, "smooth": SmoothParams,
+    "elevation": ElevationParams,
+}
+#: Filters that take any dataset (volumes, grids) and so may come before it is a surface.
+DATASET_FILTERS = ("contour", "threshold", "extract_surface")
 
 
 class FilterStep(StrictModel):
@@ -167,6 +218,11 @@ class FilterStep(StrictModel):
     clean: CleanParams | None = None
     normals: NormalsParams | None = None
     curvature: CurvatureParams | None = None
+    contour: ContourParams | None = None
+    threshold: ThresholdParams | None = None
+    extract_surface: ExtractSurfaceParams | None = None
+    smooth: SmoothParams | None = None
+    elevation: ElevationParams | None = None
 
     @model_validator(mode="before")
     @classmethod
