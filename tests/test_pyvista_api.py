@@ -152,6 +152,23 @@ def test_add_mesh_draws_a_gooch_objects_edges_as_the_file_does():
     assert np.abs(got - expected).max() <= 1
 
 
+def test_add_mesh_contours_a_volume_as_a_pipeline_file_does():
+    """A volume's dataset filters run before the surface exists, as in a file's filters."""
+    grid = pv.ImageData(dimensions=(40, 40, 40), spacing=(0.075,) * 3, origin=(-1.5,) * 3)
+    grid["distance"] = np.linalg.norm(grid.points, axis=1)
+    pl = user_plotter()
+    actor = pipeline.add_mesh(pl, grid, {"model": "lambert", "color": "tan"}, lights=LIGHTS,
+                              filters=[{"contour": {"array": "distance", "values": [1.0]}}])
+    surface = pv.wrap(actor.GetMapper().GetInput())
+    assert np.allclose(np.linalg.norm(surface.points, axis=1), 1.0, atol=0.02)
+    assert (np.sum(surface.point_data["Normals"] * surface.points, axis=1) > 0).all()  # outwards
+    set_camera(pl)
+    assert (shot(pl).max(axis=-1) > 40).mean() > 0.05
+    with pytest.raises(pipeline.PipelineError, match="add_mesh mesh: an image volume has no surface"):
+        pipeline.add_mesh(pl, grid, {"model": "lambert"})
+    pl.close()
+
+
 def test_add_mesh_input_errors_name_the_argument():
     pl = user_plotter()
     with pytest.raises(pipeline.PipelineError, match=r"add_mesh filters\[0\]"):
