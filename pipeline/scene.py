@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkRenderingCore import vtkLight, vtkPolyDataMapper, vtkWindowToImageFilter
+from vtkmodules.vtkRenderingCore import vtkPolyDataMapper, vtkWindowToImageFilter
 
 import filters
 from pipeline.camera import Camera, fit_camera
@@ -21,6 +21,7 @@ from pipeline.errors import PipelineError, Problem, short
 from pipeline.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
 from pipeline.lighting import get_model
 from pipeline.lights import Light
+from pipeline.plotter_lights import scene_vtk_lights
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader, compose
 from pipeline.sources import SourceError, check_coordinates, is_volume, load_source, prepared_surface, surface_of
@@ -112,12 +113,11 @@ class Scene:
         if self.config.render.background is TRANSPARENT:  # alpha 0 where nothing is drawn
             pl.ren_win.SetAlphaBitPlanes(1)
             pl.renderer.SetBackgroundAlpha(0.0)
-        # VTK passes normals and view positions to the fragment shader only when the renderer
-        # has a light; this one contributes nothing (our shaders replace VTK's lighting).
-        keep_normals = vtkLight()
-        keep_normals.SetLightTypeToHeadlight()
-        keep_normals.SetIntensity(0.0)
-        pl.renderer.AddLight(keep_normals)
+        # The scene's lights as VTK lights: meshes a user adds are lit by them too (our shaders
+        # replace VTK's lighting), and VTK passes normals and view positions to the shaders only
+        # when the renderer has a light on (hence one of intensity 0 when the scene has none).
+        for light in scene_vtk_lights(self.config.lights, self.camera((w, h))):
+            pl.renderer.AddLight(light)
         for obj in self.objects:
             mapper = vtkPolyDataMapper()
             mapper.SetInputData(obj.mesh)
