@@ -189,7 +189,8 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> pv.PolyData:
     Filters run in world space, so ``clean``'s tolerance is in world units and creases are
     judged on the shape the user sees.
     """
-    mesh = load_source(obj.source, base_dir)
+    recomputed = any(step.name == "normals" for step in obj.filters)  # it replaces the source's normals
+    mesh = load_source(obj.source, base_dir, normals=not recomputed)
     if not is_identity(obj.transform):
         mesh = filters.transform(mesh, object_matrix(obj.transform))
     for j, step in enumerate(obj.filters):

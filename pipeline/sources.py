@@ -139,14 +139,21 @@ def check_faces_have_area(mesh: pv.PolyData, block: int = 1 << 16) -> None:
     raise SourceError(f"all {len(faces)} faces of the mesh have zero area")
 
 
-def load_source(src, base_dir: Path) -> pv.PolyData:
-    """The mesh of an object's ``source``, checked; raise :class:`SourceError` for bad input."""
+def load_source(src, base_dir: Path, normals: bool = True) -> pv.PolyData:
+    """The mesh of an object's ``source``, checked; raise :class:`SourceError` for bad input.
+
+    ``normals=False`` drops the normals the source brings instead of making them unit
+    length, for an object whose ``normals`` filter computes its own.
+    """
     mesh = read_mesh(resolve_mesh_path(src, base_dir)) if isinstance(src, schema.MeshFile) else build_primitive(src)
     check_mesh(mesh)
     if mesh.n_lines or mesh.n_verts or mesh.n_strips or not mesh.is_all_triangles:
         # Only faces are shaded: lines and vertices would otherwise get the lighting shader too.
         mesh = mesh.triangulate()
     check_faces_have_area(mesh)
+    if not normals:
+        mesh.point_data.pop("Normals", None)
+        return mesh
     return _unit_normals(mesh)
 
 
