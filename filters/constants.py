@@ -13,8 +13,9 @@ DEGENERATE_FACE = 1e-6
 #: (an unreferenced point, or a component made only of degenerate faces).
 FALLBACK_NORMAL = (0.0, 0.0, 1.0)
 
-#: Faces per block in ``weighted_vertex_normals``: its buffers (about 40 bytes a face) stay
-#: in cache and are reused, instead of full-size temporaries that each cost fresh pages.
+#: Faces per block in ``weighted_vertex_normals`` and ``clean.degenerate_faces``: their
+#: buffers (about 40 and 150 bytes a face) are reused, instead of full-size temporaries that
+#: each cost fresh pages.
 NORMALS_BLOCK = 1 << 16
 
 #: A vertex normal whose cosine with a face's normal is at most this counts as flipped
