@@ -14,7 +14,7 @@ DEGENERATE_FACE = 1e-6
 FALLBACK_NORMAL = (0.0, 0.0, 1.0)
 
 #: Faces per block in ``weighted_vertex_normals`` and ``clean.degenerate_faces``: their
-#: buffers (about 40 and 150 bytes a face) are reused, instead of full-size temporaries that
+#: buffers (about 40 and 220 bytes a face) are reused, instead of full-size temporaries that
 #: each cost fresh pages.
 NORMALS_BLOCK = 1 << 16
 
