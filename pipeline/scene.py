@@ -280,8 +280,10 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> tuple[pv.PolyData, tuple[fl
     Filters run in world space, so ``clean``'s tolerance is in world units and creases are
     judged on the shape the user sees.
     """
-    data = load_source(obj.source, base_dir)
+    recomputed = any(step.name == "normals" for step in obj.filters)  # it replaces the source's normals
+    data = load_source(obj.source, base_dir, normals=not recomputed)
     steps = list(enumerate(obj.filters))
+    surface_source = isinstance(data, pv.PolyData)  # load_source prepared it already
     while not isinstance(data, pv.PolyData):  # a grid or volume: its first filters make the surface
         if steps and steps[0][1].name in DATASET_FILTERS:
             data = _run_filter(*steps.pop(0), data)
@@ -293,7 +295,7 @@ def build_mesh(obj: ObjectConfig, base_dir: Path) -> tuple[pv.PolyData, tuple[fl
             )
         else:
             data = surface_of(data)
-    mesh = prepared_surface(data)
+    mesh = data if surface_source else prepared_surface(data, normals=not recomputed)
     if not is_identity(obj.transform):
         try:
             mesh = filters.transform(mesh, object_matrix(obj.transform))

@@ -206,9 +206,11 @@ def surface_of(data: pv.DataSet) -> pv.PolyData:
     return data.extract_surface(pass_pointid=False, pass_cellid=False, algorithm="dataset_surface")
 
 
-def load_source(src, base_dir: Path) -> pv.DataSet:
+def load_source(src, base_dir: Path, normals: bool = True) -> pv.DataSet:
     """The data of an object's ``source``: a checked surface mesh, or a grid or volume for the
-    object's filters; raise :class:`SourceError` for bad input."""
+    object's filters; raise :class:`SourceError` for bad input. ``normals=False`` drops the
+    normals a surface brings instead of making them unit length, for an object whose
+    ``normals`` filter computes its own."""
     mesh = read_mesh(resolve_mesh_path(src, base_dir)) if isinstance(src, schema.MeshFile) else build_primitive(src)
     if not isinstance(mesh, pv.PolyData):
         if mesh.n_points == 0 or mesh.n_cells == 0:
@@ -217,16 +219,20 @@ def load_source(src, base_dir: Path) -> pv.DataSet:
         if bad:
             raise SourceError(f"the dataset has {bad} point(s) with non-finite coordinates")
         return mesh
-    return prepared_surface(mesh)
+    return prepared_surface(mesh, normals)
 
 
-def prepared_surface(mesh: pv.PolyData) -> pv.PolyData:
-    """A surface checked and made of triangles only, with unit normals if it brings normals."""
+def prepared_surface(mesh: pv.PolyData, normals: bool = True) -> pv.PolyData:
+    """A surface checked and made of triangles only, with unit normals if it brings normals
+    (none with ``normals=False``)."""
     check_mesh(mesh)
     if mesh.n_lines or mesh.n_verts or mesh.n_strips or not mesh.is_all_triangles:
         # Only faces are shaded: lines and vertices would otherwise get the lighting shader too.
         mesh = mesh.triangulate()
     check_faces_have_area(mesh)
+    if not normals:
+        mesh.point_data.pop("Normals", None)
+        return mesh
     return _unit_normals(mesh)
 
 
