@@ -13,6 +13,12 @@ from scipy import ndimage
 import pipeline  # noqa: F401  (before VTK: chooses the off-screen window)
 
 ROOT = Path(__file__).resolve().parents[1]
+
+#: GPU image against the float64 reference, CIEDE2000 over interior pixels. Measured over every
+#: model, light kind, transform and colour space (llvmpipe, float32 against float64, 8-bit
+#: rounding): mean 0.000–0.017, p99 0.00–0.64. Bounds about 3× and 1.6× the worst case: a 2 %
+#: error in k_d or C_d moves the mean by 0.2–0.7 and fails.
+REFERENCE_MEAN, REFERENCE_P99 = 0.05, 1.0
 CONFIGS = sorted((ROOT / "configs").glob("*.yaml"))
 
 

@@ -6,7 +6,7 @@ import pytest
 
 import pipeline
 from pipeline.reference import delta_e, render_reference
-from tests.conftest import interior
+from tests.conftest import REFERENCE_MEAN, REFERENCE_P99, interior
 
 
 def scene(material, lights, scale=1.0, size=(120, 90)):
@@ -19,7 +19,7 @@ def scene(material, lights, scale=1.0, size=(120, 90)):
     })
 
 
-def assert_matches_reference(s, mean=0.5, p99=2.0):
+def assert_matches_reference(s, mean=REFERENCE_MEAN, p99=REFERENCE_P99):
     gpu = s.render()
     ref = render_reference(s)
     hit = ref.object_index >= 0
@@ -60,7 +60,7 @@ def test_point_light_on_the_surface(falloff, height):
     hit = ref.object_index >= 0
     assert np.isfinite(ref.shaded[hit]).all()
     de = delta_e(gpu, ref.pixels)[interior(hit)]
-    assert np.percentile(de, 99) <= 2.0
+    assert np.percentile(de, 99) <= REFERENCE_P99
     centre = gpu[45, 60].tolist()
     assert np.abs(np.array(centre) - ref.pixels[45, 60]).max() <= 1 and max(centre) < 100
 

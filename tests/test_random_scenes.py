@@ -12,6 +12,7 @@ import pytest
 from scipy import ndimage
 
 import pipeline
+from tests.conftest import REFERENCE_MEAN, REFERENCE_P99
 from pipeline.reference import delta_e, render_reference
 
 MODELS = ["lambert", "phong", "blinn_phong", "unlit"]
@@ -69,4 +70,4 @@ def test_random_scene_matches_reference(seed):
     if mask.sum() < 50:
         pytest.skip("the object barely shows in this random view")
     de = delta_e(gpu, ref.pixels)[mask]
-    assert de.mean() <= 0.5 and np.percentile(de, 99) <= 2.0, (de.mean(), np.percentile(de, 99))
+    assert de.mean() <= REFERENCE_MEAN and np.percentile(de, 99) <= REFERENCE_P99, (de.mean(), np.percentile(de, 99))

@@ -7,7 +7,7 @@ from pipeline.png import read_png
 from pipeline.reference import delta_e, render_reference
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader
-from tests.conftest import CONFIGS, ROOT, interior, run_cli
+from tests.conftest import REFERENCE_MEAN, REFERENCE_P99, CONFIGS, ROOT, interior, run_cli
 
 
 @pytest.mark.parametrize("config", CONFIGS, ids=lambda p: p.stem)
@@ -53,8 +53,8 @@ def test_lambert_matches_float64_ray_cast(sphere_scene):
     de = delta_e(gpu, ref.pixels)[mask]
     assert mask.sum() > 3000
     # the pipeline issue's bound; the per-model matrix in test_lighting_reference holds 0.5
-    assert de.mean() <= 1.0, de.mean()
-    assert np.percentile(de, 99) <= 2.0
+    assert de.mean() <= REFERENCE_MEAN, de.mean()
+    assert np.percentile(de, 99) <= REFERENCE_P99
 
 
 def iec_encode(c):
