@@ -58,10 +58,11 @@ def run(mutation, tests: list[str]) -> tuple[bool, str]:
                 return False, f"text not found in {path}"
             target.write_text(text.replace(old, new, 1))
             env = dict(os.environ, PYTHONPATH=str(tree))
-            result = subprocess.run([sys.executable, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider", *tests],
+            result = subprocess.run([sys.executable, "-m", "pytest", "-q", "-x", *tests],
                                     cwd=tree, env=env, capture_output=True, text=True)
-            failed = [line.split(" - ")[0].removeprefix("FAILED ") for line in result.stdout.splitlines() if line.startswith("FAILED")]
-            return result.returncode != 0, failed[0] if failed else result.stdout.strip().splitlines()[-1]
+            failed = [line.split(" - ")[0].split(" ", 1)[1] for line in result.stdout.splitlines()
+                      if line.startswith(("FAILED ", "ERROR "))]
+            return bool(failed), failed[0] if failed else result.stdout.strip().splitlines()[-1]
         finally:
             subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)], check=True)
 

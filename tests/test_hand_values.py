@@ -117,3 +117,19 @@ def test_rotation_order_is_x_then_y_then_z(rotate):
     spec = {"objects": [{"source": {"primitive": "cube"}, "transform": {"scale": [2, 1, 1], "rotate": rotate}}]}
     b = np.asarray(pipeline.load(spec).objects[0].mesh.bounds).reshape(3, 2)
     assert np.allclose(np.ptp(b, axis=1), [1, 1, 2], atol=1e-6)
+
+
+@pytest.mark.parametrize("light_color, material_color", [([1.0, 0.5, 0.2], [0.6, 0.6, 0.6]), ([0.3, 0.9, 0.6], [0.9, 0.4, 0.7])])
+def test_coloured_light_on_a_coloured_surface_multiplies_in_linear(light_color, material_color):
+    """Both colours are decoded before they multiply (E · k_d · C_d · n·l, n·l = 1 head-on);
+    a light colour left encoded gives up to 45 levels more (measured with that mistake made)."""
+    material = {"model": "lambert", "color": material_color, "ambient": 0}
+    got = centre([{"type": "directional", "direction": [0, 0, -1], "color": light_color}], material)
+    expected = [encode(decode(l) * decode(m)) for l, m in zip(light_color, material_color)]
+    assert np.abs(got.astype(int) - expected).max() <= 1, (got, expected)
+    blinn = {"model": "blinn_phong", "color": material_color, "ambient": 0, "specular": 0.5, "shininess": 8,
+             "specular_color": [0.8, 0.8, 0.8]}
+    got = centre([{"type": "directional", "direction": [0, 0, -1], "color": light_color, "intensity": 0.5}], blinn)
+    # n·h = 1 at the centre: E · (k_d C_d + k_s C_s), E = 0.5 · decode(light colour)
+    expected = [encode(0.5 * decode(l) * (decode(m) + 0.5 * decode(0.8))) for l, m in zip(light_color, material_color)]
+    assert np.abs(got.astype(int) - expected).max() <= 1, (got, expected)
