@@ -122,3 +122,23 @@ def test_apply_material_gouraud_on_a_pyvista_actor_matches_the_scene_pixels():
     assert np.abs(got.astype(int) - expected).max() <= 1
     with pytest.raises(sp.PipelineError, match="interpolation: flat shading needs exploded faces"):
         sp.apply_material(actor, {"model": "lambert"}, interpolation="flat")
+
+
+def test_new_models_bring_only_what_they_declare(tmp_path):
+    from pipeline.lighting import merl
+    from tests._brdfs import lambert_table
+
+    gooch = shader_of({"model": "gooch"}, [DIRECTIONAL, POINT, SPOT])
+    assert "sp_sample_0" in gooch and "sp_sample_1" not in gooch and "sp_L1" not in gooch  # the key light alone
+    assert "sp_specular" not in gooch and "sp_pow" not in gooch and "vec3 t;" not in gooch and "sampler" not in gooch
+    assert "sp_ambient" not in shader_of({"model": "gooch"}, [DIRECTIONAL], ambient={"intensity": 0.5})  # no ambient term
+    ward = shader_of({"model": "anisotropic", "tangent": [0, 1, 0]}, [DIRECTIONAL])
+    assert "vec3 t;" in ward and "sp_tangent" in ward and "sp_tangentMC" not in ward  # a vector: a uniform, no attribute
+    assert "vec3 t;" not in shader_of({"model": "anisotropic", "specular": 0}, [DIRECTIONAL])  # no lobe, no tangent
+    merl.write(tmp_path / "t.binary", lambert_table([0.5, 0.5, 0.5]))
+    measured = shader_of({"model": "measured", "file": str(tmp_path / "t.binary")}, [DIRECTIONAL])
+    assert "uniform sampler2D sp_brdf;" in measured and "vec3 Cd;" not in measured and "sp_Cd" not in measured
+    plain = shader_of({"model": "lambert"}, [DIRECTIONAL])
+    assert "sampler" not in plain and "vec3 t;" not in plain and "sp_decode_srgb" not in plain
+    mapped = shader_of({"model": "lambert", "color": {"array": "Normals", "component": 2}}, [DIRECTIONAL])
+    assert "s.Cd = sp_decode_srgb(diffuseColor);" in mapped and "sp_Cd" not in mapped
