@@ -1,4 +1,4 @@
-"""The ``shadepipe`` command: render, validate, schema (SPEC §5).
+"""The ``shadepipe`` command: render, validate, schema, batch, sweep (SPEC §5).
 
 Exit status: 0 ok, 2 invalid input (one line per problem: file, field path, what was
 expected), 1 internal error.
@@ -33,7 +33,25 @@ def _parser() -> argparse.ArgumentParser:
     v = sub.add_parser("validate", help="check a pipeline file and the meshes it names, without rendering")
     v.add_argument("file")
     sub.add_parser("schema", help="print the JSON Schema of the pipeline file")
+    b = sub.add_parser("batch", help="render many pipeline files to DIR/<stem>.png, with a summary")
+    b.add_argument("files", nargs="+", metavar="FILE")
+    _many_options(b)
+    s = sub.add_parser("sweep", help="render a file's variants over a grid of field values, and a contact sheet")
+    s.add_argument("file", help="pipeline file (YAML or JSON)")
+    s.add_argument("--set", action="append", required=True, metavar="PATH=V1,V2,...",
+                   help="a field path as in error messages and its values (YAML), e.g. objects[0].material.shininess=8,32,128")
+    _many_options(s)
     return p
+
+
+def _many_options(p: argparse.ArgumentParser) -> None:
+    """The options ``batch`` and ``sweep`` share."""
+    p.add_argument("-o", "--output", required=True, metavar="DIR", help="folder for the PNGs (created if missing)")
+    p.add_argument("--jobs", type=int, default=1, metavar="N", help="worker processes (default 1: render in this process)")
+    p.add_argument("--dask", metavar="local:N|tcp://HOST:PORT", help="render on Dask: N local worker processes, or a running scheduler")
+    p.add_argument("--shared-output", action="store_true", help="with --dask: workers write into DIR themselves (a folder they all see)")
+    p.add_argument("--size", type=_size, help="WIDTHxHEIGHT, overrides render.size")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
 
 
 def _output_path(args, scene) -> Path:
@@ -92,12 +110,24 @@ def _schema(args) -> int:
     return EXIT_OK
 
 
+def _batch(args) -> int:
+    from pipeline.batch import batch_command
+
+    return batch_command(args)
+
+
+def _sweep(args) -> int:
+    from pipeline.batch import sweep_command
+
+    return sweep_command(args)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     import pipeline  # sets up the off-screen window before VTK loads
 
     try:
-        return {"render": _render, "validate": _validate, "schema": _schema}[args.command](args)
+        return {"render": _render, "validate": _validate, "schema": _schema, "batch": _batch, "sweep": _sweep}[args.command](args)
     except pipeline.PipelineError as exc:
         for problem in exc.problems:
             print(problem, file=sys.stderr)

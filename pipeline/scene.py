@@ -75,11 +75,12 @@ class Scene:
         return compose(c.material, obj.lights, self.ambient_rgb(), c.two_sided, self.color_space, c.interpolation,
                        c.interpolation_space, obj.matrix)
 
-    def plotter(self, size: tuple[int, int] | None = None, off_screen: bool = True) -> pv.Plotter:
+    def plotter(self, size: tuple[int, int] | None = None, off_screen: bool = True, into: pv.Plotter | None = None) -> pv.Plotter:
         """A ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot
-        (``off_screen=False`` for an interactive window where there is a display)."""
+        (``off_screen=False`` for an interactive window where there is a display). ``into``: an
+        empty plotter of this size to fill instead (a batch keeps one window and its shaders)."""
         w, h = self.size(size)
-        pl = pv.Plotter(off_screen=off_screen, window_size=(w, h), lighting=None)
+        pl = into if into is not None else pv.Plotter(off_screen=off_screen, window_size=(w, h), lighting=None)
         pl.ren_win.SetMultiSamples(self.config.render.samples)
         pl.set_background(self.config.render.background.written)
         # VTK passes normals and view positions to the fragment shader only when the renderer
@@ -121,18 +122,20 @@ class Scene:
         pl.renderer.camera_set = True
         pl.renderer.ResetCameraClippingRange()
 
-    def render(self, size: tuple[int, int] | None = None) -> np.ndarray:
-        """Render off-screen; the ``(H, W, 3)`` uint8 image, the same pixels as the CLI's PNG."""
-        pl = self.plotter(size)  # already rendered, its shaders checked
+    def render(self, size: tuple[int, int] | None = None, into: pv.Plotter | None = None) -> np.ndarray:
+        """Render off-screen; the ``(H, W, 3)`` uint8 image, the same pixels as the CLI's PNG.
+        ``into``: see :meth:`plotter` (left open for the next scene)."""
+        pl = self.plotter(size, into=into)  # already rendered, its shaders checked
         try:
             return np.ascontiguousarray(pl.screenshot(return_img=True)[..., :3])
         finally:
-            pl.close()
+            if into is None:
+                pl.close()
 
 
-def load(spec: str | Path | dict) -> Scene:
-    """Load a pipeline file (path) or mapping into a :class:`Scene`; raise :class:`PipelineError`."""
-    loaded = load_config(spec)
+def load(spec: str | Path | dict | LoadedConfig) -> Scene:
+    """Load a pipeline file (path), mapping or validated config into a :class:`Scene`; raise :class:`PipelineError`."""
+    loaded = spec if isinstance(spec, LoadedConfig) else load_config(spec)
     cfg = loaded.config
     problems = []
     objects = []

@@ -61,6 +61,12 @@ def load_config(spec: str | Path | dict) -> LoadedConfig:
     return _validate(data, lines, source, path.resolve().parent)
 
 
+def load_data(data: Any, source: str, base_dir: Path, lines: dict | None = None) -> LoadedConfig:
+    """Validate already-parsed data as if read from ``source`` (e.g. a sweep's variant of a file,
+    with that file's ``lines``); raise :class:`PipelineError`."""
+    return _validate(data, lines or {}, source, base_dir)
+
+
 def _validate(data: Any, lines: dict, source: str, base_dir: Path) -> LoadedConfig:
     if not isinstance(data, dict):
         raise PipelineError([Problem(source, "", "a pipeline file is a mapping with at least 'objects'", 1)])

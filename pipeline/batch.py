@@ -1,0 +1,151 @@
+"""``shadepipe batch`` and ``shadepipe sweep``: many scenes, one progress bar, one summary (SPEC §5).
+
+Outputs are named after the inputs (``DIR/<stem>.png``, a sweep's ``DIR/<stem>-<k>.png``) and
+written atomically as each scene finishes; one scene's failure never stops the others. Exit
+status 0 when every scene rendered, 2 when any input was invalid, 1 when any failed inside.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from tqdm import tqdm
+
+from pipeline.contact_sheet import contact_sheet
+from pipeline.dask_pool import DaskAddressError, check_address
+from pipeline.errors import Problem
+from pipeline.png import read_png, write_bytes, write_png
+from pipeline.pool import outcomes
+from pipeline.render_worker import Outcome, Spec, Task
+from pipeline.sweep import SweepError, parse_setting, variants
+
+EXIT_OK, EXIT_INTERNAL, EXIT_INVALID = 0, 1, 2
+
+
+class UsageError(ValueError):
+    """A command line that cannot run (clashing outputs, no output folder); one line, exit 2."""
+
+
+@dataclass(frozen=True)
+class Job:
+    """One scene of a batch: what the summary calls it, what to render, where the PNG goes."""
+
+    name: str
+    spec: Spec
+    output: Path
+
+
+def output_folder(text: str) -> Path:
+    """The ``-o DIR`` folder, created if missing."""
+    folder = Path(text)
+    if folder.exists() and not folder.is_dir():
+        raise UsageError(f"-o {text}: exists and is not a folder")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"-o {text}: cannot create the output folder: {exc.strerror}") from None
+    return folder
+
+
+def file_jobs(files: list[str], folder: Path) -> list[Job]:
+    """A job per file, writing ``folder/<stem>.png``; two files with one stem are refused."""
+    first: dict[str, str] = {}
+    for file in files:
+        stem = Path(file).stem
+        if stem in first:
+            raise UsageError(f"{first[stem]} and {file} would both write {folder / (stem + '.png')}; "
+                             "rename one or render them in separate batches")
+        first[stem] = file
+    return [Job(file, file, folder / f"{Path(file).stem}.png") for file in files]
+
+
+def run(jobs: list[Job], args: argparse.Namespace) -> list[Outcome]:
+    """Render every job (``args``: jobs, dask, size, shared_output, quiet), writing each PNG as it
+    arrives; the outcomes in job order."""
+    shared = bool(args.shared_output)
+    tasks = [Task(job.spec, args.size, output=str(job.output.resolve()) if shared else None) for job in jobs]
+    results: list[Outcome] = [Outcome()] * len(jobs)
+    quiet = args.quiet or not sys.stderr.isatty()
+    with tqdm(total=len(jobs), file=sys.stderr, unit="scene", disable=quiet, leave=False) as bar:
+        for index, outcome in outcomes(tasks, args.jobs, args.dask):
+            if outcome.png is not None:
+                out = jobs[index].output
+                try:
+                    write_bytes(out, outcome.png)
+                    outcome = replace(outcome, png=None)
+                except OSError as exc:
+                    outcome = replace(outcome, png=None, problems=(Problem(str(out), "", f"cannot write the image: {exc}"),))
+            results[index] = outcome
+            bar.update()
+    return results
+
+
+def report(jobs: list[Job], results: list[Outcome], seconds: float) -> int:
+    """Print the summary table (stdout) and every problem (stderr); the exit status."""
+    rows = [("status", "seconds", "scene", "output or reason")]
+    for job, outcome in zip(jobs, results):
+        reasons = [str(p) for p in outcome.problems] or ([f"internal error: {outcome.error}"] if outcome.error else [])
+        if not reasons:
+            rows.append(("ok", f"{outcome.seconds:.2f}", job.name, str(job.output)))
+        for k, reason in enumerate(reasons):
+            rows.append(("failed" if k == 0 else "", f"{outcome.seconds:.2f}" if k == 0 else "", job.name if k == 0 else "", reason))
+            print(reason, file=sys.stderr)
+    widths = [max(len(row[i]) for row in rows) for i in range(3)]
+    for row in rows:
+        print(f"{row[0]:<{widths[0]}}  {row[1]:>{widths[1]}}  {row[2]:<{widths[2]}}  {row[3]}".rstrip())
+    done = sum(r.ok for r in results)
+    rate = f" ({done / seconds:.1f} scenes/s)" if seconds > 0 and done else ""
+    print(f"{done} rendered, {len(results) - done} failed in {seconds:.2f} s{rate}")
+    if any(r.error for r in results):
+        return EXIT_INTERNAL
+    return EXIT_INVALID if any(r.problems for r in results) else EXIT_OK
+
+
+def _check_options(args: argparse.Namespace) -> None:
+    if args.jobs < 1:
+        raise UsageError(f"--jobs {args.jobs}: expected at least 1 worker")
+    if args.dask is not None:
+        try:
+            check_address(args.dask)
+        except DaskAddressError as exc:
+            raise UsageError(str(exc)) from None
+    elif args.shared_output:
+        raise UsageError("--shared-output: only with --dask (workers then write into -o DIR themselves)")
+
+
+def batch_command(args: argparse.Namespace) -> int:
+    """``shadepipe batch FILES... -o DIR``."""
+    start = time.perf_counter()
+    try:
+        _check_options(args)
+        jobs = file_jobs(args.files, output_folder(args.output))
+        results = run(jobs, args)
+    except (UsageError, DaskAddressError) as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_INVALID
+    return report(jobs, results, time.perf_counter() - start)
+
+
+def sweep_command(args: argparse.Namespace) -> int:
+    """``shadepipe sweep FILE --set PATH=V1,V2,... -o DIR``: the variants, then ``DIR/sheet.png``."""
+    start = time.perf_counter()
+    try:
+        _check_options(args)
+        settings = [parse_setting(text) for text in args.set]
+        grid = variants(args.file, settings)
+        folder = output_folder(args.output)
+        jobs = [Job(f"{v.name} {v.label}", v, folder / f"{v.name}.png") for v in grid]
+        results = run(jobs, args)
+    except (UsageError, SweepError, DaskAddressError) as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_INVALID
+    status = report(jobs, results, time.perf_counter() - start)
+    cells = [(read_png(job.output) if r.ok else None, v.label if r.ok else f"{v.label} (failed)")
+             for job, r, v in zip(jobs, results, grid)]
+    columns = len(settings[-1].values) if len(settings) > 1 else min(len(cells), 6)
+    sheet = write_png(folder / "sheet.png", contact_sheet(cells, columns))
+    print(f"wrote {sheet}")
+    return status
