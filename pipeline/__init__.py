@@ -1,7 +1,7 @@
 """shadepipe: classic local illumination through VTK shader replacements, off-screen.
 
 Public API (SPEC §5): :func:`load` → :class:`Scene` (``render()``, ``plotter()``), and
-:func:`apply_material` for any PyVista/VTK actor.
+:func:`apply_material` for any PyVista/VTK actor, :func:`render_many` for many scenes at once.
 """
 import os as _os
 
@@ -12,6 +12,7 @@ if not _os.environ.get("DISPLAY"):
 
 from pipeline.errors import PipelineError, Problem, ShaderCompileError  # noqa: E402
 from pipeline.plotting import apply_material  # noqa: E402
+from pipeline.pool import render_many  # noqa: E402
 from pipeline.scene import Scene, load  # noqa: E402
 
-__all__ = ["PipelineError", "Problem", "Scene", "ShaderCompileError", "apply_material", "load"]
+__all__ = ["PipelineError", "Problem", "Scene", "ShaderCompileError", "apply_material", "load", "render_many"]

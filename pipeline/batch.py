@@ -3,6 +3,8 @@
 Outputs are named after the inputs (``DIR/<stem>.png``, a sweep's ``DIR/<stem>-<k>.png``) and
 written atomically as each scene finishes; one scene's failure never stops the others. Exit
 status 0 when every scene rendered, 2 when any input was invalid, 1 when any failed inside.
+Scenes render in worker processes (``--jobs``, default one), so even a crash in a mesh reader
+fails only its scene.
 """
 from __future__ import annotations
 
@@ -63,14 +65,14 @@ def file_jobs(files: list[str], folder: Path) -> list[Job]:
 
 
 def run(jobs: list[Job], args: argparse.Namespace) -> list[Outcome]:
-    """Render every job (``args``: jobs, dask, size, shared_output, quiet), writing each PNG as it
-    arrives; the outcomes in job order."""
+    """Render every job in worker processes (``args``: jobs, dask, size, shared_output, quiet),
+    writing each PNG as it arrives; the outcomes in job order."""
     shared = bool(args.shared_output)
     tasks = [Task(job.spec, args.size, output=str(job.output.resolve()) if shared else None) for job in jobs]
     results: list[Outcome] = [Outcome()] * len(jobs)
     quiet = args.quiet or not sys.stderr.isatty()
     with tqdm(total=len(jobs), file=sys.stderr, unit="scene", disable=quiet, leave=False) as bar:
-        for index, outcome in outcomes(tasks, args.jobs, args.dask):
+        for index, outcome in outcomes(tasks, args.jobs, args.dask, isolated=True):
             if outcome.png is not None:
                 out = jobs[index].output
                 try:
@@ -87,7 +89,7 @@ def report(jobs: list[Job], results: list[Outcome], seconds: float) -> int:
     """Print the summary table (stdout) and every problem (stderr); the exit status."""
     rows = [("status", "seconds", "scene", "output or reason")]
     for job, outcome in zip(jobs, results):
-        reasons = [str(p) for p in outcome.problems] or ([f"internal error: {outcome.error}"] if outcome.error else [])
+        reasons = [str(p) for p in outcome.problems] or ([f"{job.name}: internal error: {outcome.error}"] if outcome.error else [])
         if not reasons:
             rows.append(("ok", f"{outcome.seconds:.2f}", job.name, str(job.output)))
         for k, reason in enumerate(reasons):
@@ -143,9 +145,14 @@ def sweep_command(args: argparse.Namespace) -> int:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
     status = report(jobs, results, time.perf_counter() - start)
-    cells = [(read_png(job.output) if r.ok else None, v.label if r.ok else f"{v.label} (failed)")
+    cells = [(read_png(job.output) if r.ok else None, "\n".join(v.values + (() if r.ok else ("(failed)",))))
              for job, r, v in zip(jobs, results, grid)]
     columns = len(settings[-1].values) if len(settings) > 1 else min(len(cells), 6)
-    sheet = write_png(folder / "sheet.png", contact_sheet(cells, columns))
+    sheet = folder / "sheet.png"
+    try:
+        write_png(sheet, contact_sheet(cells, columns))
+    except OSError as exc:
+        print(f"{sheet}: cannot write the contact sheet: {exc}", file=sys.stderr)
+        return EXIT_INVALID
     print(f"wrote {sheet}")
     return status

@@ -22,18 +22,18 @@ def text_coverage(text: str, size: int = _FONT) -> np.ndarray:
     if not text or not vtkTextRenderer().RenderString(prop, text, image, dims, 72):
         return np.zeros((size, 1))
     w, h, _ = image.GetDimensions()
-    alpha = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4)[::-1, :, 3]
-    return alpha[: dims[1], : dims[0]] / 255.0
+    alpha = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4)[: dims[1], : dims[0], 3]
+    return alpha[::-1] / 255.0  # the tight box is at VTK's origin, the bottom left
 
 
 def contact_sheet(cells: list[tuple[np.ndarray | None, str]], columns: int) -> np.ndarray:
     """``(H, W, 3)`` uint8: the images (``None`` = a grey cell) in rows of ``columns``, each with
-    its label in black on white below it. Cells take the largest image's size; smaller images
-    are centred."""
+    its label (may hold line breaks) in black on white below it. Cells take the largest image's
+    or label's size; smaller ones are centred."""
     shown = [image for image, _ in cells if image is not None]
-    ch = max((i.shape[0] for i in shown), default=64)
-    cw = max((i.shape[1] for i in shown), default=64)
     labels = [text_coverage(label) for _, label in cells]
+    ch = max((i.shape[0] for i in shown), default=64)
+    cw = max([i.shape[1] for i in shown] + [a.shape[1] for a in labels])
     lh = max(a.shape[0] for a in labels) + _PAD
     rows = -(-len(cells) // columns)
     sheet = np.full((_PAD + rows * (ch + lh + _PAD), _PAD + columns * (cw + _PAD), 3), 255, np.uint8)
@@ -46,8 +46,7 @@ def contact_sheet(cells: list[tuple[np.ndarray | None, str]], columns: int) -> n
             h, w = image.shape[:2]
             y, x = top + (ch - h) // 2, left + (cw - w) // 2
             sheet[y:y + h, x:x + w] = image[..., :3]
-        label = label[:, :cw]
-        y, x = top + ch + _PAD // 2, left + max(0, (cw - label.shape[1]) // 2)
+        y, x = top + ch + _PAD // 2, left + (cw - label.shape[1]) // 2
         region = sheet[y:y + label.shape[0], x:x + label.shape[1]]
         region[:] = np.rint(region * (1.0 - label[..., None])).astype(np.uint8)  # black text
     return sheet

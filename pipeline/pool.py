@@ -16,15 +16,16 @@ from pipeline.errors import PipelineError
 from pipeline.render_worker import Outcome, RenderError, Spec, Task, run_task
 
 
-def outcomes(tasks: list[Task], jobs: int = 1, dask=None) -> Iterator[tuple[int, Outcome]]:
+def outcomes(tasks: list[Task], jobs: int = 1, dask=None, isolated: bool = False) -> Iterator[tuple[int, Outcome]]:
     """``(index, outcome)`` for every task as it finishes: on ``dask`` (``"local:N"``,
     ``"tcp://HOST:PORT"`` or a ``distributed.Client``), else in ``jobs`` worker processes,
-    else (``jobs=1``) here, in order."""
+    else (``jobs=1``, not ``isolated``) here, in order. ``isolated``: worker processes even for
+    one job, so a crash fails one scene, not the caller."""
     if dask is not None:
         from pipeline.dask_pool import dask_outcomes
 
         yield from dask_outcomes(tasks, dask)
-    elif jobs > 1 and len(tasks) > 1:
+    elif isolated or (jobs > 1 and len(tasks) > 1):
         yield from local_outcomes(tasks, jobs)
     else:
         for index, task in enumerate(tasks):
@@ -91,7 +92,9 @@ def local_outcomes(tasks: list[Task], jobs: int) -> Iterator[tuple[int, Outcome]
                 except (EOFError, OSError):
                     process.join()
                     conn.close()
-                    yield index, Outcome(error=f"the worker process died (exit status {process.exitcode}) rendering this scene")
+                    code = process.exitcode
+                    how = f"signal {-code}" if code is not None and code < 0 else f"exit status {code}"
+                    yield index, Outcome(error=f"the worker process died ({how}) rendering this scene")
                     start_next()
                     continue
                 yield done, outcome

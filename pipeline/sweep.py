@@ -48,7 +48,11 @@ class Variant:
     base_dir: Path
     lines: dict
     name: str  # output stem, e.g. ``spheres-03``
-    label: str  # the varied values, e.g. ``shininess=32 intensity=2``
+    values: tuple[str, ...]  # the varied values, e.g. ``("shininess=32", "intensity=2")``
+
+    @property
+    def label(self) -> str:
+        return " ".join(self.values)
 
     def load(self):
         from pipeline.scene import load
@@ -129,6 +133,6 @@ def variants(file: str | Path, settings: list[Setting]) -> list[Variant]:
         variant = copy.deepcopy(data)
         for st, value in zip(settings, values):
             set_field(variant, st.path, value, st.text)
-        label = " ".join(f"{key}={_show(v)}" for key, v in zip(keys, values))
-        out.append(Variant(variant, str(file), Path(file).resolve().parent, lines, f"{stem}-{k:0{width}d}", label))
+        shown = tuple(f"{key}={_show(v)}" for key, v in zip(keys, values))
+        out.append(Variant(variant, str(file), Path(file).resolve().parent, lines, f"{stem}-{k:0{width}d}", shown))
     return out

@@ -1,0 +1,146 @@
+"""shadepipe batch and render_many: the files, bytes, messages and exit codes users get."""
+import fcntl
+import os
+import struct
+import subprocess
+import sys
+import termios
+
+import numpy as np
+import pyvista as pv
+import pytest
+
+import pipeline
+from tests.conftest import ROOT, run_cli
+
+SMALL = """\
+version: 1
+render: {{size: [96, 72], background: white}}
+lights: [{{name: key, type: directional, direction: [-1, -1, -1]}}]
+objects:
+  - source: {{primitive: {primitive}, resolution: 24}}
+    material: {{model: {model}, color: tan}}
+"""
+
+
+def small(folder, name, primitive="sphere", model="blinn_phong"):
+    path = folder / f"{name}.yaml"
+    path.write_text(SMALL.format(primitive=primitive, model=model))
+    return path
+
+
+def cli(*args, cwd=None, stderr=subprocess.PIPE):
+    """The CLI as a user runs it; PYTHONPATH so worker processes import this checkout too."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    return subprocess.run([sys.executable, "-m", "pipeline.cli", *map(str, args)], stdout=subprocess.PIPE,
+                          stderr=stderr, text=True, cwd=cwd, env=env, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def scenes(tmp_path_factory):
+    """Two small scenes, an example with edges, and what `shadepipe render` writes for each."""
+    folder = tmp_path_factory.mktemp("scenes")
+    files = [small(folder, "ball"), small(folder, "nut_like", "cylinder", "gooch"), ROOT / "configs" / "gooch_nut.yaml"]
+    rendered = {}
+    for file in files:
+        out = folder / f"render-{file.stem}.png"
+        result = run_cli("render", file, "-o", out, "--size", "96x72")
+        assert result.returncode == 0, result.stderr
+        rendered[file.stem] = out.read_bytes()
+    return folder, files, rendered
+
+
+def test_batch_writes_the_bytes_of_render_and_reports_every_bad_file(scenes, tmp_path):
+    folder, files, rendered = scenes
+    bad = folder / "bad.yaml"
+    bad.write_text(SMALL.format(primitive="sphere", model="phong").replace("color: tan", "color: tan, shininess: -4"))
+    out = tmp_path / "out"  # created by the batch
+    result = cli("batch", files[0], bad, files[1], folder / "missing.yaml", files[2], "-o", out, "--size", "96x72", "--jobs", "2")
+    assert result.returncode == 2, result.stderr
+    assert result.stderr.splitlines() == [
+        f"{bad}:6 objects[0].material.shininess: must be >= 0.0, got -4",
+        f"{folder / 'missing.yaml'}: pipeline file not found",
+    ]
+    assert sorted(p.name for p in out.iterdir()) == ["ball.png", "gooch_nut.png", "nut_like.png"]  # no temporaries
+    for file in files:
+        assert (out / f"{file.stem}.png").read_bytes() == rendered[file.stem], file.stem
+    lines = result.stdout.splitlines()
+    assert lines[0].split() == ["status", "seconds", "scene", "output", "or", "reason"]
+    assert any(line.startswith("failed") and str(bad) in line and "shininess: must be >= 0.0" in line for line in lines)
+    assert lines[-1].startswith("3 rendered, 2 failed in ")
+
+
+def test_batch_exit_0_when_all_render_and_no_progress_bar_off_a_terminal(scenes, tmp_path):
+    folder, files, rendered = scenes
+    result = cli("batch", files[0], files[1], "-o", tmp_path, "--size", "96x72")
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == ""
+    assert (tmp_path / "ball.png").read_bytes() == rendered["ball"]
+
+
+def test_progress_bar_on_a_terminal_unless_quiet(scenes, tmp_path):
+    folder, files, _ = scenes
+    seen = {}
+    for quiet in (False, True):
+        master, slave = os.openpty()
+        fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))  # a terminal 100 wide
+        result = cli("batch", files[0], "-o", tmp_path, *(["-q"] if quiet else []), stderr=slave)
+        os.close(slave)
+        text = b""
+        while True:
+            try:
+                chunk = os.read(master, 65536)
+            except OSError:
+                break
+            if not chunk:
+                break
+            text += chunk
+        os.close(master)
+        assert result.returncode == 0
+        seen[quiet] = text.decode()
+    assert "1/1" in seen[False] and "scene" in seen[False]
+    assert seen[True] == ""
+
+
+def test_two_inputs_with_one_stem_are_refused_before_rendering(tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    a.mkdir(), b.mkdir()
+    first, second = small(a, "part"), small(b, "part")
+    result = cli("batch", first, second, "-o", tmp_path / "out")
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"{first} and {second} would both write {tmp_path / 'out' / 'part.png'}; " \
+                                    "rename one or render them in separate batches"
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+
+
+def test_output_folder_that_is_a_file_is_one_line(tmp_path):
+    target = tmp_path / "taken"
+    target.write_text("")
+    result = cli("batch", small(tmp_path, "ball"), "-o", target)
+    assert (result.returncode, result.stderr.strip()) == (2, f"-o {target}: exists and is not a folder")
+
+
+def test_a_crashing_scene_fails_alone(tmp_path):
+    """A truncated binary PLY crashes VTK's reader (FACTS.md) or is refused: either way only that scene fails."""
+    pv.Sphere().save(tmp_path / "whole.ply", binary=True)
+    data = (tmp_path / "whole.ply").read_bytes()
+    (tmp_path / "cut.ply").write_bytes(data[: len(data) // 3])
+    crash = tmp_path / "crash.yaml"
+    crash.write_text("version: 1\nobjects:\n  - source: {file: cut.ply}\n    material: {model: lambert}\n")
+    result = cli("batch", small(tmp_path, "one"), crash, small(tmp_path, "two"), "-o", tmp_path / "out", "-q")
+    assert result.returncode in (1, 2), result.stderr
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["one.png", "two.png"]
+    assert result.stderr.startswith(str(crash)) and len(result.stderr.splitlines()) == 1
+    assert "2 rendered, 1 failed" in result.stdout
+
+
+def test_render_many_yields_images_and_errors(tmp_path):
+    good = {"render": {"size": [64, 48]}, "objects": [{"source": {"primitive": "cube"}, "material": {"model": "lambert"}}]}
+    bad = {"objects": [{"source": {"primitive": "cube"}, "material": {"model": "lambert", "diffuse": -1}}]}
+    path = small(tmp_path, "ball")
+    got = list(pipeline.render_many([good, bad, path]))
+    assert [spec for spec, _ in got] == [good, bad, path]
+    np.testing.assert_array_equal(got[0][1], pipeline.load(good).render())
+    np.testing.assert_array_equal(got[2][1], pipeline.load(path).render())
+    assert isinstance(got[1][1], pipeline.PipelineError)
+    assert [str(p) for p in got[1][1].problems] == ["<dict> objects[0].material.diffuse: must be >= 0.0, got -1"]
