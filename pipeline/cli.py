@@ -47,7 +47,7 @@ def _parser() -> argparse.ArgumentParser:
 def _many_options(p: argparse.ArgumentParser) -> None:
     """The options ``batch`` and ``sweep`` share."""
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="folder for the PNGs (created if missing)")
-    p.add_argument("--jobs", type=int, default=1, metavar="N", help="worker processes (default 1)")
+    p.add_argument("--jobs", type=int, default=1, metavar="N", help="worker processes (default 1; not with --dask)")
     p.add_argument("--dask", metavar="local:N|tcp://HOST:PORT", help="render on Dask: N local worker processes, or a running scheduler")
     p.add_argument("--shared-output", action="store_true", help="with --dask: workers write into DIR themselves (a folder they all see)")
     p.add_argument("--size", type=_size, help="WIDTHxHEIGHT, overrides render.size")

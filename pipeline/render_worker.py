@@ -3,8 +3,8 @@
 Each thread keeps one off-screen window for all its scenes: a new ``pyvista.Plotter`` costs a
 GL context, and VTK's shader cache belongs to the window, keyed on the composed source text,
 so scenes whose shaders read the same reuse the compiled program (a sweep over values held in
-uniforms compiles once). Measured in benchmarks/RESULTS.md: 10 ms per small scene in a kept
-window against 60 ms with a fresh plotter each, in the same warm process.
+uniforms compiles once). Measured in benchmarks/RESULTS.md: a small scene renders in about a
+third of the time of a fresh plotter in the same warm process.
 """
 from __future__ import annotations
 
