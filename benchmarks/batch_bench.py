@@ -65,13 +65,16 @@ def kept_vs_fresh(paths: list[Path]) -> tuple[float, float]:
     return 1e3 * statistics.median(fresh), 1e3 * statistics.median(kept)
 
 
-def rate(paths: list[Path], jobs: int, dask=None) -> float:
-    """Wall seconds for the whole batch, worker start-up included."""
+def rate(paths: list[Path], jobs: int, dask=None) -> tuple[float, float]:
+    """Wall seconds for the whole batch (worker start-up included), and the steady-state seconds
+    per scene: from the first result to the last, over the scenes in between."""
     tasks = [Task(str(p)) for p in paths]
     t = time.perf_counter()
+    arrivals = []
     for _, outcome in outcomes(tasks, jobs, dask, isolated=True):
         assert outcome.ok, outcome
-    return time.perf_counter() - t
+        arrivals.append(time.perf_counter())
+    return arrivals[-1] - t, (arrivals[-1] - arrivals[0]) / (len(arrivals) - 1)
 
 
 def cold(paths: list[Path], out: Path) -> float:
@@ -106,11 +109,11 @@ def main() -> None:
         print(f"| {name} | {f:.0f} | {k:.0f} |")
 
     print("\n### Scenes per second against local workers (start-up included)\n")
-    print("| scenes | workers | wall s | scenes/s |\n|---|---|---|---|")
+    print("| scenes | workers | wall s | scenes/s | steady scenes/s |\n|---|---|---|---|---|")
     for name, paths in (("40 small", small), ("6 × 1M triangles", large)):
         for jobs in (1, 2):
-            s = rate(paths, jobs)
-            print(f"| {name} | {jobs} | {s:.2f} | {len(paths) / s:.2f} |")
+            wall, steady = rate(paths, jobs)
+            print(f"| {name} | {jobs} | {wall:.2f} | {len(paths) / wall:.2f} | {1 / steady:.2f} |")
 
     print("\n### Batch against a cold process per scene (CLI, 1 worker)\n")
     c = cold(small[:5], folder / "cold.png")
@@ -121,29 +124,43 @@ def main() -> None:
     print("\n### Dask against local processes (40 small scenes)\n")
     from distributed import Client, LocalCluster
 
-    print("| workers | local processes s | Dask cluster start s | Dask first run s | Dask second run s |\n|---|---|---|---|---|")
+    print("| workers | local: wall s (start-up included) | local: steady ms/scene | Dask: cluster start s "
+          "| Dask: first run s | Dask: second run s | Dask: steady ms/scene |\n|---|---|---|---|---|---|---|")
     for n in (1, 2):
-        local = rate(small, n)
+        local, local_steady = rate(small, n)
         t = time.perf_counter()
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
                 Client(cluster) as client:
             start = time.perf_counter() - t
-            first = rate(small, n, client)
-            second = rate(small, n, client)
-        print(f"| {n} | {local:.2f} | {start:.2f} | {first:.2f} | {second:.2f} |")
+            first, _ = rate(small, n, client)
+            second, dask_steady = rate(small, n, client)
+        print(f"| {n} | {local:.2f} | {1e3 * local_steady:.0f} | {start:.2f} | {first:.2f} | {second:.2f} "
+              f"| {1e3 * dask_steady:.0f} |")
 
-    print("\n### RSS of one process over 500 small scenes (kept window, run_task)\n")
-    samples = []
-    for k in range(500):
-        outcome = run_task(Task(str(small[k % len(small)])))
-        assert outcome.ok
-        if k % 50 == 0 or k == 499:
-            samples.append((k + 1, rss_mib()))
-    print("| scenes | " + " | ".join(str(k) for k, _ in samples) + " |")
-    print("|---|" + "---|" * len(samples))
-    print("| RSS MiB | " + " | ".join(f"{r:.0f}" for _, r in samples) + " |")
+    print("\n### RSS of a fresh process over 500 scenes (kept window, run_task; blinn_phong spheres, "
+          "gooch cylinders with edges, lambert cubes in turn)\n")
+    mixed = []
+    for k, (source, material) in enumerate((("{primitive: sphere, resolution: 32}", "{model: blinn_phong, shininess: 16}"),
+                                            ("{primitive: cylinder, resolution: 32}", "{model: gooch}"),
+                                            ("{primitive: cube}", "{model: lambert}"))):
+        mixed.append(folder / f"mixed-{k}.yaml")
+        mixed[-1].write_text(SMALL.splitlines()[0] + "\nrender: {size: [320, 240]}\nobjects:\n"
+                             f"  - {{source: {source}, material: {material}}}\n")
+    subprocess.run([sys.executable, __file__, "rss", *map(str, mixed)], check=True)
     print(f"\n- Load average at end {os.getloadavg()[0]:.1f}")
 
 
+def rss_table(paths: list[str], count: int = 500) -> None:
+    samples = []
+    for k in range(count):
+        outcome = run_task(Task(paths[k % len(paths)]))
+        assert outcome.ok, outcome
+        if k % 50 == 0 or k == count - 1:
+            samples.append((k + 1, rss_mib()))
+    print("| scenes | " + " | ".join(str(k) for k, _ in samples) + " |")
+    print("|---|" + "---|" * len(samples))
+    print("| RSS MiB | " + " | ".join(f"{r:.0f}" for _, r in samples) + " |", flush=True)
+
+
 if __name__ == "__main__":
-    main()
+    rss_table(sys.argv[2:]) if sys.argv[1:2] == ["rss"] else main()
