@@ -123,7 +123,8 @@ def batch_command(args: argparse.Namespace) -> int:
     start = time.perf_counter()
     try:
         _check_options(args)
-        jobs = file_jobs(args.files, output_folder(args.output))
+        jobs = file_jobs(args.files, Path(args.output))
+        output_folder(args.output)
         results = run(jobs, args)
     except (UsageError, DaskAddressError) as exc:
         print(exc, file=sys.stderr)

@@ -11,6 +11,7 @@ import pyvista as pv
 import pytest
 
 import pipeline
+from pipeline.cli import main
 from tests.conftest import ROOT, run_cli
 
 SMALL = """\
@@ -102,22 +103,27 @@ def test_progress_bar_on_a_terminal_unless_quiet(scenes, tmp_path):
     assert seen[True] == ""
 
 
-def test_two_inputs_with_one_stem_are_refused_before_rendering(tmp_path):
+def test_two_inputs_with_one_stem_are_refused_before_rendering(tmp_path, capsys):
     a, b = tmp_path / "a", tmp_path / "b"
     a.mkdir(), b.mkdir()
     first, second = small(a, "part"), small(b, "part")
-    result = cli("batch", first, second, "-o", tmp_path / "out")
-    assert result.returncode == 2
-    assert result.stderr.strip() == f"{first} and {second} would both write {tmp_path / 'out' / 'part.png'}; " \
-                                    "rename one or render them in separate batches"
-    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+    assert main(["batch", str(first), str(second), "-o", str(tmp_path / "out")]) == 2
+    assert capsys.readouterr().err.strip() == f"{first} and {second} would both write {tmp_path / 'out' / 'part.png'}; " \
+                                              "rename one or render them in separate batches"
+    assert not (tmp_path / "out").exists()
 
 
-def test_output_folder_that_is_a_file_is_one_line(tmp_path):
+def test_bad_options_are_one_line(tmp_path, capsys):
     target = tmp_path / "taken"
     target.write_text("")
-    result = cli("batch", small(tmp_path, "ball"), "-o", target)
-    assert (result.returncode, result.stderr.strip()) == (2, f"-o {target}: exists and is not a folder")
+    ball = str(small(tmp_path, "ball"))
+    for args, message in (
+        (["-o", str(target)], f"-o {target}: exists and is not a folder"),
+        (["-o", str(tmp_path), "--jobs", "0"], "--jobs 0: expected at least 1 worker"),
+        (["-o", str(tmp_path), "--shared-output"], "--shared-output: only with --dask (workers then write into -o DIR themselves)"),
+    ):
+        assert main(["batch", ball, *args]) == 2
+        assert capsys.readouterr().err.strip() == message
 
 
 def test_a_crashing_scene_fails_alone(tmp_path):

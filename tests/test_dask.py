@@ -4,6 +4,7 @@ import pytest
 from distributed import Client, LocalCluster
 
 import pipeline
+from pipeline.cli import main
 from tests.conftest import run_cli
 from tests.test_batch import cli, small
 
@@ -41,12 +42,12 @@ def test_joining_a_scheduler_with_shared_output_and_render_many(rendered, tmp_pa
             np.testing.assert_array_equal(got[str(file)], pipeline.load(file).render())
 
 
-def test_bad_dask_addresses_are_one_line(rendered, tmp_path):
+def test_bad_dask_addresses_are_one_line(rendered, tmp_path, capsys):
     _, files = rendered
     for address, message in {
         "local:0": "--dask local:0: expected local:N (N worker processes here) or tcp://HOST:PORT (a running scheduler)",
         "tcp://127.0.0.1:1": "--dask tcp://127.0.0.1:1: cannot reach the scheduler: ",
     }.items():
-        result = cli("batch", files[0], "-o", tmp_path, "--dask", address)
-        assert result.returncode == 2
-        assert result.stderr.startswith(message) and len(result.stderr.splitlines()) == 1, result.stderr
+        assert main(["batch", str(files[0]), "-o", str(tmp_path), "--dask", address]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith(message) and len(err.splitlines()) == 1, err

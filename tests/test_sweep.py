@@ -1,6 +1,7 @@
 """shadepipe sweep: the variants' files and bytes, the contact sheet, and located messages."""
 import numpy as np
 
+from pipeline.cli import main
 from pipeline.png import read_png
 from tests.conftest import run_cli
 from tests.test_batch import cli
@@ -47,7 +48,7 @@ def test_sweep_renders_the_grid_reports_invalid_variants_and_writes_a_sheet(tmp_
     assert (sheet == 200).all(axis=2).sum() >= 3 * 80 * 60, "failed variants are grey cells"
 
 
-def test_set_that_cannot_apply_is_one_line_and_writes_nothing(tmp_path):
+def test_set_that_cannot_apply_is_one_line_and_writes_nothing(tmp_path, capsys):
     base = tmp_path / "ball.yaml"
     base.write_text(BASE)
     cases = {
@@ -57,9 +58,11 @@ def test_set_that_cannot_apply_is_one_line_and_writes_nothing(tmp_path):
         "lights[0].intensity": "--set lights[0].intensity: expected PATH=V1,V2,..., e.g. objects[0].material.shininess=8,32,128",
         "lights[0].intensity=[1,": "--set lights[0].intensity=[1,: the values are not a YAML list: expected ',' or ']', but got '<stream end>'",
     }
-    for option, message in cases.items():
-        result = cli("sweep", base, "--set", option, "-o", tmp_path / "out")
-        assert (result.returncode, result.stderr.strip()) == (2, message), option
+    result = cli("sweep", base, "--set", "objects[2].material.shininess=8", "-o", tmp_path / "out")  # as users run it
+    assert (result.returncode, result.stderr.strip()) == (2, cases["objects[2].material.shininess=8"])
+    for option, message in cases.items():  # the same entry point, in this process
+        assert main(["sweep", str(base), "--set", option, "-o", str(tmp_path / "out")]) == 2, option
+        assert capsys.readouterr().err.strip() == message, option
         assert not (tmp_path / "out").exists()
 
 
