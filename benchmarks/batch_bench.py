@@ -67,14 +67,15 @@ def kept_vs_fresh(paths: list[Path]) -> tuple[float, float]:
 
 def rate(paths: list[Path], jobs: int, dask=None) -> tuple[float, float]:
     """Wall seconds for the whole batch (worker start-up included), and the steady-state seconds
-    per scene: from the first result to the last, over the scenes in between."""
+    per scene: from the result by which every worker has surely started (the 2·jobs-th) to the last."""
     tasks = [Task(str(p)) for p in paths]
     t = time.perf_counter()
     arrivals = []
     for _, outcome in outcomes(tasks, jobs, dask, isolated=True):
         assert outcome.ok, outcome
         arrivals.append(time.perf_counter())
-    return arrivals[-1] - t, (arrivals[-1] - arrivals[0]) / (len(arrivals) - 1)
+    first = 2 * jobs - 1
+    return arrivals[-1] - t, (arrivals[-1] - arrivals[first]) / (len(arrivals) - 1 - first)
 
 
 def cold(paths: list[Path], out: Path) -> float:
@@ -97,7 +98,7 @@ def batch_cli(paths: list[Path], out: Path) -> float:
 
 def main() -> None:
     folder = Path(tempfile.mkdtemp(prefix="shadepipe-bench-"))
-    small = write_scenes(folder, 40, 32)
+    small = write_scenes(folder, 120, 32)
     large = write_scenes(folder, 6, LARGE_RESOLUTION)
     print(f"- Date: {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; `nproc` = {os.cpu_count()}; "
           f"load average at start {os.getloadavg()[0]:.1f}")
@@ -110,7 +111,7 @@ def main() -> None:
 
     print("\n### Scenes per second against local workers (start-up included)\n")
     print("| scenes | workers | wall s | scenes/s | steady scenes/s |\n|---|---|---|---|---|")
-    for name, paths in (("40 small", small), ("6 × 1M triangles", large)):
+    for name, paths in (("120 small", small), ("6 × 1M triangles", large)):
         for jobs in (1, 2):
             wall, steady = rate(paths, jobs)
             print(f"| {name} | {jobs} | {wall:.2f} | {len(paths) / wall:.2f} | {1 / steady:.2f} |")
@@ -121,7 +122,7 @@ def main() -> None:
     print(f"| cold `shadepipe render` per scene | `shadepipe batch` of 20, per scene | ratio |\n|---|---|---|\n"
           f"| {c:.2f} s | {b / 20:.2f} s | {b / 20 / c:.2f} |")
 
-    print("\n### Dask against local processes (40 small scenes)\n")
+    print("\n### Dask against local processes (120 small scenes)\n")
     from distributed import Client, LocalCluster
 
     print("| workers | local: wall s (start-up included) | local: steady ms/scene | Dask: cluster start s "

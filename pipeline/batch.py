@@ -2,7 +2,7 @@
 
 Outputs are named after the inputs (``DIR/<stem>.png``, a sweep's ``DIR/<stem>-<k>.png``) and
 written atomically as each scene finishes; one scene's failure never stops the others. Exit
-status 0 when every scene rendered, 2 when any input was invalid, 1 when any failed inside.
+status 0 when every scene rendered, 2 when any input was invalid, else 1 when any failed inside.
 Scenes render in worker processes (``--jobs``, default one), so even a crash in a mesh reader
 fails only its scene.
 """
@@ -101,9 +101,9 @@ def report(jobs: list[Job], results: list[Outcome], seconds: float) -> int:
     done = sum(r.ok for r in results)
     rate = f" ({done / seconds:.1f} scenes/s)" if seconds > 0 and done else ""
     print(f"{done} rendered, {len(results) - done} failed in {seconds:.2f} s{rate}")
-    if any(r.error for r in results):
-        return EXIT_INTERNAL
-    return EXIT_INVALID if any(r.problems for r in results) else EXIT_OK
+    if any(r.problems for r in results):
+        return EXIT_INVALID
+    return EXIT_INTERNAL if any(r.error for r in results) else EXIT_OK
 
 
 def _check_options(args: argparse.Namespace) -> None:
