@@ -4,15 +4,17 @@ Outputs are named after the inputs (``DIR/<stem>.png``, a sweep's ``DIR/<stem>-<
 written atomically as each scene finishes; one scene's failure never stops the others. Exit
 status 0 when every scene rendered, 2 when any input was invalid, else 1 when any failed inside.
 Scenes render in worker processes (``--jobs``, default one), so even a crash in a mesh reader
-fails only its scene.
+fails only its scene. Ctrl-C stops the workers and exits 130 (the PNGs written so far are whole).
 """
 from __future__ import annotations
 
 import argparse
 import sys
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Callable, Iterator
 
 from tqdm import tqdm
 
@@ -24,7 +26,7 @@ from pipeline.pool import outcomes
 from pipeline.render_worker import Outcome, Spec, Task
 from pipeline.sweep import SweepError, parse_setting, variants
 
-EXIT_OK, EXIT_INTERNAL, EXIT_INVALID = 0, 1, 2
+EXIT_OK, EXIT_INTERNAL, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
 class UsageError(ValueError):
@@ -71,7 +73,9 @@ def run(jobs: list[Job], args: argparse.Namespace) -> list[Outcome]:
     tasks = [Task(job.spec, args.size, output=str(job.output.resolve()) if shared else None) for job in jobs]
     results: list[Outcome] = [Outcome()] * len(jobs)
     quiet = args.quiet or not sys.stderr.isatty()
-    with tqdm(total=len(jobs), file=sys.stderr, unit="scene", disable=quiet, leave=False) as bar:
+    written = 0
+    with tqdm(total=len(jobs), file=sys.stderr, unit="scene", disable=quiet, leave=False) as bar, \
+            _interrupt_reported(lambda: written, len(jobs)):
         for index, outcome in outcomes(tasks, args.jobs, args.dask, isolated=True):
             if outcome.png is not None:
                 out = jobs[index].output
@@ -81,8 +85,21 @@ def run(jobs: list[Job], args: argparse.Namespace) -> list[Outcome]:
                 except OSError as exc:
                     outcome = replace(outcome, png=None, problems=(Problem(str(out), "", f"cannot write the image: {exc}"),))
             results[index] = outcome
+            written += outcome.ok
             bar.update()
     return results
+
+
+class Interrupted(Exception):
+    """Ctrl-C during a batch; the message says how many PNGs were written (each one whole)."""
+
+
+@contextmanager
+def _interrupt_reported(written: Callable[[], int], total: int) -> Iterator[None]:
+    try:
+        yield
+    except KeyboardInterrupt:
+        raise Interrupted(f"interrupted after writing {written()} of {total} scene(s); no file is half-written") from None
 
 
 def report(jobs: list[Job], results: list[Outcome], seconds: float) -> int:
@@ -129,6 +146,9 @@ def batch_command(args: argparse.Namespace) -> int:
     except (UsageError, DaskAddressError) as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
+    except Interrupted as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_INTERRUPTED
     return report(jobs, results, time.perf_counter() - start)
 
 
@@ -145,6 +165,9 @@ def sweep_command(args: argparse.Namespace) -> int:
     except (UsageError, SweepError, DaskAddressError) as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
+    except Interrupted as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_INTERRUPTED
     status = report(jobs, results, time.perf_counter() - start)
     cells = [(read_png(job.output) if r.ok else None, "\n".join(v.values + (() if r.ok else ("(failed)",))))
              for job, r, v in zip(jobs, results, grid)]

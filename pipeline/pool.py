@@ -6,7 +6,10 @@ Every worker is long-lived and renders its tasks one after another in its kept w
 from __future__ import annotations
 
 import multiprocessing as mp
+import signal
+import threading
 from collections import deque
+from contextlib import contextmanager
 from multiprocessing.connection import Connection, wait
 from typing import Iterable, Iterator
 
@@ -50,11 +53,12 @@ def result(outcome: Outcome) -> np.ndarray | Exception:
 
 
 def _serve(conn: Connection) -> None:
-    """A worker process: render tasks until told to stop (``None``) or the parent goes away."""
+    """A worker process: render tasks until told to stop (``None``) or the parent goes away.
+    It ignores Ctrl-C (see :func:`_sigint_ignored`): the parent handles it and stops the workers."""
     while True:
         try:
             item = conn.recv()
-        except (EOFError, KeyboardInterrupt):
+        except EOFError:
             return
         if item is None:
             return
@@ -75,7 +79,8 @@ def local_outcomes(tasks: list[Task], jobs: int) -> Iterator[tuple[int, Outcome]
         if conn is None:
             conn, child = ctx.Pipe()
             process = ctx.Process(target=_serve, args=(child,), daemon=True, name="shadepipe-worker")
-            process.start()
+            with _sigint_ignored():  # inherited from the start, so Ctrl-C during its imports prints nothing
+                process.start()
             child.close()
         index, task = pending.popleft()
         conn.send((index, task))
@@ -106,6 +111,18 @@ def local_outcomes(tasks: list[Task], jobs: int) -> Iterator[tuple[int, Outcome]
         for conn, (process, _) in busy.items():
             process.terminate()
             _stop(conn, process)
+
+
+@contextmanager
+def _sigint_ignored() -> Iterator[None]:
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def _stop(conn: Connection, process: mp.Process) -> None:
