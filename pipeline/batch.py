@@ -9,6 +9,7 @@ fails only its scene. Ctrl-C stops the workers and exits 130 (the PNGs written s
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from contextlib import contextmanager
@@ -70,7 +71,9 @@ def run(jobs: list[Job], args: argparse.Namespace) -> list[Outcome]:
     """Render every job in worker processes (``args``: jobs, dask, size, shared_output, quiet),
     writing each PNG as it arrives; the outcomes in job order."""
     shared = bool(args.shared_output)
-    tasks = [Task(job.spec, args.size, output=str(job.output.resolve()) if shared else None) for job in jobs]
+    # Dask workers run elsewhere, in another folder: they get absolute paths
+    tasks = [Task(os.path.abspath(job.spec) if args.dask and isinstance(job.spec, str) else job.spec, args.size,
+                  output=str(job.output.resolve()) if shared else None) for job in jobs]
     results: list[Outcome] = [Outcome()] * len(jobs)
     quiet = args.quiet or not sys.stderr.isatty()
     written = 0
