@@ -1,10 +1,13 @@
 """shadepipe batch and render_many: the files, bytes, messages and exit codes users get."""
 import fcntl
 import os
+import re
+import signal
 import struct
 import subprocess
 import sys
 import termios
+import time
 
 import numpy as np
 import pyvista as pv
@@ -12,6 +15,7 @@ import pytest
 
 import pipeline
 from pipeline.cli import main
+from pipeline.png import read_png
 from tests.conftest import ROOT, run_cli
 
 SMALL = """\
@@ -150,3 +154,24 @@ def test_render_many_yields_images_and_errors(tmp_path):
     np.testing.assert_array_equal(got[2][1], pipeline.load(path).render())
     assert isinstance(got[1][1], pipeline.PipelineError)
     assert [str(p) for p in got[1][1].problems] == ["<dict> objects[0].material.diffuse: must be >= 0.0, got -1"]
+
+
+def test_ctrl_c_stops_the_batch_with_one_line_and_whole_files(tmp_path):
+    files = [small(tmp_path, f"s{k:03d}") for k in range(200)]
+    out = tmp_path / "out"
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    proc = subprocess.Popen([sys.executable, "-m", "pipeline.cli", "batch", *map(str, files), "-o", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # as a terminal's Ctrl-C
+    while not (out.is_dir() and any(p.suffix == ".png" for p in out.iterdir())) and proc.poll() is None:
+        time.sleep(0.005)
+    os.killpg(proc.pid, signal.SIGINT)  # to the whole process group, workers included
+    stdout, stderr = proc.communicate(timeout=120)
+    if proc.returncode == 0:
+        pytest.skip("the batch finished before the interrupt arrived")
+    assert proc.returncode == 130, stderr
+    assert re.fullmatch(r"interrupted after writing \d+ of 200 scene\(s\); no file is half-written\n", stderr), stderr
+    written = [p for p in out.iterdir()]
+    assert written and all(p.suffix == ".png" and not p.name.startswith(".") for p in written)
+    for p in written:
+        assert read_png(p).shape == (72, 96, 3)
