@@ -5,11 +5,10 @@ Every worker is long-lived and renders its tasks one after another in its kept w
 """
 from __future__ import annotations
 
-import multiprocessing as mp
-import signal
-import threading
+import os
+import subprocess
+import sys
 from collections import deque
-from contextlib import contextmanager
 from multiprocessing.connection import Connection, wait
 from typing import Iterable, Iterator
 
@@ -52,86 +51,99 @@ def result(outcome: Outcome) -> np.ndarray | Exception:
     return outcome.image
 
 
-def _serve(conn: Connection) -> None:
-    """A worker process: render tasks until told to stop (``None``) or the parent goes away.
-    It ignores Ctrl-C (see :func:`_sigint_ignored`): the parent handles it and stops the workers."""
+def serve(read_fd: int, write_fd: int) -> None:
+    """A worker process: render the tasks read from ``read_fd`` until told to stop (``None``) or
+    the parent goes away, writing each outcome to ``write_fd``."""
+    inbox, outbox = Connection(read_fd, writable=False), Connection(write_fd, readable=False)
     while True:
         try:
-            item = conn.recv()
+            item = inbox.recv()
         except EOFError:
             return
         if item is None:
             return
         index, task = item
-        conn.send((index, run_task(task)))
+        outbox.send((index, run_task(task)))
+
+
+class _Worker:
+    """A fresh Python running :func:`serve`, fed one task at a time over a pair of pipes.
+
+    Started as ``python -c`` rather than by multiprocessing, so it never re-imports the
+    caller's main script, and inherits no GL or VTK state. It imports what this process
+    imports (its ``sys.path``), and runs in its own session: a terminal's Ctrl-C reaches only
+    this process, which stops the workers.
+    """
+
+    def __init__(self) -> None:
+        task_r, task_w = os.pipe()
+        done_r, done_w = os.pipe()
+        code = f"from pipeline.pool import serve; serve({task_r}, {done_w})"
+        env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
+        self.process = subprocess.Popen([sys.executable, "-c", code], pass_fds=(task_r, done_w), env=env,
+                                        stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, start_new_session=True)
+        os.close(task_r)
+        os.close(done_w)
+        self.tasks = Connection(task_w, readable=False)
+        self.done = Connection(done_r, writable=False)
+        self.index = -1
+
+    def give(self, index: int, task: Task) -> None:
+        self.index = index
+        self.tasks.send((index, task))
+
+    def died(self) -> str:
+        code = self.process.wait()
+        self.close()
+        return f"signal {-code}" if code < 0 else f"exit status {code}"
+
+    def stop(self, kill: bool = False) -> None:
+        if kill:
+            self.process.kill()
+        try:
+            self.tasks.send(None)
+        except OSError:
+            pass
+        try:
+            self.process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait()
+        self.close()
+
+    def close(self) -> None:
+        self.tasks.close()
+        self.done.close()
 
 
 def local_outcomes(tasks: list[Task], jobs: int) -> Iterator[tuple[int, Outcome]]:
-    """Tasks on ``jobs`` spawned worker processes, one task at a time each. A worker that dies
-    (a crash in a reader or the driver) fails only the task it held and is replaced."""
-    ctx = mp.get_context("spawn")  # no GL or VTK state inherited from this process
+    """Tasks on ``jobs`` worker processes, one task at a time each. A worker that dies (a crash
+    in a reader or the driver) fails only the task it held and is replaced."""
     pending = deque(enumerate(tasks))
-    busy: dict[Connection, tuple[mp.Process, int]] = {}
+    busy: dict[Connection, _Worker] = {}
 
-    def start_next(conn: Connection | None = None, process: mp.Process | None = None) -> None:
-        if not pending:
-            return
-        if conn is None:
-            conn, child = ctx.Pipe()
-            process = ctx.Process(target=_serve, args=(child,), daemon=True, name="shadepipe-worker")
-            with _sigint_ignored():  # inherited from the start, so Ctrl-C during its imports prints nothing
-                process.start()
-            child.close()
-        index, task = pending.popleft()
-        conn.send((index, task))
-        busy[conn] = (process, index)
+    def give_next(worker: _Worker | None = None) -> None:
+        if pending:
+            worker = worker or _Worker()
+            worker.give(*pending.popleft())
+            busy[worker.done] = worker
+        elif worker is not None:
+            worker.stop()
 
     try:
         for _ in range(min(jobs, len(tasks))):
-            start_next()
+            give_next()
         while busy:
             for conn in wait(list(busy)):
-                process, index = busy.pop(conn)
+                worker = busy.pop(conn)
                 try:
-                    done, outcome = conn.recv()
+                    index, outcome = conn.recv()
                 except (EOFError, OSError):
-                    process.join()
-                    conn.close()
-                    code = process.exitcode
-                    how = f"signal {-code}" if code is not None and code < 0 else f"exit status {code}"
-                    yield index, Outcome(error=f"the worker process died ({how}) rendering this scene")
-                    start_next()
+                    yield worker.index, Outcome(error=f"the worker process died ({worker.died()}) rendering this scene")
+                    give_next()
                     continue
-                yield done, outcome
-                if pending:
-                    start_next(conn, process)
-                else:
-                    _stop(conn, process)
+                yield index, outcome
+                give_next(worker)
     finally:
-        for conn, (process, _) in busy.items():
-            process.terminate()
-            _stop(conn, process)
-
-
-@contextmanager
-def _sigint_ignored() -> Iterator[None]:
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
-
-
-def _stop(conn: Connection, process: mp.Process) -> None:
-    try:
-        conn.send(None)
-    except OSError:
-        pass
-    conn.close()
-    process.join(timeout=10)
-    if process.is_alive():
-        process.kill()
-        process.join()
+        for worker in busy.values():
+            worker.stop(kill=True)

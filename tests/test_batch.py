@@ -175,3 +175,18 @@ def test_ctrl_c_stops_the_batch_with_one_line_and_whole_files(tmp_path):
     assert written and all(p.suffix == ".png" and not p.name.startswith(".") for p in written)
     for p in written:
         assert read_png(p).shape == (72, 96, 3)
+
+
+def test_render_many_in_worker_processes_from_an_unguarded_script(tmp_path):
+    """Workers never re-import the caller's script (no ``if __name__ == "__main__"`` needed)."""
+    script = tmp_path / "many.py"
+    script.write_text(
+        "import pipeline\n"
+        "specs = [{'render': {'size': [40, 30]}, 'objects': [{'source': {'primitive': p}}]} for p in ('cube', 'cone', 'cube')]\n"
+        "for spec, image in pipeline.render_many(specs, jobs=2):\n"
+        "    print(spec['objects'][0]['source']['primitive'], image.shape, (image == pipeline.load(spec).render()).all())\n"
+    )
+    result = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300,
+                            env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert result.returncode == 0, result.stderr
+    assert sorted(result.stdout.splitlines()) == ["cone (30, 40, 3) True", "cube (30, 40, 3) True", "cube (30, 40, 3) True"]
