@@ -4,7 +4,7 @@ Each thread keeps one off-screen window for all its scenes: a new ``pyvista.Plot
 GL context, and VTK's shader cache belongs to the window, keyed on the composed source text,
 so scenes whose shaders read the same reuse the compiled program (a sweep over values held in
 uniforms compiles once). Measured in benchmarks/RESULTS.md: a small scene renders in about a
-third of the time of a fresh plotter in the same warm process.
+quarter of the time of a fresh plotter in the same warm process.
 """
 from __future__ import annotations
 
