@@ -1,8 +1,8 @@
 """shadepipe: classic local illumination through VTK shader replacements, off-screen.
 
 Public API (SPEC §5): :func:`load` → :class:`Scene` (``render()``, ``plotter()``);
-:func:`apply_material` / :func:`remove_material` for any PyVista/VTK actor, and
-:func:`add_mesh` for a PyVista plotter.
+:func:`apply_material` / :func:`remove_material` for any PyVista/VTK actor, :func:`add_mesh`
+for a PyVista plotter, and :func:`render_many` for many scenes at once.
 """
 import os as _os
 
@@ -13,6 +13,10 @@ if not _os.environ.get("DISPLAY"):
 
 from pipeline.errors import PipelineError, Problem, ShaderCompileError  # noqa: E402
 from pipeline.plotting import add_mesh, apply_material, remove_material  # noqa: E402
+from pipeline.pool import render_many  # noqa: E402
 from pipeline.scene import Scene, load  # noqa: E402
 
-__all__ = ["PipelineError", "Problem", "Scene", "ShaderCompileError", "add_mesh", "apply_material", "load", "remove_material"]
+__all__ = [
+    "PipelineError", "Problem", "Scene", "ShaderCompileError", "add_mesh", "apply_material", "load", "remove_material",
+    "render_many",
+]

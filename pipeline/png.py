@@ -57,13 +57,15 @@ def output_problem(path: Path, inputs: list[Path], force: bool) -> str | None:
 
 
 def write_png(path: str | Path, image: np.ndarray) -> Path:
-    """Write ``image`` (see :func:`png_bytes`) to ``path``; returns the path.
+    """Write ``image`` (see :func:`png_bytes`) to ``path``; returns the path."""
+    return write_bytes(path, png_bytes(image))
 
-    Written to a temporary file beside the target, then renamed over it, so a reader never
-    sees half a file and an interrupted write leaves none. Through a symlink the link's target
-    is replaced. A new file gets the umask's permissions, a replaced one keeps its mode.
-    """
-    data = png_bytes(image)
+
+def write_bytes(path: str | Path, data: bytes) -> Path:
+    """Write ``data`` to ``path``, atomically: to a temporary file beside the target, then
+    renamed over it, so a reader never sees half a file and an interrupted write leaves none.
+    Through a symlink the link's target is replaced. A new file gets the umask's permissions,
+    a replaced one keeps its mode."""
     target = Path(os.path.realpath(path))
     try:
         mode = stat.S_IMODE(os.stat(target).st_mode)
