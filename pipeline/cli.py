@@ -16,6 +16,23 @@ from pathlib import Path
 EXIT_OK, EXIT_INTERNAL, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
+def _names(text: str) -> list[str]:
+    names = [t.strip() for t in text.split(",") if t.strip()]
+    if not names or any(n not in ("flat", "gouraud", "phong") for n in names):
+        raise argparse.ArgumentTypeError(f"expected a comma-separated list of flat, gouraud, phong; got {text!r}")
+    return names
+
+
+def _counts(text: str) -> list[int]:
+    try:
+        counts = [int(t) for t in text.split(",") if t.strip()]
+    except ValueError:
+        counts = []
+    if not counts or any(not 3 <= c <= 4096 for c in counts):
+        raise argparse.ArgumentTypeError(f"expected a comma-separated list of resolutions 3..4096, e.g. 8,16,32; got {text!r}")
+    return counts
+
+
 def _size(text: str) -> tuple[int, int]:
     m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
     if not m or not (0 < int(m[1]) <= 16384 and 0 < int(m[2]) <= 16384):
@@ -35,6 +52,11 @@ def _parser() -> argparse.ArgumentParser:
     v = sub.add_parser("validate", help="check a pipeline file and the meshes it names, without rendering")
     v.add_argument("file")
     sub.add_parser("schema", help="print the JSON Schema of the pipeline file")
+    c = sub.add_parser("compare", help="GPU image against the float64 reference: error per object, frame times")
+    c.add_argument("file")
+    c.add_argument("--interpolations", type=_names, help="e.g. flat,gouraud,phong (default: as the file says)")
+    c.add_argument("--resolutions", type=_counts, help="primitive resolutions to sweep, e.g. 8,16,32")
+    c.add_argument("-o", "--output", default=".", help="folder for error maps, report.json and trade.png (default: .)")
     b = sub.add_parser("batch", help="render many pipeline files to DIR/<stem>.png, with a summary")
     b.add_argument("files", nargs="+", metavar="FILE")
     _many_options(b)
@@ -127,6 +149,32 @@ def _schema(args) -> int:
     return EXIT_OK
 
 
+def _compare(args) -> int:
+    from pipeline import compare
+    from pipeline.config import load_config
+
+    loaded = load_config(args.file)
+    folder = Path(args.output)
+    if not folder.is_dir():
+        print(f"-o {args.output}: the output folder does not exist", file=sys.stderr)
+        return EXIT_INVALID
+    variants = []
+    for interpolation in args.interpolations or [None]:
+        for resolution in args.resolutions or [None]:
+            variant, de_map = compare.compare_variant(loaded, interpolation, resolution)
+            variants.append(variant)
+            name = variant.name.replace(" ", "_")
+            compare.error_map_png(folder / f"error_{name}.png", de_map, f"{Path(args.file).name}: {variant.name}")
+    print(compare.table(variants))
+    (folder / "report.json").write_text(compare.report_json(variants))
+    written = ["report.json", "error_*.png"]
+    if len(variants) > 1:
+        compare.trade_plot_png(folder / "trade.png", variants)
+        written.append("trade.png")
+    print(f"wrote {', '.join(written)} in {folder}")
+    return EXIT_OK
+
+
 def _batch(args) -> int:
     from pipeline.batch import batch_command
 
@@ -145,7 +193,8 @@ def main(argv: list[str] | None = None) -> int:
     import pipeline  # sets up the off-screen window before VTK loads
 
     try:
-        return {"render": _render, "validate": _validate, "schema": _schema, "batch": _batch, "sweep": _sweep}[args.command](args)
+        return {"render": _render, "validate": _validate, "schema": _schema, "compare": _compare, "batch": _batch,
+                "sweep": _sweep}[args.command](args)
     except pipeline.PipelineError as exc:
         for problem in exc.problems:
             print(problem, file=sys.stderr)

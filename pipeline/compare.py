@@ -1,0 +1,165 @@
+"""``shadepipe compare``: a scene's GPU image against its float64 reference, per object, with
+the time it costs, over interpolations and tessellations the user asks for (issue 11).
+
+For each variant the report has, per object, CIEDE2000 mean / p95 / max over the object's
+interior pixels (a 2-pixel silhouette band excluded, as in the tests), the steady frame time
+(median of repeated renders of the built scene) and the first-frame time (building the
+actors, compiling the shaders, drawing once). The reference is the exact ray-cast of the
+primitives (sphere, cube, plane, cylinder); other sources have none yet.
+"""
+from __future__ import annotations
+
+import json
+import statistics
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy import ndimage
+
+from pipeline.config import LoadedConfig
+from pipeline.errors import PipelineError
+from pipeline.scene import Scene, load, window_pixels
+
+#: Steady frames timed per variant (the median is reported).
+FRAMES = 10
+
+
+@dataclass
+class ObjectError:
+    label: str
+    pixels: int
+    mean: float
+    p95: float
+    max: float
+
+
+@dataclass
+class Variant:
+    interpolation: str | None  # None: as the file says
+    resolution: int | None
+    objects: list[ObjectError]
+    frame_ms: float
+    first_frame_ms: float
+
+    @property
+    def name(self) -> str:
+        parts = [self.interpolation or "file", f"res {self.resolution}" if self.resolution else ""]
+        return " ".join(p for p in parts if p)
+
+
+def variant_config(loaded: LoadedConfig, interpolation: str | None, resolution: int | None) -> LoadedConfig:
+    """The file's config with every object's interpolation and primitive resolution replaced."""
+    objects = []
+    for obj in loaded.config.objects:
+        update: dict = {}
+        if interpolation is not None:
+            update["interpolation"] = interpolation
+        if resolution is not None and "resolution" in type(obj.source).model_fields:
+            update["source"] = obj.source.model_copy(update={"resolution": resolution})
+        objects.append(obj.model_copy(update=update))
+    config = loaded.config.model_copy(update={"objects": objects})
+    return LoadedConfig(config, loaded.source, loaded.base_dir, loaded.lines)
+
+
+def measure(scene: Scene, frames: int = FRAMES) -> tuple[np.ndarray, float, float]:
+    """The GPU image, the median steady frame time and the first-frame time (ms)."""
+    start = time.perf_counter()
+    pl = scene.plotter()
+    first = (time.perf_counter() - start) * 1e3
+    try:
+        times = []
+        for _ in range(frames):
+            t = time.perf_counter()
+            pl.ren_win.Render()
+            times.append((time.perf_counter() - t) * 1e3)
+        return window_pixels(pl.ren_win), statistics.median(times), first
+    finally:
+        pl.close()
+
+
+def compare_variant(loaded: LoadedConfig, interpolation: str | None, resolution: int | None) -> tuple[Variant, np.ndarray]:
+    """One variant's report and its per-pixel ΔE00 map (NaN off the objects)."""
+    from pipeline.reference import delta_e, render_reference  # the float64 renderer: only for comparisons
+
+    scene = load(variant_config(loaded, interpolation, resolution))
+    image, frame_ms, first_ms = measure(scene)
+    try:
+        ref = render_reference(scene)
+    except NotImplementedError as exc:
+        index = next(i for i, obj in enumerate(scene.objects) if _unsupported(obj))
+        raise PipelineError([scene.loaded.problem(("objects", index, "source"), f"compare: {exc}")]) from None
+    de = delta_e(image[..., :3], ref.pixels)
+    de_map = np.full(de.shape, np.nan)
+    objects = []
+    for k, obj in enumerate(scene.objects):
+        mask = ndimage.binary_erosion(ref.object_index == k, iterations=2)
+        values = de[mask]
+        de_map[mask] = values
+        stats = (float(values.mean()), float(np.percentile(values, 95)), float(values.max())) if values.size else (0.0,) * 3
+        objects.append(ObjectError(obj.label, int(values.size), *stats))
+    return Variant(interpolation, resolution, objects, frame_ms, first_ms), de_map
+
+
+def _unsupported(obj) -> bool:
+    from pipeline.config import schema
+
+    return not isinstance(obj.config.source, (schema.Sphere, schema.Cube, schema.Plane, schema.Cylinder))
+
+
+def error_map_png(path: Path, de_map: np.ndarray, title: str) -> None:
+    """A perceptual (magma) map of ΔE00 with a legend in ΔE units; grey where no object is. The
+    scale tops at the 95th percentile (at least 1): silhouette misfits of a coarse mesh would
+    otherwise wash out the interior; larger values show at the top colour."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    h, w = de_map.shape
+    top = max(1.0, float(np.nanpercentile(de_map, 95)) if np.isfinite(de_map).any() else 1.0)
+    fig, ax = plt.subplots(figsize=(w / 100 + 1.4, h / 100 + 0.5), dpi=100)
+    cmap = matplotlib.colormaps["magma"].with_extremes(bad="#808080")
+    shown = ax.imshow(np.ma.masked_invalid(de_map), cmap=cmap, vmin=0.0, vmax=top, interpolation="nearest")
+    ax.set_title(title, fontsize=9)
+    ax.set_axis_off()
+    fig.colorbar(shown, ax=ax, label="ΔE00 (CIEDE2000)", fraction=0.05, extend="max")
+    fig.savefig(path, bbox_inches="tight")
+    plt.close(fig)
+
+
+def trade_plot_png(path: Path, variants: list[Variant]) -> None:
+    """Mean ΔE00 against steady frame time, one line per interpolation: the curve a user picks from."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
+    for name in dict.fromkeys(v.interpolation or "file" for v in variants):
+        line = sorted((v for v in variants if (v.interpolation or "file") == name), key=lambda v: v.resolution or 0)
+        errors = [np.mean([o.mean for o in v.objects]) for v in line]
+        ax.plot([v.frame_ms for v in line], errors, "o-", label=name)
+        for v, e in zip(line, errors):
+            if v.resolution:
+                ax.annotate(str(v.resolution), (v.frame_ms, e), fontsize=7, textcoords="offset points", xytext=(3, 3))
+    ax.set_xlabel("steady frame time, ms")
+    ax.set_ylabel("mean ΔE00 against the float64 reference")
+    ax.set_yscale("log")
+    ax.legend(title="interpolation (labels: resolution)")
+    ax.grid(True, which="both", alpha=0.3)
+    fig.savefig(path, bbox_inches="tight")
+    plt.close(fig)
+
+
+def table(variants: list[Variant]) -> str:
+    rows = ["variant            object               mean     p95     max   frame ms  first ms"]
+    for v in variants:
+        for o in v.objects:
+            rows.append(f"{v.name:18s} {o.label[:20]:20s} {o.mean:6.3f} {o.p95:7.3f} {o.max:7.2f} {v.frame_ms:9.2f} {v.first_frame_ms:9.1f}")
+    return "\n".join(rows)
+
+
+def report_json(variants: list[Variant]) -> str:
+    return json.dumps([asdict(v) | {"name": v.name} for v in variants], indent=2)
