@@ -86,7 +86,7 @@ def compare_variant(loaded: LoadedConfig, interpolation: str | None, resolution:
     scene = load(variant_config(loaded, interpolation, resolution))
     image, frame_ms, first_ms = measure(scene)
     try:
-        ref = render_reference(scene)
+        ref = render_reference(scene, viewer="local")  # an infinite viewer's error shows against the local truth
     except NotImplementedError as exc:
         index = next(i for i, obj in enumerate(scene.objects) if _unsupported(obj))
         raise PipelineError([scene.loaded.problem(("objects", index, "source"), f"compare: {exc}")]) from None

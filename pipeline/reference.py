@@ -234,8 +234,10 @@ def shade(scene: Scene, obj: SceneObject, s: Surface, cam: Camera) -> np.ndarray
     return np.broadcast_to(result, s.n.shape).copy()
 
 
-def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> ReferenceImage:
-    """Ray-cast ``scene`` in float64 at ``size`` (default: the scene's)."""
+def render_reference(scene: Scene, size: tuple[int, int] | None = None, viewer: str | None = None) -> ReferenceImage:
+    """Ray-cast ``scene`` in float64 at ``size`` (default: the scene's), with the scene's viewer
+    model unless ``viewer`` says otherwise (``local`` is the truth an infinite viewer approximates)."""
+    viewer = viewer or scene.config.camera.viewer
     w, h = scene.size(size)
     cam = scene.camera((w, h))
     origins, dirs = camera_rays(cam, w, h)
@@ -254,7 +256,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
             continue
         p = origins[sel] + best_t[sel, None] * dirs[sel]
         points[sel] = p
-        v = -dirs[sel]
+        v = -dirs[sel] if viewer == "local" else np.broadcast_to(cam.view_matrix()[2, :3], p.shape).copy()
         n = normals[sel]
         if obj.config.two_sided:
             n = np.where(np.einsum("ij,ij->i", n, v)[:, None] < 0, -n, n)

@@ -123,7 +123,7 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         length = np.linalg.norm(n, axis=1, keepdims=True)
         # the shader's sp_unit_normal: a zero normal becomes the view axis
         n = np.where(length > 0, n / np.where(length > 0, length, 1.0), _view_axis(cam))
-    v = _view_vectors(p, cam)
+    v = _view_vectors(p, cam, scene.config.camera.viewer)
     if tangent is None:
         tangent = exact_tangents(obj, p, n)  # a constant vector field, or None when the model reads none
     values = None
@@ -161,8 +161,8 @@ def _view_axis(cam: Camera) -> np.ndarray:
     return cam.view_matrix()[2, :3]
 
 
-def _view_vectors(p: np.ndarray, cam: Camera) -> np.ndarray:
-    if cam.parallel:
+def _view_vectors(p: np.ndarray, cam: Camera, viewer: str) -> np.ndarray:
+    if cam.parallel or viewer == "infinite":
         d = cam.position - cam.focal_point
         return np.broadcast_to(d / np.linalg.norm(d), p.shape).copy()
     d = cam.position - p

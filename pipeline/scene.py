@@ -101,7 +101,7 @@ class Scene:
         """The composed shader of one object (what :meth:`plotter` installs on its actor)."""
         c = obj.config
         return compose(c.material, obj.lights, self.ambient_rgb(), c.two_sided, self.color_space, c.interpolation,
-                       c.interpolation_space, obj.matrix)
+                       c.interpolation_space, obj.matrix, viewer=self.config.camera.viewer)
 
     def plotter(self, size: tuple[int, int] | None = None, off_screen: bool = True, into: pv.Plotter | None = None) -> pv.Plotter:
         """A ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot

@@ -60,3 +60,32 @@ def test_transparent_background_writes_rgba(tmp_path):
     opaque = pipeline.load({"render": {"size": [80, 60], "background": "black"},
                             "objects": [{"source": {"primitive": "sphere"}, "material": {"model": "lambert", "color": "tan"}}]}).render()
     assert np.array_equal(image[..., :3], opaque) and set(np.unique(image[..., 3])) <= {0, 255}
+
+
+def test_infinite_viewer_uses_one_view_direction_and_compare_shows_its_error(tmp_path):
+    """Phong highlights move with v: an infinite viewer matches its own reference exactly as the
+    local one does, differs from the local truth, and the two agree for parallel projection."""
+    from pipeline.reference import delta_e, render_reference
+    from tests.conftest import REFERENCE_MEAN, REFERENCE_P99, interior
+
+    def spec(viewer, projection="perspective"):
+        return {"render": {"size": [160, 120], "background": "black"},
+                "camera": {"position": [0, 0, 3.2], "focal_point": [0, 0, 0], "viewer": viewer, "projection": projection},
+                "lights": [{"type": "directional", "direction": [-0.4, -0.3, -1]}],
+                "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": 160},
+                             "material": {"model": "phong", "color": "steelblue", "specular": 0.8, "shininess": 40}}]}
+
+    infinite = pipeline.load(spec("infinite"))
+    gpu = infinite.render()
+    own = render_reference(infinite)
+    mask = interior(own.object_index >= 0)
+    de = delta_e(gpu, own.pixels)[mask]
+    assert de.mean() <= REFERENCE_MEAN and np.percentile(de, 99) <= REFERENCE_P99
+    truth = render_reference(infinite, viewer="local")
+    assert delta_e(gpu, truth.pixels)[mask].mean() > 0.3  # measured 0.58 (p99 12.5): the highlight moves
+    parallel = [pipeline.load(spec(v, "parallel")).render() for v in ("local", "infinite")]
+    assert np.array_equal(*parallel)
+    (tmp_path / "scene.yaml").write_text(__import__("yaml").safe_dump(spec("infinite")))
+    assert run_cli("compare", tmp_path / "scene.yaml", "-o", tmp_path).returncode == 0
+    report = __import__("json").loads((tmp_path / "report.json").read_text())
+    assert report[0]["objects"][0]["mean"] > 0.3

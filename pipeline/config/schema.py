@@ -65,6 +65,10 @@ class CameraConfig(StrictModel):
     azimuth: float = Field(0.0, ge=-360, le=360, allow_inf_nan=False, description="degrees about the view up, after fitting")
     elevation: float = Field(0.0, ge=-360, le=360, allow_inf_nan=False, description="degrees up, after azimuth")
     zoom: float = Field(1.0, gt=0, le=1000, allow_inf_nan=False, description="> 1 narrows the view (vtkCamera.Zoom)")
+    viewer: Literal["local", "infinite"] = Field(
+        "local", description="local: v towards the camera at each point; infinite: one v for the image (the seeds' "
+        "infinite viewer; exact for parallel projection)"
+    )
 
     @model_validator(mode="after")
     def _view_or_position(self):

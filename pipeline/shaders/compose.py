@@ -139,13 +139,15 @@ def compose(
     interpolation_space: str = "perspective",
     object_matrix: np.ndarray | None = None,
     mapped_colors: bool = False,
+    viewer: str = "local",
 ) -> ComposedShader:
     """Compose the shaders of an object with ``material``, lit by ``lights`` (already linked, key light first).
 
     ``ambient_rgb`` is the scene's ambient colour × intensity in the shading colour space;
     ``object_matrix`` maps a constant direction field from the object's frame to the world;
     ``mapped_colors`` takes ``C_d`` from the colours VTK maps from the actor's scalars (as
-    a colormap material does), whatever colour the material names.
+    a colormap material does), whatever colour the material names; ``viewer: infinite`` takes
+    one viewing direction, the view axis, for every point (the seeds' infinite viewer).
     Raises ``ValueError`` when the model cannot be shaded so (an interpolation it does not
     allow, no key light).
     """
@@ -163,7 +165,7 @@ def compose(
         uniforms["sp_ambient"] = vec3(ambient_rgb)
     for i, light in enumerate(lights):
         uniforms |= light.static_uniforms(i, color_space)
-    parts = _Parts(model, material, needs, lights, interpolation, interpolation_space, two_sided, object_matrix)
+    parts = _Parts(model, material, needs, lights, interpolation, interpolation_space, two_sided, object_matrix, viewer)
     if mapped:
         parts.map_colors(color_space, in_vertex_stage=model.lights != "none" and interpolation != "phong")
     out_dec, out_impl = _output(color_space)
@@ -185,8 +187,8 @@ def compose(
 class _Parts:
     """The stage code of one object: how its surface record is filled, per stage."""
 
-    def __init__(self, model, material, needs, lights, interpolation, space, two_sided, object_matrix):
-        self.interpolation, self.space, self.two_sided = interpolation, space, two_sided
+    def __init__(self, model, material, needs, lights, interpolation, space, two_sided, object_matrix, viewer):
+        self.interpolation, self.space, self.two_sided, self.viewer = interpolation, space, two_sided, viewer
         self.qualifier = _QUALIFIER[space]
         self.samplers = "".join(f"uniform sampler2D {t.name};\n" for t in model.textures(material))
         self.color_line = "  s.Cd = sp_Cd;\n" if "color" in needs else ""
@@ -229,6 +231,12 @@ class _Parts:
             code += f"  s.t = sp_unit({t});\n"
         return code
 
+    def _view(self, parallel_flag: str) -> str:
+        """``v``: the view axis for an infinite viewer or a parallel projection, else towards the eye."""
+        if self.viewer == "infinite":
+            return "vec3(0.0, 0.0, 1.0)"
+        return f"{parallel_flag} == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-s.p)"
+
     def _tangent_expression(self, in_vertex_stage: bool) -> str | None:
         if self.tangent_vector is not None:
             return "sp_tangent"
@@ -252,7 +260,7 @@ class _Parts:
             inputs += f"{q} in vec3 sp_tVC;\n"
         impl = (
             header
-            + self._surface(n, p, "cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-s.p)", self._tangent_expression(False))
+            + self._surface(n, p, self._view("cameraParallel"), self._tangent_expression(False))
             + "  vec3 sp_color = sp_shade(s);\n"
             + out_impl
         )
@@ -272,7 +280,7 @@ class _Parts:
             p = "vertexVCVSOutput.xyz"
         vertex_impl = (
             header
-            + self._surface("normalVCVSOutput", p, "sp_parallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-s.p)",
+            + self._surface("normalVCVSOutput", p, self._view("sp_parallel"),
                             self._tangent_expression(True))
             + "  sp_front = sp_shade(s);\n"
             + ("  s.n = -s.n;\n  sp_back = sp_shade(s);\n" if self.two_sided else "")
