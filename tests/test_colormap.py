@@ -7,7 +7,7 @@ import pipeline
 from pipeline import PipelineError
 from pipeline.colormap import ColorMap, map_scalars
 from pipeline.reference import delta_e, render_reference
-from pipeline.reference_mesh import render_interpolated
+from pipeline.reference.mesh import render_interpolated
 from tests.conftest import interior
 
 KEY = {"name": "key", "type": "directional", "direction": [-1, -1, -1]}

@@ -5,7 +5,7 @@ from scipy import ndimage
 
 import pipeline
 from pipeline.reference import delta_e, render_reference
-from pipeline.reference_mesh import render_interpolated
+from pipeline.reference.mesh import render_interpolated
 from tests.conftest import interior
 
 LIGHTS = [{"type": "directional", "direction": [-1, -1, -1]}, {"type": "point", "position": [1.5, 1, 2.5], "intensity": 0.4}]

@@ -15,7 +15,7 @@ import pyvista as pv
 import pipeline
 from pipeline.lighting import merl
 from pipeline.reference import delta_e, render_reference
-from pipeline.reference_mesh import render_interpolated
+from pipeline.reference.mesh import render_interpolated
 from tests._brdfs import lambert_table, difference_angle_table
 from tests.conftest import interior
 

@@ -18,7 +18,7 @@ from pipeline.camera import Camera
 from pipeline.colormap import map_scalars, scalars
 from pipeline.lighting import get_model
 from pipeline.colors import encode_output
-from pipeline.reference import camera_rays, exact_tangents, shade, surface
+from pipeline.reference.raycast import camera_rays, exact_tangents, shade, surface
 from pipeline.scene import Scene, SceneObject
 
 _CHUNK = 4096  # rays per block in the ray-triangle test (memory: chunk × triangles × 3 floats)

@@ -1,0 +1,11 @@
+"""The float64 reference renderer, kept out of the runtime path of a render (nothing that
+renders imports it; ``compare`` and the tests do).
+
+- :mod:`pipeline.reference.raycast`: exact primitives ray-cast and shaded with each model's
+  NumPy reference, and CIEDE2000 between images.
+- :mod:`pipeline.reference.mesh`: per-vertex (Gouraud) and per-face (flat) shading of the
+  actual tessellation.
+"""
+from pipeline.reference.raycast import ReferenceImage, delta_e, render_reference
+
+__all__ = ["ReferenceImage", "delta_e", "render_reference"]
