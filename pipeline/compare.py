@@ -5,7 +5,7 @@ For each variant the report has, per object, CIEDE2000 mean / p95 / max over the
 interior pixels (a 2-pixel silhouette band excluded, as in the tests), the steady frame time
 (median of repeated renders of the built scene) and the first-frame time (building the
 actors, compiling the shaders, drawing once). The reference is the exact ray-cast of the
-primitives (sphere, cube, plane, cylinder); other sources have none yet.
+primitives (all six); mesh files have none yet.
 """
 from __future__ import annotations
 
@@ -105,7 +105,7 @@ def compare_variant(loaded: LoadedConfig, interpolation: str | None, resolution:
 def _unsupported(obj) -> bool:
     from pipeline.config import schema
 
-    return not isinstance(obj.config.source, (schema.Sphere, schema.Cube, schema.Plane, schema.Cylinder))
+    return isinstance(obj.config.source, schema.MeshFile)
 
 
 def error_map_png(path: Path, de_map: np.ndarray, title: str) -> None:

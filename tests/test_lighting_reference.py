@@ -140,3 +140,27 @@ def _edges_of_faces(ref):
     shaded = np.nan_to_num(ref.shaded)
     jump = np.abs(np.diff(shaded, axis=0, prepend=shaded[:1])).sum(axis=2) + np.abs(np.diff(shaded, axis=1, prepend=shaded[:, :1])).sum(axis=2)
     return ndimage.binary_dilation(jump > 0.05, iterations=1)
+
+
+def test_exact_torus_and_cone():
+    """The quartic torus (companion-matrix roots polished by Newton, kept where the point is on
+    the torus) and the cone. Measured: torus (Phong, 200 segments) mean 0.033, p99 0.71; cone
+    flat-shaded at 400 segments under diffuse light (its smooth normals meet at the apex, a
+    tessellation error ``compare`` is there to show) mean 0.44, p99 0.94, from faceting: bounds
+    0.8 and 2.0 (a 20 % error in the side normal's axial part fails them)."""
+    lights = [{"type": "directional", "direction": [-1, -1, -1]}, {"type": "point", "position": [2, 1, 2], "intensity": 0.5}]
+
+    def case(source, transform, interpolation, material):
+        return {"render": {"size": [200, 160], "background": "black"}, "camera": {"position": [0, 0.5, 5], "focal_point": [0, 0, 0]},
+                "lights": lights, "objects": [{"source": source, "transform": transform, "interpolation": interpolation,
+                                               "material": material, "two_sided": True}]}
+
+    blinn = {"model": "blinn_phong", "color": "tan", "specular": 0.5, "shininess": 30}
+    de, mask = compare(case({"primitive": "torus", "ring_radius": 1, "cross_section_radius": 0.35, "resolution": 200},
+                            {"rotate": [-55, 0, 15]}, "phong", blinn))
+    assert mask.sum() > 8000
+    assert de.mean() <= REFERENCE_MEAN and np.percentile(de, 99) <= REFERENCE_P99, (de.mean(), np.percentile(de, 99))
+    de, mask = compare(case({"primitive": "cone", "radius": 0.8, "height": 1.6, "resolution": 400, "direction": [0, 1, 0]},
+                            {"rotate": [20, 30, 0]}, "flat", {"model": "lambert", "color": "tan", "ambient": 0}), exclude=_edges_of_faces)
+    assert mask.sum() > 3000
+    assert de.mean() <= 0.8 and np.percentile(de, 99) <= 2.0, (de.mean(), np.percentile(de, 99))

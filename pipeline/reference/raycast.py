@@ -3,7 +3,7 @@
 Exact geometry and exact normals, the same camera rays as VTK's (pixel centres, vertical view
 angle), the same conventions (SPEC §2, §4). It renders what a finely tessellated GPU image
 converges to, so the two can be compared per pixel (CIEDE2000, :func:`delta_e`).
-Supported sources: sphere, cube and plane primitives under any object transform.
+Supported sources: every primitive (sphere, cube, plane, cylinder, cone, torus) under any object transform.
 """
 from __future__ import annotations
 
@@ -22,6 +22,8 @@ from pipeline.scene import Scene, SceneObject
 
 #: Intersections closer than this (relative to the ray parameter scale) are ignored.
 _T_MIN = 1e-9
+#: Intersections farther than this are misses (far beyond any coordinate a scene may hold, 1e15).
+_T_FAR = 1e30
 
 
 @dataclass
@@ -82,10 +84,12 @@ def intersect(obj: SceneObject, origins: np.ndarray, dirs: np.ndarray) -> tuple[
         t, n_obj = _plane(o, d, src.size / 2)
     elif isinstance(src, schema.Cylinder):
         t, n_obj = _cylinder(o, d, src)
+    elif isinstance(src, schema.Cone):
+        t, n_obj = _cone(o, d, src)
+    elif isinstance(src, schema.Torus):
+        t, n_obj = _torus(o, d, src.ring_radius, src.cross_section_radius)
     else:
-        raise NotImplementedError(
-            f"the reference renderer has no exact {type(src).__name__.lower()} (sphere, cube, plane, cylinder)"
-        )
+        raise NotImplementedError(f"the reference renderer has no exact {type(src).__name__.lower()}")
     n = n_obj @ inv[:3, :3]  # inverse transpose: n_world = M^-T n_obj
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
     return t, n
@@ -147,6 +151,76 @@ def _cylinder(o, d, src):
     radial = p - (p @ axis)[:, None] * axis
     n = np.where((which < 2)[:, None], radial / np.maximum(np.linalg.norm(radial, axis=1, keepdims=True), 1e-300),
                  np.sign(p @ axis)[:, None] * axis)
+    return t, n
+
+
+def _cone(o, d, src):
+    """PyVista's cone: apex at +height/2 along ``direction``, base disk of ``radius`` at −height/2."""
+    axis = np.asarray(src.direction, dtype=np.float64) / np.linalg.norm(src.direction)
+    half, k2 = src.height / 2, (src.radius / src.height) ** 2
+    oa, da = o @ axis, d @ axis
+    o_r, d_r = o - oa[:, None] * axis, d - da[:, None] * axis
+    # |radial|² = k²(h/2 − s)² along the ray: a quadratic in t
+    a = np.einsum("ij,ij->i", d_r, d_r) - k2 * da * da
+    b = np.einsum("ij,ij->i", o_r, d_r) + k2 * (half - oa) * da
+    c = np.einsum("ij,ij->i", o_r, o_r) - k2 * (half - oa) ** 2
+    disc = b * b - a * c
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sq = np.sqrt(np.where(disc >= 0, disc, 0.0))
+        candidates = [(-b - sq) / a, (-b + sq) / a]
+        # a ray along the side (a ≈ 0) has a root far away: nothing the scene's coordinates can reach
+        sides = [np.where((disc >= 0) & (np.abs(oa + t * da) <= half) & (t > _T_MIN) & (t < _T_FAR), t, np.inf)
+                 for t in candidates]
+        caps = []
+        if src.capping:
+            t = (-half - oa) / da
+            q = o_r + np.where(np.isfinite(t), t, 0.0)[:, None] * d_r
+            caps.append(np.where((np.einsum("ij,ij->i", q, q) <= src.radius**2) & (t > _T_MIN), t, np.inf))
+    hits = np.stack(sides + caps, axis=1)
+    hits[np.isnan(hits)] = np.inf
+    which = np.argmin(hits, axis=1)
+    t = hits[np.arange(len(hits)), which]
+    p = o + np.where(np.isfinite(t), t, 0.0)[:, None] * d
+    s_axis = p @ axis
+    radial = p - s_axis[:, None] * axis
+    side_normal = radial + (k2 * (half - s_axis))[:, None] * axis  # the gradient of |radial|² − k²(h/2 − s)², halved
+    n = np.where((which < 2)[:, None], side_normal, -axis)
+    return t, n
+
+
+def _torus(o, d, ring, tube):
+    """PyVista's parametric torus about z: ``(|p|² + R² − r²)² = 4R²(x² + y²)``, a quartic in t
+    solved by the eigenvalues of its companion matrix, then polished by Newton steps in float64."""
+    a = np.einsum("ij,ij->i", d, d)
+    b = 2 * np.einsum("ij,ij->i", o, d)
+    c = np.einsum("ij,ij->i", o, o) + ring**2 - tube**2
+    dxy = d[:, 0] ** 2 + d[:, 1] ** 2
+    odxy = o[:, 0] * d[:, 0] + o[:, 1] * d[:, 1]
+    oxy = o[:, 0] ** 2 + o[:, 1] ** 2
+    coeffs = np.stack([a * a, 2 * a * b, b * b + 2 * a * c - 4 * ring**2 * dxy, 2 * b * c - 8 * ring**2 * odxy,
+                       c * c - 4 * ring**2 * oxy], axis=1)
+    monic = coeffs[:, 1:] / coeffs[:, :1]
+    companion = np.zeros((len(o), 4, 4))
+    companion[:, 0, :] = -monic
+    companion[:, 1, 0] = companion[:, 2, 1] = companion[:, 3, 2] = 1.0
+    with np.errstate(all="ignore"):  # rays far from the torus have roots far away: inf is a miss
+        roots = np.linalg.eigvals(companion)
+        real = np.abs(roots.imag) <= 1e-6 * (1.0 + np.abs(roots.real))
+        t = roots.real.copy()
+        for _ in range(3):  # Newton on the quartic itself
+            value = (((coeffs[:, :1] * t + coeffs[:, 1:2]) * t + coeffs[:, 2:3]) * t + coeffs[:, 3:4]) * t + coeffs[:, 4:5]
+            slope = ((4 * coeffs[:, :1] * t + 3 * coeffs[:, 1:2]) * t + 2 * coeffs[:, 2:3]) * t + coeffs[:, 3:4]
+            t = np.where(slope != 0, t - value / slope, t)
+        # a root is a hit only where the point is on the torus (Newton may wander off a spurious one)
+        q = o[:, None, :] + t[..., None] * d[:, None, :]
+        size = np.einsum("ijk,ijk->ij", q, q)
+        residual = (size + ring**2 - tube**2) ** 2 - 4 * ring**2 * (q[..., 0] ** 2 + q[..., 1] ** 2)
+        on = np.abs(residual) <= 1e-9 * (size + ring**2 + tube**2) ** 2
+    t = np.where(real & on & (t > _T_MIN) & np.isfinite(t), t, np.inf).min(axis=1)
+    p = o + np.where(np.isfinite(t), t, 0.0)[:, None] * d
+    squared = np.einsum("ij,ij->i", p, p) + ring**2 - tube**2
+    n = 4 * squared[:, None] * p
+    n[:, :2] -= 8 * ring**2 * p[:, :2]
     return t, n
 
 
