@@ -113,3 +113,14 @@ def test_texture_tangents_follow_u_and_v():
     plane = filters.transform(pv.Plane(i_resolution=3, j_resolution=2).triangulate(), np.diag([2.0, 1.0, 1.0, 1.0]))
     np.testing.assert_allclose(filters.texture_tangents(plane, "u").point_data["Tangent"], np.tile([1, 0, 0], (plane.n_points, 1)), atol=1e-6)
     np.testing.assert_allclose(filters.texture_tangents(plane, "v").point_data["Tangent"], np.tile([0, 1, 0], (plane.n_points, 1)), atol=1e-6)
+
+
+def test_a_measured_file_that_is_a_device_or_a_symlink_loop_is_an_input_error(tmp_path):
+    (tmp_path / "loop1").symlink_to(tmp_path / "loop2")
+    (tmp_path / "loop2").symlink_to(tmp_path / "loop1")
+    for name, expected in (("/dev/zero", "/dev/zero is not a regular file"), ("loop1", "cannot read measured BRDF file")):
+        scene = tmp_path / "scene.yaml"
+        scene.write_text(f"objects:\n  - source: {{primitive: sphere}}\n    material: {{model: measured, file: {name}}}\n")
+        result = run_cli("render", scene, "-o", tmp_path / "out.png")
+        assert result.returncode == 2 and "Traceback" not in result.stderr
+        assert f"{scene}:3 objects[0].material.file: " in result.stderr and expected in result.stderr

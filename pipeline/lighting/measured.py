@@ -14,6 +14,7 @@ file : path
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 from typing import Literal
 
@@ -36,7 +37,7 @@ class MeasuredParams(StrictModel):
     @classmethod
     def _readable(cls, value: str, info: ValidationInfo) -> str:
         base = (info.context or {}).get("base_dir") or Path.cwd()
-        path = (Path(base) / value).resolve()
+        path = Path(os.path.abspath(Path(base) / value))  # not resolve(): a symlink loop raises there
         merl.read(path)  # MerlError (a ValueError) names the file and what is wrong with it
         return str(path)
 

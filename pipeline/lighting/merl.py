@@ -37,8 +37,8 @@ def _stat(path: Path) -> os.stat_result:
         stat = path.stat()
     except FileNotFoundError:
         raise MerlError(f"measured BRDF file not found: {path}") from None
-    except OSError as exc:
-        raise MerlError(f"cannot read measured BRDF file {path}: {exc.strerror}") from None
+    except OSError as exc:  # a symlink loop among them
+        raise MerlError(f"cannot read measured BRDF file {path}: {exc.strerror or exc}") from None
     if not path.is_file():
         raise MerlError(f"{path} is not a regular file")
     if stat.st_size != FILE_SIZE:
