@@ -19,7 +19,7 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, DirectionOrName
 from pipeline.lighting.base import LightingModel, TangentField
@@ -52,12 +52,17 @@ class AnisotropicParams(LambertParams):
         (0.0, 1.0, 0.0), description="[x, y, z] in the object's frame, u, v, or curvature (maximum curvature direction)"
     )
 
+    @field_validator("roughness")
+    @classmethod
+    def _roughness(cls, value):
+        if not all(1e-4 <= a <= 10 for a in value):
+            raise ValueError(f"roughness values must be in [0.0001, 10], got {list(value)}")
+        return value
+
     @model_validator(mode="after")
-    def _check(self):
+    def _metal_or_color(self):
         if self.metal and self.specular_color is not None:
             raise ValueError("give either metal: true or specular_color, not both")
-        if not all(1e-4 <= a <= 10 for a in self.roughness):
-            raise ValueError(f"roughness values must be in [0.0001, 10], got {list(self.roughness)}")
         return self
 
     @property
