@@ -5,7 +5,6 @@ comparison against the float32 where the next code starts. It is exact when (1) 
 steps are the true code boundaries and (2) the estimate is within 0.25 of the curve.
 """
 import numpy as np
-import pytest
 
 import pipeline
 from pipeline.colors import ENCODE_THRESHOLD, encode_output, linear_to_srgb, srgb_to_linear

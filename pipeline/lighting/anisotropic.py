@@ -19,19 +19,13 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
-from pydantic import Field, field_validator, model_validator
+from pydantic import Field, field_validator
 
-from pipeline.config.types import MAX_MAGNITUDE, ColorField, DirectionOrName
+from pipeline.config.types import DirectionOrName
 from pipeline.lighting.base import LightingModel, TangentField
-from pipeline.lighting.lambert import (
-    AMBIENT_GLSL,
-    LambertParams,
-    diffuse_uniforms,
-    has_ambient,
-    reference_ambient,
-)
+from pipeline.lighting.lambert import AMBIENT_GLSL, diffuse_uniforms, has_ambient, reference_ambient
+from pipeline.lighting.specular import HighlightParams
 from pipeline.lighting.surface import LightSample, Surface, dot, unit
-from pipeline.lighting.unlit import WHITE
 
 #: A tangent whose part perpendicular to ``n`` is shorter than this is taken as parallel to ``n``.
 PARALLEL_TANGENT = 1e-4
@@ -40,11 +34,8 @@ PARALLEL_TANGENT = 1e-4
 MIN_WARD_DENOMINATOR = 1e-30
 
 
-class AnisotropicParams(LambertParams):
+class AnisotropicParams(HighlightParams):
     model: Literal["anisotropic"]
-    specular: float = Field(0.5, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_s (0 compiles no lobe)")
-    specular_color: ColorField | None = Field(None, description="C_s; default white (plastic)")
-    metal: bool = Field(False, description="shorthand: specular_color = color")
     roughness: tuple[float, float] = Field(
         (0.1, 0.3), strict=False, description="[α_x, α_y]: the lobe's spread along t and along b"
     )
@@ -58,16 +49,6 @@ class AnisotropicParams(LambertParams):
         if not all(1e-4 <= a <= 10 for a in value):
             raise ValueError(f"roughness values must be in [0.0001, 10], got {list(value)}")
         return value
-
-    @model_validator(mode="after")
-    def _metal_or_color(self):
-        if self.metal and self.specular_color is not None:
-            raise ValueError("give either metal: true or specular_color, not both")
-        return self
-
-    @property
-    def specular_rgb(self):
-        return self.color if self.metal else (self.specular_color or WHITE)
 
 
 FRAME_GLSL = f"""\

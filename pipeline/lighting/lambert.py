@@ -19,7 +19,7 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.colormap import DiffuseColor
-from pipeline.config.types import MAX_MAGNITUDE, ColorField, StrictModel
+from pipeline.config.types import MAX_MAGNITUDE, StrictModel
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.surface import LightSample, Surface, dot
 from pipeline.lighting.unlit import WHITE

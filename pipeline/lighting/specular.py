@@ -56,10 +56,11 @@ def reference_specular(params, color_space: str, s: Surface, L: LightSample, lob
     return (dot(s.n, L.l) > 0) * L.E * params.specular * specular_color * cosine
 
 
-class SpecularParams(LambertParams):
+class HighlightParams(LambertParams):
+    """Lambert's parameters plus a highlight's strength and colour (phong, blinn_phong, anisotropic)."""
+
     specular: float = Field(0.5, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_s (0 compiles no specular code)")
     specular_color: ColorField | None = Field(None, description="C_s; default white (plastic)")
-    shininess: float = Field(32.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="p, the specular exponent")
     metal: bool = Field(False, description="shorthand: specular_color = color (a metal highlight)")
 
     @model_validator(mode="after")
@@ -73,6 +74,10 @@ class SpecularParams(LambertParams):
         if self.metal:
             return self.color
         return self.specular_color or WHITE
+
+
+class SpecularParams(HighlightParams):
+    shininess: float = Field(32.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="p, the specular exponent")
 
 
 class SpecularModel(LightingModel):

@@ -11,7 +11,7 @@ from typing import Literal
 
 from pipeline.colors import parse_color
 from pipeline.colormap import DiffuseColor
-from pipeline.config.types import ColorField, StrictModel
+from pipeline.config.types import StrictModel
 from pipeline.lighting.base import LightingModel
 
 WHITE = parse_color("white")
