@@ -111,8 +111,8 @@ def apply_material(
         raise _error("actor", str(exc)) from None
     applied = _Applied(binding, renderer, own_mapper, tangent_source)
     mapper = actor.GetMapper()
-    if shows_scalars and interpolation == "gouraud" and mapper.GetInterpolateScalarsBeforeMapping():
-        mapper.SetInterpolateScalarsBeforeMapping(False)  # Gouraud maps at the vertices: VTK's vertex colours
+    if shader.mapped_colors == "vertex" and mapper.GetInterpolateScalarsBeforeMapping():
+        mapper.SetInterpolateScalarsBeforeMapping(False)  # the vertex stage shades: VTK's vertex colours
         applied.interpolated_scalars = True
     actor._shadepipe = applied  # what remove_material undoes
     if renderer is None:

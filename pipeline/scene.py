@@ -124,9 +124,10 @@ class Scene:
             mapper = vtkPolyDataMapper()
             mapper.SetInputData(obj.mesh)
             mapper.ScalarVisibilityOff()
-            if obj.color_map is not None:
-                per_fragment = obj.config.interpolation == "phong" or get_model(obj.config.material.model).lights == "none"
-                map_colors(mapper, obj.color_map, obj.mesh, obj.scalar_range, interpolate_before_map=per_fragment)
+            shader = self.shader(obj)
+            if obj.color_map is not None:  # mapped where the shader reads the colours
+                map_colors(mapper, obj.color_map, obj.mesh, obj.scalar_range,
+                           interpolate_before_map=shader.mapped_colors == "fragment")
                 if obj.color_map.scalar_bar:
                     pl.add_scalar_bar(title=obj.color_map.bar_title, mapper=mapper, color="black")
             actor = pv.Actor(mapper=mapper)
@@ -134,7 +135,7 @@ class Scene:
             # Unnamed: PyVista then checks no name against its actor dictionary (a named add
             # costs time that grows with the number of actors already there).
             pl.add_actor(actor, reset_camera=False)
-            ShaderBinding(actor, self.shader(obj)).attach(pl.renderer)
+            ShaderBinding(actor, shader).attach(pl.renderer)
             if obj.config.edges.silhouette or obj.config.edges.crease:
                 # push the surface back by its depth slope, so edge lines lying on it (steepest
                 # at silhouettes) win the depth test

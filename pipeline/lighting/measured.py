@@ -77,8 +77,7 @@ class Measured(LightingModel):
         return frozenset()
 
     def textures(self, params: MeasuredParams) -> tuple[ShaderTexture, ...]:
-        rows = params.table().reshape(merl.THETA_H * merl.THETA_D, merl.PHI_D, 3)
-        return (ShaderTexture(TABLE, rows.astype(np.float32)),)
+        return (ShaderTexture(TABLE, merl.texture_rows(params.file)),)
 
     def glsl(self, params: MeasuredParams, ambient_on: bool) -> str:
         return LOOKUP_GLSL

@@ -66,6 +66,19 @@ def _read_cached(path: str, size: int, mtime_ns: int) -> np.ndarray:
     return table
 
 
+def texture_rows(path: str | os.PathLike) -> np.ndarray:
+    """The table as the shader reads it: ``(8100, 180, 3)`` float32, row ``90·θ_h + θ_d``."""
+    stat = _stat(Path(path))
+    return _rows_cached(str(path), stat.st_size, stat.st_mtime_ns)
+
+
+@lru_cache(maxsize=4)
+def _rows_cached(path: str, size: int, mtime_ns: int) -> np.ndarray:
+    rows = _read_cached(path, size, mtime_ns).reshape(THETA_H * THETA_D, PHI_D, 3).astype(np.float32)
+    rows.setflags(write=False)
+    return rows
+
+
 def write(path: str | os.PathLike, table: np.ndarray) -> None:
     """Write a ``(90, 90, 180, 3)`` linear RGB BRDF as a MERL file (the inverse of :func:`read`)."""
     table = np.asarray(table, dtype=np.float64).reshape(ENTRIES, 3)

@@ -77,6 +77,7 @@ class ComposedShader:
     attributes: tuple[VertexAttribute, ...] = ()  # mesh arrays the vertex shader reads
     textures: tuple[ShaderTexture, ...] = ()  # float tables, bound by the installer
     tangent_vector: tuple[float, float, float] | None = None  # a constant direction field, world frame
+    mapped_colors: str | None = None  # "vertex" or "fragment": where s.Cd reads VTK's mapped colours
 
     def view_uniforms(self, view: np.ndarray, parallel: bool, model: np.ndarray | None = None) -> dict:
         """Camera-dependent values: light positions and directions in view space, a constant
@@ -166,12 +167,14 @@ def compose(
     for i, light in enumerate(lights):
         uniforms |= light.static_uniforms(i, color_space)
     parts = _Parts(model, material, needs, lights, interpolation, interpolation_space, two_sided, object_matrix, viewer)
+    color_stage = ("vertex" if model.lights != "none" and interpolation != "phong" else "fragment") if mapped else None
     if mapped:
-        parts.map_colors(color_space, in_vertex_stage=model.lights != "none" and interpolation != "phong")
+        parts.map_colors(color_space, in_vertex_stage=color_stage == "vertex")
     out_dec, out_impl = _output(color_space)
     header = f"  // shadepipe: {model.name}, {len(lights)} light(s), {interpolation} ({interpolation_space}), {color_space}\n"
     shade = surface_struct_glsl(needs) + _UNIT_GLSL + parts.decode + _shade_function(model, material, lights, ambient_on)
-    common = dict(uniforms=uniforms, lights=lights, textures=model.textures(material), tangent_vector=parts.tangent_vector)
+    common = dict(uniforms=uniforms, lights=lights, textures=model.textures(material), tangent_vector=parts.tangent_vector,
+                  mapped_colors=color_stage)
 
     if model.lights == "none":  # unlit: no normals, positions or varyings at all
         return ComposedShader(
