@@ -2,7 +2,10 @@
 
 SPEC §2: a colour in a pipeline file is a CSS/matplotlib name, a hex string, an ``[r, g, b]``
 triple in 0..1 (all sRGB-encoded, as a user picks them) or ``{temperature: K}``, a blackbody
-normalised to luminance 1 (linear by construction). The transfer functions are the
+normalised to luminance 1 (linear by construction). SPEC §3b adds spectra: ``{illuminant:
+NAME}``, ``{colorchecker: NAME}`` and ``{reflectance: {wavelengths, values}}``; each carries
+its :class:`~pipeline.spectra.Spectrum` for spectral renders and stands for its sRGB colour
+otherwise (an emission's at Y = 1, a reflectance's under D65). The transfer functions are the
 IEC 61966-2-1 piecewise sRGB curve, in NumPy (the same formulas, thresholds and branches as
 colour-science's ``cctf_encoding``/``cctf_decoding``, which the tests compare against);
 colour-science itself is imported only for what needs more than the curve (blackbodies).
@@ -18,6 +21,7 @@ import numpy as np
 import pyvista as pv
 
 from pipeline.errors import short
+from pipeline.spectra import Spectrum
 
 #: Blackbody temperatures accepted, in kelvin (colour-science's CIE 1931 tables cover these well).
 TEMPERATURE_RANGE = (1000.0, 40000.0)
@@ -76,6 +80,7 @@ class Color:
     linear: tuple[float, float, float]
     encoded: tuple[float, float, float]
     spec: object = field(default=None, compare=False)  # as written in the file (for schema defaults, reports)
+    spectrum: Spectrum | None = field(default=None, compare=False)  # emissions and reflectances (SPEC §3b)
 
     @classmethod
     def from_encoded(cls, rgb) -> Color:
@@ -83,9 +88,23 @@ class Color:
         return cls(linear=tuple(float(c) for c in srgb_to_linear(enc)), encoded=enc)
 
     @classmethod
+    def from_linear(cls, rgb, **kwargs) -> Color:
+        lin = tuple(float(c) for c in rgb)
+        return cls(linear=lin, encoded=tuple(float(c) for c in linear_to_srgb(np.clip(lin, 0.0, None))), **kwargs)
+
+    @classmethod
     def from_temperature(cls, kelvin: float) -> Color:
-        lin = blackbody_linear(float(kelvin))
-        return cls(linear=lin, encoded=tuple(float(c) for c in linear_to_srgb(np.clip(lin, 0.0, None))))
+        from pipeline.spectra import blackbody
+
+        return cls.from_linear(blackbody_linear(float(kelvin)), spectrum=blackbody(float(kelvin)))
+
+    @classmethod
+    def from_spectrum(cls, spectrum: Spectrum) -> Color:
+        """An emission's sRGB colour at Y = 1, or a reflectance's under D65, carrying the spectrum."""
+        from pipeline.spectra import emission_srgb, reflectance_srgb
+
+        to_srgb = emission_srgb if spectrum.kind == "emission" else reflectance_srgb
+        return cls.from_linear(to_srgb(spectrum), spectrum=spectrum)
 
     @property
     def written(self) -> tuple[float, float, float]:
@@ -97,9 +116,19 @@ class Color:
         """:attr:`written` as the 8-bit pixel it becomes."""
         return np.rint(np.asarray(self.written) * 255.0).astype(np.uint8)
 
-    def values(self, color_space: str) -> np.ndarray:
-        """The triple that shading uses: linear for ``linear``, encoded for ``display``."""
+    def values(self, color_space) -> np.ndarray:
+        """The triple that shading uses: linear for ``linear``, encoded for ``display``, three
+        bands of a surface colour for a :class:`~pipeline.spectra.BandGroup`."""
+        if not isinstance(color_space, str):
+            return color_space.surface(self)
         return np.array(self.linear if color_space == "linear" else self.encoded, dtype=np.float64)
+
+
+def shading_triple(rgb, color_space) -> np.ndarray:
+    """RGB values given in the shading colour space (Gooch's tones, a measured table's entries,
+    ``(..., 3)``) as a model uses them: as they are in RGB, uplifted to three bands in a
+    spectral :class:`~pipeline.spectra.BandGroup`."""
+    return np.asarray(rgb, dtype=np.float64) if isinstance(color_space, str) else color_space.uplift(rgb)
 
 
 def parse_color(value) -> Color:
@@ -115,22 +144,77 @@ def parse_color(value) -> Color:
                 "a hex string ('#ff8800'), [r, g, b] in 0..1 or {temperature: K}"
             ) from None
     if isinstance(value, dict):
-        if set(value) != {"temperature"}:
-            raise ValueError(f"a colour mapping takes exactly one key, 'temperature' (kelvin); got {short(list(value))}")
-        kelvin = value["temperature"]
-        if isinstance(kelvin, bool) or not isinstance(kelvin, (int, float)):
-            raise ValueError(f"temperature must be a number of kelvin, got {short(kelvin)}")
-        lo, hi = TEMPERATURE_RANGE
-        if not lo <= kelvin <= hi:
-            raise ValueError(f"temperature must be between {lo:g} and {hi:g} K, got {kelvin:g}")
-        return replace(Color.from_temperature(kelvin), spec={"temperature": kelvin})
+        return _parse_mapping(value)
     if isinstance(value, (list, tuple)):
         if len(value) != 3 or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value):
             raise ValueError(f"an RGB colour is a list of three numbers in 0..1, got {short(value)}")
         if any(not (0.0 <= c <= 1.0) for c in value):
             raise ValueError(f"RGB components must be in 0..1 (sRGB-encoded), got {list(value)}")
         return replace(Color.from_encoded(value), spec=list(value))
-    raise ValueError(f"expected a colour (name, hex, [r, g, b] or {{temperature: K}}), got {short(value)}")
+    raise ValueError(
+        "expected a colour (name, hex, [r, g, b], {temperature: K}, {illuminant: NAME}, {colorchecker: NAME} "
+        f"or {{reflectance: {{wavelengths, values}}}}), got {short(value)}"
+    )
+
+
+#: The keys a colour mapping may have (exactly one of them).
+COLOR_MAPPINGS = ("temperature", "illuminant", "colorchecker", "reflectance")
+#: Most samples a measured reflectance may have.
+MAX_REFLECTANCE_SAMPLES = 10_000
+
+
+def _parse_mapping(value: dict) -> Color:
+    if len(value) != 1 or next(iter(value)) not in COLOR_MAPPINGS:
+        raise ValueError(f"a colour mapping takes exactly one key, one of {', '.join(COLOR_MAPPINGS)}; got {short(list(value))}")
+    key, arg = next(iter(value.items()))
+    if key == "temperature":
+        if isinstance(arg, bool) or not isinstance(arg, (int, float)):
+            raise ValueError(f"temperature must be a number of kelvin, got {short(arg)}")
+        lo, hi = TEMPERATURE_RANGE
+        if not lo <= arg <= hi:
+            raise ValueError(f"temperature must be between {lo:g} and {hi:g} K, got {arg:g}")
+        return replace(Color.from_temperature(arg), spec={"temperature": arg})
+    from pipeline import spectra
+
+    if key == "reflectance":
+        return replace(Color.from_spectrum(_reflectance(arg)), spec={"reflectance": arg})
+    names = spectra.illuminant_names() if key == "illuminant" else spectra.colorchecker_names()
+    if not isinstance(arg, str) or arg not in names:
+        raise ValueError(f"unknown {key} {short(arg)}: expected one of {', '.join(names)}")
+    spectrum = spectra.illuminant(arg) if key == "illuminant" else spectra.colorchecker(arg)
+    return replace(Color.from_spectrum(spectrum), spec={key: arg})
+
+
+def _numbers(value, what: str) -> np.ndarray:
+    if not isinstance(value, (list, tuple)) or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value):
+        raise ValueError(f"reflectance {what} must be a list of numbers, got {short(value)}")
+    if not 2 <= len(value) <= MAX_REFLECTANCE_SAMPLES:
+        raise ValueError(f"reflectance {what} must have 2 to {MAX_REFLECTANCE_SAMPLES} entries, got {len(value)}")
+    try:
+        array = np.array(value, dtype=np.float64)
+    except OverflowError:
+        raise ValueError(f"reflectance {what} must be finite numbers") from None
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"reflectance {what} must be finite numbers")
+    return array
+
+
+def _reflectance(arg) -> Spectrum:
+    """``{wavelengths: [nm...], values: [0..1 ...]}``: linear between samples, constant beyond."""
+    from pipeline import spectra
+
+    if not isinstance(arg, dict) or set(arg) != {"wavelengths", "values"}:
+        raise ValueError(f"reflectance takes {{wavelengths: [nm, ...], values: [0..1, ...]}}, got {short(arg)}")
+    wavelengths, values = _numbers(arg["wavelengths"], "wavelengths"), _numbers(arg["values"], "values")
+    if len(wavelengths) != len(values):
+        raise ValueError(f"reflectance has {len(wavelengths)} wavelengths and {len(values)} values; they must pair up")
+    if np.any(np.diff(wavelengths) <= 0):
+        raise ValueError("reflectance wavelengths must increase strictly")
+    if wavelengths[0] > 730 or wavelengths[-1] < 380:
+        raise ValueError(f"reflectance wavelengths must overlap 380–730 nm, got {wavelengths[0]:g}–{wavelengths[-1]:g}")
+    if np.any((values < 0) | (values > 1)):
+        raise ValueError("reflectance values must be in 0..1")
+    return spectra.reflectance(wavelengths, values)
 
 
 def encode_output(linear: np.ndarray, color_space: str) -> np.ndarray:

@@ -81,13 +81,12 @@ def apply_material(
     obj = cfg.objects[0]
     own_lights = lights is None and renderer is not None
     scene_lights = renderer_lights(renderer) if own_lights else list(cfg.lights)
-    amb = np.asarray(cfg.ambient.intensity * cfg.ambient.color.values(color_space))
 
     shows_scalars = bool(actor.GetMapper().GetScalarVisibility()) and _has_scalars(actor.GetMapper())
 
     def shader_for(lights_now):
         try:
-            return compose(obj.material, lights_now, amb, two_sided, color_space, interpolation,
+            return compose(obj.material, lights_now, cfg.ambient, two_sided, color_space, interpolation,
                            mapped_colors=shows_scalars)
         except ValueError as exc:  # e.g. a key-light model and no light
             raise _error("lights", str(exc) + (" (the renderer has no light on)" if own_lights else "")) from None

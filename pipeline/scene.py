@@ -21,9 +21,11 @@ from pipeline.errors import PipelineError, Problem, short
 from pipeline.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
 from pipeline.lighting import get_model
 from pipeline.lights import Light
+from pipeline.lights.base import light_color
 from pipeline.plotter_lights import scene_vtk_lights
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader, compose
+from pipeline.spectra import Bands
 from pipeline.sources import SourceError, check_coordinates, is_volume, load_source, prepared_surface, surface_of
 from pipeline.transforms import is_identity, object_matrix
 
@@ -93,15 +95,22 @@ class Scene:
         except ValueError as exc:
             raise PipelineError([self.loaded.problem(("camera",), str(exc))]) from None
 
-    def ambient_rgb(self) -> np.ndarray:
+    @property
+    def bands(self) -> Bands | None:
+        """The spectral bands of ``render.spectral``, or None for an RGB render."""
+        spectral = self.config.render.spectral
+        return None if spectral is None else Bands(spectral.bands)
+
+    def ambient_rgb(self, color_space=None) -> np.ndarray:
+        """The ambient light's colour × intensity in the shading colour space (or a band group)."""
         a = self.config.ambient
-        return a.intensity * a.color.values(self.color_space)
+        return a.intensity * light_color(a.color, color_space or self.color_space)
 
     def shader(self, obj: SceneObject) -> ComposedShader:
         """The composed shader of one object (what :meth:`plotter` installs on its actor)."""
         c = obj.config
-        return compose(c.material, obj.lights, self.ambient_rgb(), c.two_sided, self.color_space, c.interpolation,
-                       c.interpolation_space, obj.matrix, viewer=self.config.camera.viewer)
+        return compose(c.material, obj.lights, self.config.ambient, c.two_sided, self.color_space, c.interpolation,
+                       c.interpolation_space, obj.matrix, viewer=self.config.camera.viewer, spectral=self.bands)
 
     def plotter(self, size: tuple[int, int] | None = None, off_screen: bool = True, into: pv.Plotter | None = None) -> pv.Plotter:
         """A ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot

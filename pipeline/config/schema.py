@@ -16,6 +16,7 @@ from pipeline.config.types import MAX_MAGNITUDE, ColorField, Direction, StrictMo
 from pipeline.errors import short
 from pipeline.lighting import MODELS
 from pipeline.lights import DirectionalLight, PointLight, SpotLight
+from pipeline.spectra import BAND_RANGE
 
 #: Models whose objects draw silhouette and crease edges by default.
 ILLUSTRATION_MODELS = ("gooch", "gooch_metal")
@@ -28,6 +29,10 @@ Pixels = Annotated[int, Strict(), Field(ge=1, le=MAX_PIXELS)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 
 
+class SpectralConfig(StrictModel):
+    bands: int = Field(ge=BAND_RANGE[0], le=BAND_RANGE[1], description="equal bands over 380–730 nm")
+
+
 class RenderConfig(StrictModel):
     size: tuple[Pixels, Pixels] = Field(
         (640, 480), strict=False, description="width, height in pixels"  # lax: a list becomes the tuple
@@ -38,6 +43,9 @@ class RenderConfig(StrictModel):
     )
     samples: Literal[0, 2, 4, 8] = Field(0, description="MSAA samples; 0 = off (bit-identical output)")
     output: str | None = Field(None, description="PNG path, relative to the pipeline file; the CLI's -o wins")
+    spectral: SpectralConfig | None = Field(
+        None, description="shade per wavelength band, then CIE 1931 XYZ → linear sRGB (off: RGB)"
+    )
 
     @field_validator("background", mode="before")
     @classmethod
@@ -50,6 +58,12 @@ class RenderConfig(StrictModel):
         if v is not None and not v.lower().endswith(".png"):
             raise ValueError(f"the output must be a .png file, got {short(v)}")
         return v
+
+    @model_validator(mode="after")
+    def _spectral_is_linear(self):
+        if self.spectral is not None and self.color_space != "linear":
+            raise ValueError("render.spectral shades in linear light: it needs color_space: linear")
+        return self
 
 
 class CameraConfig(StrictModel):

@@ -29,7 +29,8 @@ class StrictModel(BaseModel):
 
 _COLOR_JSON_SCHEMA = {
     "description": "sRGB-encoded colour: CSS/matplotlib name, hex string, [r, g, b] in 0..1, "
-    "or {temperature: K} (blackbody, luminance 1)",
+    "{temperature: K} (blackbody, luminance 1), or a spectrum: {illuminant: NAME} (colour-science's "
+    "SDS_ILLUMINANTS), {colorchecker: NAME} (ColorChecker N Ohta), {reflectance: {wavelengths, values}}",
     "anyOf": [
         {"type": "string"},
         {"type": "array", "items": {"type": "number", "minimum": 0, "maximum": 1}, "minItems": 3, "maxItems": 3},
@@ -37,6 +38,26 @@ _COLOR_JSON_SCHEMA = {
             "type": "object",
             "properties": {"temperature": {"type": "number", "minimum": 1000, "maximum": 40000}},
             "required": ["temperature"],
+            "additionalProperties": False,
+        },
+        {"type": "object", "properties": {"illuminant": {"type": "string"}}, "required": ["illuminant"],
+         "additionalProperties": False},
+        {"type": "object", "properties": {"colorchecker": {"type": "string"}}, "required": ["colorchecker"],
+         "additionalProperties": False},
+        {
+            "type": "object",
+            "properties": {
+                "reflectance": {
+                    "type": "object",
+                    "properties": {
+                        "wavelengths": {"type": "array", "items": {"type": "number"}, "minItems": 2},
+                        "values": {"type": "array", "items": {"type": "number", "minimum": 0, "maximum": 1}, "minItems": 2},
+                    },
+                    "required": ["wavelengths", "values"],
+                    "additionalProperties": False,
+                }
+            },
+            "required": ["reflectance"],
             "additionalProperties": False,
         },
     ],

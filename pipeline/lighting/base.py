@@ -59,6 +59,9 @@ class LightingModel(ABC):
     lights: ClassVar[Literal["each", "key", "none"]] = "each"
     #: The interpolations under which the model can be evaluated.
     interpolations: ClassVar[tuple[str, ...]] = ("flat", "gouraud", "phong")
+    #: Whether the GLSL reads RGB values from its tables, passing them through
+    #: ``vec3 sp_uplift(vec3)`` (the identity in RGB; to three bands in a spectral render).
+    rgb_tables: ClassVar[bool] = False
 
     def needs(self, params) -> frozenset[str]:
         """Optional surface members read by the GLSL and the reference (``color``, ``tangent``)."""
@@ -88,8 +91,10 @@ class LightingModel(ABC):
         """GLSL defining ``sp_base`` (if :meth:`has_base`) and ``sp_light`` (unless ``lights == "none"``)."""
 
     @abstractmethod
-    def uniforms(self, params, color_space: str) -> dict[str, UniformValue]:
-        """Values of the ``sp_*`` material uniforms that :meth:`glsl` reads."""
+    def uniforms(self, params, color_space) -> dict[str, UniformValue]:
+        """Values of the ``sp_*`` material uniforms that :meth:`glsl` reads. ``color_space`` is
+        ``linear``, ``display`` or a spectral :class:`~pipeline.spectra.BandGroup`, in which
+        colours are three bands (``Color.values`` and ``colors.shading_triple`` give them)."""
 
     def reference_base(self, params, color_space: str, ambient: np.ndarray, s: Surface) -> np.ndarray:
         """Float64 light-independent term, ``(N, 3)``; ``ambient`` is the scene's ambient colour × intensity."""

@@ -12,7 +12,8 @@ creases (the paper's black outlines).
 Parameters
 ----------
 color : colour, default white — ``C_d``.
-blue, yellow : float in [0, 1], defaults 0.4, 0.4 — ``b`` and ``y``, in the shading colour space.
+blue, yellow : float in [0, 1], defaults 0.4, 0.4 — ``b`` and ``y``, in the shading colour space
+    (uplifted, as RGB colours are, in a spectral render).
 alpha, beta : float in [0, 1], defaults 0.2, 0.6 — how much of ``C_d`` the cool and warm tones take.
 specular : float >= 0, default 0 — ``k_s``; shininess : default 32 — ``p``;
 specular_color : colour, default white — ``C_s``.
@@ -25,6 +26,7 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.colormap import DiffuseColor
+from pipeline.colors import shading_triple
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, StrictModel
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.blinn_phong import BLINN_LOBE_GLSL, blinn_lobe
@@ -57,22 +59,29 @@ class GoochParams(ToneParams):
 TONE_GLSL = """\
 vec3 sp_tone(vec3 C, float n_dot_l) {
   float t = 0.5 * (1.0 + n_dot_l);
-  vec3 k_cool = vec3(0.0, 0.0, sp_blue) + sp_alpha * C;
-  vec3 k_warm = vec3(sp_yellow, sp_yellow, 0.0) + sp_beta * C;
+  vec3 k_cool = sp_blue + sp_alpha * C;
+  vec3 k_warm = sp_yellow + sp_beta * C;
   return t * k_warm + (1.0 - t) * k_cool;
 }
 """
 
 
-def tone_uniforms(params: ToneParams) -> dict:
-    return {"sp_blue": params.blue, "sp_yellow": params.yellow, "sp_alpha": params.alpha, "sp_beta": params.beta}
+def tones(params: ToneParams, color_space) -> tuple[np.ndarray, np.ndarray]:
+    """The blue ``(0, 0, b)`` and the yellow ``(y, y, 0)``, in the shading colour space."""
+    return (shading_triple((0.0, 0.0, params.blue), color_space),
+            shading_triple((params.yellow, params.yellow, 0.0), color_space))
 
 
-def reference_tone(params: ToneParams, C: np.ndarray, n_dot_l: np.ndarray) -> np.ndarray:
+def tone_uniforms(params: ToneParams, color_space) -> dict:
+    blue, yellow = tones(params, color_space)
+    return {"sp_blue": tuple(float(c) for c in blue), "sp_yellow": tuple(float(c) for c in yellow),
+            "sp_alpha": params.alpha, "sp_beta": params.beta}
+
+
+def reference_tone(params: ToneParams, color_space, C: np.ndarray, n_dot_l: np.ndarray) -> np.ndarray:
+    blue, yellow = tones(params, color_space)
     t = 0.5 * (1.0 + n_dot_l)
-    k_cool = np.array([0.0, 0.0, params.blue]) + params.alpha * C
-    k_warm = np.array([params.yellow, params.yellow, 0.0]) + params.beta * C
-    return t * k_warm + (1.0 - t) * k_cool
+    return t * (yellow + params.beta * C) + (1.0 - t) * (blue + params.alpha * C)
 
 
 class Gooch(LightingModel):
@@ -89,13 +98,13 @@ class Gooch(LightingModel):
         )
 
     def uniforms(self, params: GoochParams, color_space: str) -> dict:
-        values = tone_uniforms(params)
+        values = tone_uniforms(params, color_space)
         if params.specular > 0:
             values |= specular_uniforms(params, color_space)
         return values
 
     def reference_light(self, params, color_space, s: Surface, L: LightSample):
-        tone = reference_tone(params, s.Cd, dot(s.n, L.l))
+        tone = reference_tone(params, color_space, s.Cd, dot(s.n, L.l))
         if params.specular == 0:
             return tone
         return tone + reference_specular(params, color_space, s, L, blinn_lobe)

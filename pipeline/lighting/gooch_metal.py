@@ -94,8 +94,8 @@ class GoochMetal(LightingModel):
 
     def uniforms(self, params: GoochMetalParams, color_space: str) -> dict:
         values = {"sp_stripes": [float(c) for c in stripe_values(params.seed)]}
-        return values | tone_uniforms(params) if params.cool_warm else values
+        return values | tone_uniforms(params, color_space) if params.cool_warm else values
 
     def reference_light(self, params, color_space, s: Surface, L: LightSample):
         banded = reference_band(stripe_values(params.seed), s.n, L.l, s.t) * s.Cd
-        return reference_tone(params, banded, dot(s.n, L.l)) if params.cool_warm else banded
+        return reference_tone(params, color_space, banded, dot(s.n, L.l)) if params.cool_warm else banded

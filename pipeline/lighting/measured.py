@@ -21,6 +21,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, ValidationInfo, field_validator
 
+from pipeline.colors import shading_triple
 from pipeline.config.types import StrictModel
 from pipeline.lighting import merl
 from pipeline.lighting.base import LightingModel, ShaderTexture
@@ -64,7 +65,7 @@ vec3 sp_brdf_lookup(vec3 n, vec3 l, vec3 v) {{
 vec3 sp_light(sp_Surface s, sp_LightSample L) {{
   float nl = dot(s.n, L.l), nv = dot(s.n, s.v);
   if (nl <= 0.0 || nv <= 0.0) return vec3(0.0);
-  return L.E * {math.pi!r} * sp_brdf_lookup(s.n, L.l, s.v) * nl;
+  return L.E * {math.pi!r} * sp_uplift(sp_brdf_lookup(s.n, L.l, s.v)) * nl;
 }}
 """
 
@@ -72,6 +73,7 @@ vec3 sp_light(sp_Surface s, sp_LightSample L) {{
 class Measured(LightingModel):
     name = "measured"
     Params = MeasuredParams
+    rgb_tables = True
 
     def needs(self, params) -> frozenset[str]:
         return frozenset()
@@ -88,5 +90,5 @@ class Measured(LightingModel):
     def reference_light(self, params, color_space, s: Surface, L: LightSample):
         nl, nv = dot(s.n, L.l), dot(s.n, s.v)
         lit = (nl > 0) & (nv > 0)
-        f = merl.lookup(params.table(), s.n, L.l, s.v)
+        f = shading_triple(merl.lookup(params.table(), s.n, L.l, s.v), color_space)
         return np.where(lit, L.E * np.pi * f * nl, 0.0)

@@ -35,9 +35,9 @@ class Light(StrictModel):
     )
     frame: Literal["world", "camera"] = Field("world", description="camera: moves with the camera")
 
-    def radiance(self, color_space: str) -> tuple[float, float, float]:
-        """``intensity · color`` in the shading colour space."""
-        return tuple(float(c) for c in self.intensity * self.color.values(color_space))
+    def radiance(self, color_space) -> tuple[float, float, float]:
+        """``intensity · color`` in the shading colour space (or three spectral bands)."""
+        return tuple(float(c) for c in self.intensity * light_color(self.color, color_space))
 
     def glsl_helpers(self) -> str:
         """GLSL functions this light type needs (include-guarded), emitted once before ``main``."""
@@ -75,6 +75,12 @@ class Light(StrictModel):
     def sample(self, p: np.ndarray, color_space: str, camera_to_world: np.ndarray) -> LightSample:
         """Float64 sample at world points ``p`` ``(N, 3)``."""
         raise NotImplementedError
+
+
+def light_color(color, color_space) -> np.ndarray:
+    """A light's colour in the shading colour space, or as an emission in a spectral
+    :class:`~pipeline.spectra.BandGroup` (SPEC §3b: normalised to Y = 1 per unit intensity)."""
+    return color.values(color_space) if isinstance(color_space, str) else color_space.emission(color)
 
 
 def to_frame(matrix: np.ndarray, point=None, direction=None) -> np.ndarray:

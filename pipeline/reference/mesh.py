@@ -17,6 +17,7 @@ from filters import face_normals
 from pipeline.camera import Camera
 from pipeline.colormap import map_scalars, scalars
 from pipeline.lighting import get_model
+from pipeline.lighting.surface import Surface
 from pipeline.colors import encode_output
 from pipeline.reference.raycast import camera_rays, exact_tangents, shade, surface
 from pipeline.scene import Scene, SceneObject
@@ -151,7 +152,8 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         vertex_scalars = scalars(np.asarray(obj.mesh.point_data[obj.color_map.array]), obj.color_map.component)
         weights = r.bary_screen[hit] if obj.config.interpolation_space == "screen" else r.bary[hit]
         per_pixel = np.einsum("ik,ik->i", weights, vertex_scalars[triangles[faces]])
-        values = map_scalars(obj.color_map, per_pixel, obj.scalar_range, scene.color_space)
+        mapped = map_scalars(obj.color_map, per_pixel, obj.scalar_range, scene.color_space)
+        values = shade(scene, obj, Surface(np.zeros_like(mapped), np.zeros_like(mapped), np.zeros_like(mapped), mapped), cam)
     out[hit] = values
     return out
 

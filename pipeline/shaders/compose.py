@@ -17,7 +17,13 @@ interpolation says (the seeds, "Shading interpolation"):
 - ``flat``: once per face (its right-handed normal, at its centroid), a ``flat`` varying.
 
 ``interpolation_space: screen`` makes the varyings ``noperspective`` (the seeds' depth
-distortion); the default is perspective-correct. The fragment shader always ends the same
+distortion); the default is perspective-correct.
+
+A spectral render (SPEC §3b) shades the bands three at a time: ``sp_shade_bands`` runs
+``sp_shade`` once per band group ``sp_g`` and sums each group's values through its
+bands-to-sRGB matrix. The models' GLSL is unchanged: every value that differs between groups
+(colours, light colours) becomes a ``const`` array indexed by ``sp_g``, under the uniform's own
+name by ``#define``; values equal in every group stay uniforms. The fragment shader always ends the same
 way: clamp the sum to [0, 1], sRGB-encode (linear mode), write ``fragOutput0``.
 
 Parts go into VTK's polydata templates by shader replacement (replace-first): declarations
@@ -37,8 +43,9 @@ from pipeline.lighting import get_model
 from pipeline.lighting.base import ShaderTexture
 from pipeline.lighting.surface import surface_struct_glsl
 from pipeline.lights import Light
-from pipeline.lights.base import to_frame, vec3
+from pipeline.lights.base import light_color, to_frame, vec3
 from pipeline.shaders.snippets import SRGB_DECODE_GLSL, SRGB_ENCODE_GLSL
+from pipeline.spectra import Bands
 
 
 @dataclass(frozen=True)
@@ -133,7 +140,7 @@ def _output(color_space: str) -> tuple[str, str]:
 def compose(
     material,
     lights: list[Light],
-    ambient_rgb: np.ndarray,
+    ambient,
     two_sided: bool,
     color_space: str,
     interpolation: str = "phong",
@@ -141,50 +148,114 @@ def compose(
     object_matrix: np.ndarray | None = None,
     mapped_colors: bool = False,
     viewer: str = "local",
+    spectral: Bands | None = None,
 ) -> ComposedShader:
     """Compose the shaders of an object with ``material``, lit by ``lights`` (already linked, key light first).
 
-    ``ambient_rgb`` is the scene's ambient colour × intensity in the shading colour space;
-    ``object_matrix`` maps a constant direction field from the object's frame to the world;
-    ``mapped_colors`` takes ``C_d`` from the colours VTK maps from the actor's scalars (as
-    a colormap material does), whatever colour the material names; ``viewer: infinite`` takes
-    one viewing direction, the view axis, for every point (the seeds' infinite viewer).
+    ``ambient`` is the scene's ambient light (``color``, ``intensity``); ``object_matrix`` maps
+    a constant direction field from the object's frame to the world; ``mapped_colors`` takes
+    ``C_d`` from the colours VTK maps from the actor's scalars (as a colormap material does),
+    whatever colour the material names; ``viewer: infinite`` takes one viewing direction, the
+    view axis, for every point (the seeds' infinite viewer); ``spectral`` shades in those bands.
     Raises ``ValueError`` when the model cannot be shaded so (an interpolation it does not
     allow, no key light).
     """
     model = get_model(material.model)
     if interpolation not in model.interpolations:
         raise ValueError(f"{model.name} cannot be shaded with {interpolation} interpolation; use {' or '.join(model.interpolations)}")
-    ambient_on = bool(np.any(ambient_rgb != 0))
+    ambient_on = ambient.intensity > 0 and any(c != 0 for c in ambient.color.linear)
     lights = handed_lights(model, lights)
     needs = model.needs(material)
-    uniforms = dict(model.uniforms(material, color_space))
     mapped = "color" in needs and (mapped_colors or isinstance(model.diffuse_color(material), ColorMap))
-    if "color" in needs and not mapped:
-        uniforms["sp_Cd"] = vec3(model.diffuse_color(material).values(color_space))
-    if model.reads_ambient(material, ambient_on):
-        uniforms["sp_ambient"] = vec3(ambient_rgb)
-    for i, light in enumerate(lights):
-        uniforms |= light.static_uniforms(i, color_space)
+
+    def values_in(space) -> dict:
+        values = dict(model.uniforms(material, space))
+        if "color" in needs and not mapped:
+            values["sp_Cd"] = vec3(model.diffuse_color(material).values(space))
+        if model.reads_ambient(material, ambient_on):
+            values["sp_ambient"] = vec3(ambient.intensity * light_color(ambient.color, space))
+        for i, light in enumerate(lights):
+            values |= light.static_uniforms(i, space)
+        return values
+
+    uniforms, bands_code = values_in(color_space), ""
+    if spectral is not None:
+        uniforms, bands_code = _banded(spectral, [values_in(g) for g in spectral.groups], model.rgb_tables)
+    elif model.rgb_tables:
+        bands_code = "vec3 sp_uplift(vec3 c) { return c; }\n"
     parts = _Parts(model, material, needs, lights, interpolation, interpolation_space, two_sided, object_matrix, viewer)
     color_stage = ("vertex" if model.lights != "none" and interpolation != "phong" else "fragment") if mapped else None
     if mapped:
         parts.map_colors(color_space, in_vertex_stage=color_stage == "vertex")
     out_dec, out_impl = _output(color_space)
-    header = f"  // shadepipe: {model.name}, {len(lights)} light(s), {interpolation} ({interpolation_space}), {color_space}\n"
-    shade = surface_struct_glsl(needs) + _UNIT_GLSL + parts.decode + _shade_function(model, material, lights, ambient_on)
+    header = f"  // shadepipe: {model.name}, {len(lights)} light(s), {interpolation} ({interpolation_space}), {color_space}"
+    header += f", {spectral.n} bands\n" if spectral is not None else "\n"
+    shade = surface_struct_glsl(needs) + _UNIT_GLSL + parts.decode + bands_code + _shade_function(model, material, lights, ambient_on)
+    if spectral is not None:
+        shade += _shade_bands(spectral, "color" in needs, mapped)
+        parts.entry = "sp_shade_bands"
     common = dict(uniforms=uniforms, lights=lights, textures=model.textures(material), tangent_vector=parts.tangent_vector,
                   mapped_colors=color_stage)
 
     if model.lights == "none":  # unlit: no normals, positions or varyings at all
         return ComposedShader(
             fragment_dec=shade + out_dec,
-            fragment_impl=header + "  sp_Surface s;\n" + parts.color_line + "  vec3 sp_color = sp_shade(s);\n" + out_impl,
+            fragment_impl=header + "  sp_Surface s;\n" + parts.color_line + f"  vec3 sp_color = {parts.entry}(s);\n" + out_impl,
             **common,
         )
     if interpolation == "phong":
         return parts.per_fragment(shade, header, out_dec, out_impl, common)
     return parts.per_vertex(shade, header, out_dec, out_impl, common)
+
+
+def _glsl_float(x: float) -> str:
+    """A float literal that rounds to the same float32 as ``x``."""
+    text = f"{float(np.float32(x)):.9g}"
+    return text if any(c in text for c in ".en") else text + ".0"
+
+
+def _glsl_vec3(v) -> str:
+    return f"vec3({', '.join(_glsl_float(c) for c in v)})"
+
+
+def _glsl_mat3(m: np.ndarray) -> str:
+    """A ``mat3`` constructor of the 3×3 matrix ``m`` (GLSL takes it column by column)."""
+    return f"mat3({', '.join(_glsl_float(c) for c in np.asarray(m).T.ravel())})"
+
+
+def _const_array(kind: str, name: str, items: list[str]) -> str:
+    return f"const {kind} {name}[{len(items)}] = {kind}[{len(items)}]({', '.join(items)});\n"
+
+
+def _banded(bands: Bands, per_group: list[dict], rgb_tables: bool) -> tuple[dict, str]:
+    """The uniforms equal in every band group, and the GLSL of the rest: one ``const`` array per
+    name (``#define``d to its entry for group ``sp_g``), the groups' bands-to-sRGB matrices and,
+    for RGB tables, the uplift."""
+    first = per_group[0]
+    varying = [name for name in first if any(values[name] != first[name] for values in per_group)]
+    code = "int sp_g = 0;  // the band group being shaded\n"
+    for name in varying:
+        code += _const_array("vec3", f"{name}_bands", [_glsl_vec3(values[name]) for values in per_group])
+        code += f"#define {name} {name}_bands[sp_g]\n"
+    code += _const_array("mat3", "sp_to_srgb", [_glsl_mat3(g.to_srgb) for g in bands.groups])
+    if rgb_tables:
+        code += _const_array("mat3", "sp_uplift_bands", [_glsl_mat3(g.uplift_matrix) for g in bands.groups])
+        code += "vec3 sp_uplift(vec3 c) { return sp_uplift_bands[sp_g] * c; }\n"
+    return {name: value for name, value in first.items() if name not in varying}, code
+
+
+def _shade_bands(bands: Bands, reads_color: bool, mapped: bool) -> str:
+    """``vec3 sp_shade_bands(sp_Surface s)``: linear sRGB from ``sp_shade`` per band group."""
+    groups = len(bands.groups)
+    code = "vec3 sp_shade_bands(sp_Surface s) {\n  vec3 rgb = vec3(0.0);\n"
+    if mapped:
+        code += _const_array("mat3", "sp_uplift_Cd", [_glsl_mat3(g.uplift_matrix) for g in bands.groups])
+        code += "  vec3 Cd = s.Cd;\n"
+    code += f"  for (sp_g = 0; sp_g < {groups}; ++sp_g) {{\n"
+    if reads_color:
+        code += "    s.Cd = sp_uplift_Cd[sp_g] * Cd;\n" if mapped else "    s.Cd = sp_Cd;\n"
+    code += "    rgb += sp_to_srgb[sp_g] * sp_shade(s);\n  }\n  return rgb;\n}\n"
+    return code
 
 
 class _Parts:
@@ -195,6 +266,7 @@ class _Parts:
         self.qualifier = _QUALIFIER[space]
         self.samplers = "".join(f"uniform sampler2D {t.name};\n" for t in model.textures(material))
         self.color_line = "  s.Cd = sp_Cd;\n" if "color" in needs else ""
+        self.entry = "sp_shade"  # the function that shades the surface record
         self.decode = ""
         self.tangent_vector = None
         self.tangent_attribute = False
@@ -264,7 +336,7 @@ class _Parts:
         impl = (
             header
             + self._surface(n, p, self._view("cameraParallel"), self._tangent_expression(False))
-            + "  vec3 sp_color = sp_shade(s);\n"
+            + f"  vec3 sp_color = {self.entry}(s);\n"
             + out_impl
         )
         return ComposedShader(
@@ -285,8 +357,8 @@ class _Parts:
             header
             + self._surface("normalVCVSOutput", p, self._view("sp_parallel"),
                             self._tangent_expression(True))
-            + "  sp_front = sp_shade(s);\n"
-            + ("  s.n = -s.n;\n  sp_back = sp_shade(s);\n" if self.two_sided else "")
+            + f"  sp_front = {self.entry}(s);\n"
+            + (f"  s.n = -s.n;\n  sp_back = {self.entry}(s);\n" if self.two_sided else "")
         )
         fragment_dec = "".join(f"{qualifier} in vec3 {name};\n" for name in varyings) + out_dec
         pick = "gl_FrontFacing ? sp_front : sp_back" if self.two_sided else "sp_front"

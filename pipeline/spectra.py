@@ -1,0 +1,255 @@
+"""Spectra and spectral bands (SPEC §3b), from colour-science's 1 nm data.
+
+A :class:`Spectrum` is 1 nm samples over 380–730 nm: an *emission* (an illuminant, a
+blackbody) or a *reflectance* (a ColorChecker patch, a user's measurement). :class:`Bands`
+splits that range into N equal bands; each band's light, reflectance and observer value is
+the average of its 1 nm samples. Shading then works on band values exactly as it works on
+R, G, B, three bands at a time (:class:`BandGroup`), and a pixel's value is
+
+    XYZ = Σ_b R_b · Ŝ_b · (x̄, ȳ, z̄)_b,   Ŝ_b = S_b / Σ_b' S_b' · ȳ_b'
+
+(each light's spectrum normalised so that a white reflector lit head-on by intensity 1 gives
+Y = 1; CIE 1931 2°), then linear sRGB by the sRGB matrix, no chromatic adaptation.
+
+- A surface colour is a reflectance spectrum's band average, or an RGB colour (or an
+  emission's sRGB colour) uplifted by Mallett & Yuksel (2019), colour-science's
+  ``RGB_to_sd_Mallett2019``: three basis spectra weighted by linear sRGB, so the uplift is
+  linear (one 3×3 matrix per band group, also in the shader) and its colour under D65 is the
+  RGB colour again (``tests/test_spectra.py`` measures the round trip).
+- A light colour is an emission spectrum normalised as above; any other colour is D65 seen
+  through that colour's reflectance, so white light is D65 and every RGB light keeps its
+  sRGB colour.
+
+colour-science is imported only when a spectrum or a spectral render is asked for.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property, lru_cache
+from typing import Literal
+
+import numpy as np
+
+
+#: The 1 nm wavelengths every spectrum is sampled at (SPEC §3b: bands over 380–730 nm).
+WAVELENGTHS = np.arange(380, 731, dtype=np.float64)
+#: Band counts accepted by ``render.spectral.bands``.
+BAND_RANGE = (3, 96)
+OBSERVER = "CIE 1931 2 Degree Standard Observer"
+COLORCHECKER = "ColorChecker N Ohta"
+
+
+def colour_science():
+    """colour-science, imported on first use (:func:`pipeline.colors.colour_science`)."""
+    from pipeline.colors import colour_science as load
+
+    return load()
+
+
+@dataclass(frozen=True, eq=False)
+class Spectrum:
+    """1 nm samples at :data:`WAVELENGTHS` of an emission or a reflectance."""
+
+    kind: Literal["emission", "reflectance"]
+    values: np.ndarray  # (351,) float64
+    label: str = ""
+
+    def band_values(self, bands: Bands) -> np.ndarray:
+        return bands.average(self.values)
+
+
+def _aligned(sd) -> np.ndarray:
+    """A colour-science distribution at :data:`WAVELENGTHS` (its own interpolator; constant
+    extrapolation outside its data)."""
+    colour = colour_science()
+    return np.asarray(sd.copy().align(colour.SpectralShape(380, 730, 1)).values, dtype=np.float64)
+
+
+@lru_cache(maxsize=1)
+def observer() -> np.ndarray:
+    """CIE 1931 2° colour-matching functions at :data:`WAVELENGTHS`, ``(351, 3)``."""
+    colour = colour_science()
+    cmfs = colour.MSDS_CMFS[OBSERVER].copy().align(colour.SpectralShape(380, 730, 1))
+    return np.asarray(cmfs.values, dtype=np.float64)
+
+
+@lru_cache(maxsize=1)
+def xyz_to_srgb() -> np.ndarray:
+    """The XYZ → linear sRGB matrix (colour-science's, as for blackbody colours)."""
+    return np.asarray(colour_science().RGB_COLOURSPACES["sRGB"].matrix_XYZ_to_RGB, dtype=np.float64)
+
+
+@lru_cache(maxsize=1)
+def uplift_basis() -> np.ndarray:
+    """Mallett & Yuksel's (2019) sRGB basis spectra at :data:`WAVELENGTHS`, ``(351, 3)``."""
+    colour = colour_science()
+    basis = colour.recovery.MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019
+    return np.asarray(basis.copy().align(colour.SpectralShape(380, 730, 1)).values, dtype=np.float64)
+
+
+def illuminant_names() -> list[str]:
+    return list(colour_science().SDS_ILLUMINANTS)
+
+
+def colorchecker_names() -> list[str]:
+    return list(colour_science().SDS_COLOURCHECKERS[COLORCHECKER])
+
+
+@lru_cache(maxsize=64)
+def illuminant(name: str) -> Spectrum:
+    """A CIE illuminant from colour-science's ``SDS_ILLUMINANTS``."""
+    return Spectrum("emission", _aligned(colour_science().SDS_ILLUMINANTS[name]), name)
+
+
+@lru_cache(maxsize=64)
+def blackbody(kelvin: float) -> Spectrum:
+    return Spectrum("emission", _aligned(colour_science().sd_blackbody(kelvin)), f"{kelvin:g} K")
+
+
+@lru_cache(maxsize=32)
+def colorchecker(name: str) -> Spectrum:
+    """A patch of the ColorChecker (N Ohta's measurements)."""
+    return Spectrum("reflectance", _aligned(colour_science().SDS_COLOURCHECKERS[COLORCHECKER][name]), name)
+
+
+def reflectance(wavelengths, values) -> Spectrum:
+    """A measured reflectance, linear between its samples, constant beyond its ends."""
+    return Spectrum("reflectance", np.interp(WAVELENGTHS, wavelengths, values), "reflectance")
+
+
+def uplift(linear_rgb) -> np.ndarray:
+    """1 nm reflectance of linear sRGB colours ``(..., 3)`` → ``(..., 351)`` (Mallett 2019)."""
+    return np.asarray(linear_rgb, dtype=np.float64) @ uplift_basis().T
+
+
+def sd_object(values: np.ndarray):
+    """A colour-science ``SpectralDistribution`` of 1 nm samples at :data:`WAVELENGTHS`."""
+    return colour_science().SpectralDistribution(dict(zip(WAVELENGTHS, values)))
+
+
+def _observer_sd():
+    colour = colour_science()
+    return colour.MSDS_CMFS[OBSERVER].copy().align(colour.SpectralShape(380, 730, 1))
+
+
+def emission_srgb(spectrum: Spectrum) -> np.ndarray:
+    """The linear sRGB colour of an emission at Y = 1 (colour-science's 1 nm integral over 380–730 nm)."""
+    xyz = colour_science().sd_to_XYZ(sd_object(spectrum.values), _observer_sd(), method="Integration")
+    return xyz_to_srgb() @ (xyz / xyz[1])
+
+
+def reflectance_srgb(spectrum: Spectrum) -> np.ndarray:
+    """The linear sRGB colour of a reflectance under D65 (a white reflector: Y = 1), over 380–730 nm."""
+    colour = colour_science()
+    d65 = sd_object(illuminant("D65").values)
+    xyz = colour.sd_to_XYZ(sd_object(spectrum.values), _observer_sd(), d65, method="Integration")
+    return xyz_to_srgb() @ (xyz / 100.0)
+
+
+@dataclass(frozen=True)
+class Bands:
+    """N equal bands over 380–730 nm; every per-band value is the mean of its 1 nm samples.
+
+    Band values are kept *relative to D65*: a light's value is ``Ŝ_b / D65̂_b`` (both
+    normalised to Y = 1) and the conversion weighs each band by ``D65̂_b``, so
+
+        XYZ = Σ_b R_b · (Ŝ_b / D65̂_b) · D65̂_b · (x̄, ȳ, z̄)_b = Σ_b R_b · Ŝ_b · (x̄, ȳ, z̄)_b
+
+    exactly SPEC §3b's sum, while white light is 1 in every band (as white is 1 in R, G, B)
+    and a colour no light spectrum multiplies (unlit, Gooch's tones) is seen under D65, as in RGB.
+    """
+
+    n: int
+
+    @cached_property
+    def members(self) -> np.ndarray:
+        """The band of each 1 nm sample (730 nm belongs to the last band)."""
+        return np.minimum(((WAVELENGTHS - 380.0) * self.n / 350.0).astype(int), self.n - 1)
+
+    @property
+    def edges(self) -> np.ndarray:
+        return 380.0 + 350.0 * np.arange(self.n + 1) / self.n
+
+    def average(self, values_1nm: np.ndarray) -> np.ndarray:
+        """Band means of 1 nm samples ``(351, ...)`` → ``(n, ...)``."""
+        v = np.asarray(values_1nm, dtype=np.float64)
+        counts = np.bincount(self.members, minlength=self.n).astype(np.float64)
+        sums = np.zeros((self.n,) + v.shape[1:])
+        np.add.at(sums, self.members, v)
+        return sums / counts.reshape((-1,) + (1,) * (v.ndim - 1))
+
+    @cached_property
+    def cmf(self) -> np.ndarray:
+        """(x̄, ȳ, z̄) per band, ``(n, 3)``."""
+        return self.average(observer())
+
+    def normalised(self, spectrum_1nm: np.ndarray) -> np.ndarray:
+        """Band values of an emission scaled so that Σ_b Ŝ_b·ȳ_b = 1 (a white reflector: Y = 1)."""
+        s = self.average(spectrum_1nm)
+        return s / float(s @ self.cmf[:, 1])
+
+    @cached_property
+    def daylight(self) -> np.ndarray:
+        """D65̂_b, D65 normalised to Y = 1."""
+        return self.normalised(illuminant("D65").values)
+
+    @cached_property
+    def to_srgb(self) -> np.ndarray:
+        """Band values → linear sRGB, ``(3, n)``: the sRGB matrix times the observer seen under D65̂."""
+        return xyz_to_srgb() @ (self.cmf * self.daylight[:, None]).T
+
+    @cached_property
+    def uplift(self) -> np.ndarray:
+        """Linear sRGB → band reflectance, ``(n, 3)``."""
+        return self.average(uplift_basis())
+
+    @property
+    def groups(self) -> tuple[BandGroup, ...]:
+        """The bands three at a time; the last group is padded with bands that count for nothing."""
+        return tuple(BandGroup(self, k) for k in range(-(-self.n // 3)))
+
+
+@dataclass(frozen=True)
+class BandGroup:
+    """Three consecutive bands, used in place of R, G, B by the models, the lights and the shader."""
+
+    bands: Bands
+    index: int
+
+    def _take(self, per_band: np.ndarray) -> np.ndarray:
+        """This group's three rows of a per-band array; padding bands repeat the last band (so
+        that a value equal in every band is equal in every group: it can stay a uniform)."""
+        rows = np.arange(3 * self.index, 3 * self.index + 3)
+        return per_band[np.minimum(rows, self.bands.n - 1)]
+
+    @property
+    def to_srgb(self) -> np.ndarray:
+        """This group's three bands → linear sRGB, ``(3, 3)``; padding bands count for nothing."""
+        m = self._take(self.bands.to_srgb.T).T
+        m[:, np.arange(3 * self.index, 3 * self.index + 3) >= self.bands.n] = 0.0
+        return m
+
+    @property
+    def uplift_matrix(self) -> np.ndarray:
+        """Linear sRGB → this group's band values, ``(3, 3)``."""
+        return self._take(self.bands.uplift)
+
+    def uplift(self, linear_rgb: np.ndarray) -> np.ndarray:
+        """Linear sRGB ``(..., 3)`` → this group's band values ``(..., 3)``."""
+        return np.asarray(linear_rgb, dtype=np.float64) @ self.uplift_matrix.T
+
+    def surface(self, color) -> np.ndarray:
+        """A :class:`~pipeline.colors.Color` as a surface colour in this group's bands."""
+        spectrum = color.spectrum
+        if spectrum is not None and spectrum.kind == "reflectance":
+            return self._take(self.bands.average(spectrum.values))
+        return self.uplift(np.asarray(color.linear))
+
+    def emission(self, color) -> np.ndarray:
+        """A :class:`~pipeline.colors.Color` as a light colour in this group's bands, relative to
+        D65 (an RGB colour or a reflectance: D65 seen through that colour)."""
+        spectrum = color.spectrum
+        if spectrum is not None and spectrum.kind == "emission":
+            b = self.bands
+            return self._take(b.normalised(spectrum.values) / b.daylight)
+        return self.surface(color)
