@@ -6,7 +6,7 @@ Each mutation is a (file, text, replacement, what it breaks) in the spirit of a 
 transformed by the wrong matrix. The copy is made with ``git worktree`` (committed code
 only); the accuracy tests run there with ``PYTHONPATH`` pointing at it.
 
-Run: ``python3 benchmarks/mutations.py [--tests tests/test_x.py ...]`` (about a minute a mutation).
+Run: ``python3 benchmarks/mutations.py [--tests tests/test_x.py ...] [--match TEXT]`` (about a minute a mutation).
 """
 from __future__ import annotations
 
@@ -23,7 +23,7 @@ MUTATIONS = [
     ("pipeline/lighting/lambert.py", "return L.E * sp_kd * s.Cd", "return 1.02 * L.E * sp_kd * s.Cd", "k_d 2 % high on the GPU"),
     ("pipeline/lighting/lambert.py", "return L.E * params.diffuse * s.Cd", "return 1.02 * L.E * params.diffuse * s.Cd",
      "k_d 2 % high in the float64 reference"),
-    ("pipeline/lights/base.py", 'self.intensity * self.color.values(color_space)', 'self.intensity * self.color.values("display")',
+    ("pipeline/lights/base.py", 'return color.values(color_space) if', 'return color.values("display") if',
      "light colours sRGB-encoded in linear mode (GPU and reference alike)"),
     ("filters/transform.py", "normal_matrix = np.linalg.inv(linear).T", "normal_matrix = linear",
      "normals transformed by M instead of its inverse transpose"),
@@ -31,8 +31,8 @@ MUTATIONS = [
      "shininess 2 % high on the GPU"),
     ("pipeline/lights/point.py", '"inverse_square": " / (r * r)"', '"inverse_square": " / (1.02 * r * r)"',
      "1/r² falloff 2 % low on the GPU"),
-    ("pipeline/lighting/gooch.py", "vec3 k_warm = vec3(sp_yellow, sp_yellow, 0.0) + sp_beta * C;",
-     "vec3 k_warm = vec3(sp_yellow, sp_yellow, 0.0) + 1.02 * sp_beta * C;", "Gooch β 2 % high on the GPU"),
+    ("pipeline/lighting/gooch.py", "vec3 k_warm = sp_yellow + sp_beta * C;",
+     "vec3 k_warm = sp_yellow + 1.02 * sp_beta * C;", "Gooch β 2 % high on the GPU"),
     ("pipeline/lighting/anisotropic.py", "float denominator = max(4.0 *", "float denominator = max(4.08 *",
      "Ward lobe 2 % low on the GPU"),
     ("pipeline/lighting/measured.py", "float phi_d = atan(dot(l, y), dot(l, x));", "float phi_d = atan(dot(l, x), dot(l, y));",
@@ -41,9 +41,20 @@ MUTATIONS = [
      "colormap colours 2 % bright"),
     ("pipeline/colormap.py", "np.floor((np.nan_to_num(s, nan=lo) - lo) / (hi - lo) * n)",
      "np.rint((np.nan_to_num(s, nan=lo) - lo) / (hi - lo) * n)", "colormap entry rounded instead of floored (reference)"),
+    ("pipeline/spectra.py", "return xyz_to_srgb() @ (self.cmf * self.daylight[:, None]).T", "return xyz_to_srgb() @ self.cmf.T",
+     "spectral: bands converted without the D65 weight (GPU and reference alike)"),
+    ("pipeline/spectra.py", "return s / float(s @ self.cmf[:, 1])", "return s / float(s.sum() * self.cmf[:, 1].mean())",
+     "spectral: a light normalised by its total power, not by Σ S·ȳ"),
+    ("pipeline/spectra.py", "((WAVELENGTHS - 380.0) * self.n / 350.0)", "((WAVELENGTHS - 379.0) * self.n / 350.0)",
+     "spectral: band edges 1 nm off"),
+    ("pipeline/shaders/compose.py", "if any(values[name] != first[name] for values in per_group)]",
+     "if any(values[name] != first[name] for values in per_group[:-1])]",
+     "spectral: a value differing only in the last band group kept as a uniform (GPU)"),
+    ("pipeline/reference/raycast.py", "        return group.uplift(rgb)\n", "        return group.uplift(rgb[:, ::-1])\n",
+     "spectral: a colormap's colour uplifted with its channels swapped (reference)"),
 ]
 TESTS = ["tests/test_hand_values.py", "tests/test_lighting_reference.py", "tests/test_models_gpu.py",
-         "tests/test_models_hand_values.py", "tests/test_colormap.py", "tests/test_vtk_peer.py"]
+         "tests/test_models_hand_values.py", "tests/test_colormap.py", "tests/test_vtk_peer.py", "tests/test_spectral.py"]
 
 
 def run(mutation, tests: list[str]) -> tuple[bool, str]:
@@ -70,10 +81,11 @@ def run(mutation, tests: list[str]) -> tuple[bool, str]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tests", nargs="+", default=TESTS)
+    parser.add_argument("--match", default="", help="only the mutations whose description contains this")
     args = parser.parse_args()
     missed = 0
     print("| mutation | caught | first failing test |\n|---|---|---|")
-    for mutation in MUTATIONS:
+    for mutation in (m for m in MUTATIONS if args.match in m[3]):
         caught, detail = run(mutation, args.tests)
         missed += not caught
         print(f"| {mutation[3]} | {'yes' if caught else 'NO'} | {detail} |", flush=True)

@@ -22,7 +22,11 @@ from pipeline.colors import encode_output
 from pipeline.reference.raycast import camera_rays, exact_tangents, shade, surface
 from pipeline.scene import Scene, SceneObject
 
-_CHUNK = 4096  # rays per block in the ray-triangle test (memory: chunk × triangles × 3 floats)
+#: Ray-triangle pairs per block of the ray-triangle test: a dozen float64 arrays of this many
+#: 3-vectors are alive at once (~300 MB), whatever the mesh's size.
+_PAIRS = 1 << 20
+#: Slack of the barycentric inside test (float64 rounding on an edge is ~1e-16).
+_EDGE = 1e-12
 
 
 @dataclass
@@ -43,8 +47,9 @@ def rasterize(points: np.ndarray, triangles: np.ndarray, cam: Camera, width: int
     n_rays = len(dirs)
     face = np.full(n_rays, -1)
     bary = np.zeros((n_rays, 3))
-    for start in range(0, n_rays, _CHUNK):
-        o, d = origins[start:start + _CHUNK, None, :], dirs[start:start + _CHUNK, None, :]
+    chunk = max(1, _PAIRS // max(len(tri), 1))
+    for start in range(0, n_rays, chunk):
+        o, d = origins[start:start + chunk, None, :], dirs[start:start + chunk, None, :]
         pvec = np.cross(d, e2)
         det = np.einsum("rtk,tk->rt", pvec, e1)
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -54,7 +59,9 @@ def rasterize(points: np.ndarray, triangles: np.ndarray, cam: Camera, width: int
             qvec = np.cross(tvec, e1)
             v = np.einsum("rk,rtk->rt", d[:, 0], qvec) * inv
             t = np.einsum("tk,rtk->rt", e2, qvec) * inv
-            ok = (np.abs(det) > 0) & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0)
+            # a ray through a shared edge or corner must hit a face there, not slip through the
+            # crack to one behind: the tests are widened by _EDGE (the nearest hit wins)
+            ok = (np.abs(det) > 0) & (u >= -_EDGE) & (v >= -_EDGE) & (u + v <= 1 + _EDGE) & (t > 0)
         t = np.where(ok, t, np.inf)
         best = np.argmin(t, axis=1)
         rows = np.arange(len(best))
