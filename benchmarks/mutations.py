@@ -47,9 +47,8 @@ MUTATIONS = [
      "spectral: a light normalised by its total power, not by Σ S·ȳ"),
     ("pipeline/spectra.py", "((WAVELENGTHS - 380.0) * self.n / 350.0)", "((WAVELENGTHS - 379.0) * self.n / 350.0)",
      "spectral: band edges 1 nm off"),
-    ("pipeline/shaders/compose.py", "if any(values[name] != first[name] for values in per_group)]",
-     "if any(values[name] != first[name] for values in per_group[:-1])]",
-     "spectral: a value differing only in the last band group kept as a uniform (GPU)"),
+    ("pipeline/shaders/compose.py", 'code += f"  for (sp_g = 0; sp_g < {groups}; ++sp_g) {{\\n"',
+     'code += f"  for (sp_g = 0; sp_g < {groups - 1}; ++sp_g) {{\\n"', "spectral: the band loop stops a group early (GPU)"),
     ("pipeline/reference/raycast.py", "        return group.uplift(rgb)\n", "        return group.uplift(rgb[:, ::-1])\n",
      "spectral: a colormap's colour uplifted with its channels swapped (reference)"),
 ]

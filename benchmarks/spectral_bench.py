@@ -9,8 +9,8 @@ lit head-on) under A, D65 and FL2 on the GPU, in RGB and in ``--bands`` bands, a
 patch ΔE00 between the two renders and between each and colour-science's own 1 nm integral
 of the patch under the illuminant (the truth); it writes a contact sheet of the six charts.
 
-``frames`` times steady frames of a 32,256-triangle sphere (phong, one directional light,
-800×600) in RGB and per band count, alternating RGB and spectral in each round, and the same
+``frames`` times steady frames of a 32,256-triangle sphere filling a 1920×1080 view (phong,
+one directional light; fragment-bound) in RGB and per band count, alternating RGB and spectral in each round, and the same
 with the band-group loop unrolled in the GLSL (to see whether the compiler's own handling of
 the loop costs anything).
 """
@@ -109,8 +109,8 @@ def frames(args) -> None:
 
     def scene_for(bands):
         return pipeline.load({
-            "render": {"size": [800, 600], "background": "black", **({"spectral": {"bands": bands}} if bands else {})},
-            "camera": {"position": [0, 0, 4], "focal_point": [0, 0, 0]},
+            "render": {"size": [1920, 1080], "background": "black", **({"spectral": {"bands": bands}} if bands else {})},
+            "camera": {"position": [0, 0, 3], "focal_point": [0, 0, 0]},
             "lights": [{"type": "directional", "direction": [-1, -1, -1], "color": {"illuminant": "FL2"}}],
             "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": 128},
                          "material": {"model": "phong", "color": {"colorchecker": "orange"}, "specular": 0.5}}],
@@ -133,7 +133,7 @@ def frames(args) -> None:
         pl.close()
         return elapsed
 
-    print(f"steady frames, phong, 1 light, 32,256 triangles, 800x600; {machine()}")
+    print(f"steady frames, phong, 1 light, 32,256 triangles filling 1920x1080; {machine()}")
     print("| bands | layout | RGB ms | spectral ms | ratio (middle half) | first frame RGB s | spectral s |")
     print("|---:|---|---:|---:|---:|---:|---:|")
     loop = compose._shade_bands

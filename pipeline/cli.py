@@ -150,7 +150,7 @@ def _schema(args) -> int:
 
 
 def _compare(args) -> int:
-    from pipeline import compare
+    from pipeline import compare, compare_spectral
     from pipeline.config import load_config
 
     loaded = load_config(args.file)
@@ -171,6 +171,13 @@ def _compare(args) -> int:
     if len(variants) > 1:
         compare.trade_plot_png(folder / "trade.png", variants)
         written.append("trade.png")
+    if compare_spectral.has_spectra(loaded):
+        difference, de_map = compare_spectral.rgb_against_spectral(loaded)
+        print(difference.table())
+        (folder / "spectral.json").write_text(difference.json())
+        compare.error_map_png(folder / "error_rgb_vs_spectral.png", de_map,
+                              f"{Path(args.file).name}: RGB against {difference.bands} bands")
+        written += ["spectral.json", "error_rgb_vs_spectral.png"]
     print(f"wrote {', '.join(written)} in {folder}")
     return EXIT_OK
 

@@ -279,3 +279,28 @@ def test_the_schema_describes_spectral_renders_and_spectra():
     schema = json.loads(run_cli("schema").stdout)
     text = json.dumps(schema)
     assert "SpectralConfig" in text and "colorchecker" in text and "illuminant" in text and "reflectance" in text
+
+
+# -- compare ---------------------------------------------------------------------------------------
+
+def test_compare_reports_rgb_against_spectral_for_a_scene_with_spectra(tmp_path):
+    import json
+
+    spec = chart("FL2", None, size=(120, 80))
+    path = tmp_path / "chart.yaml"
+    path.write_text(yaml.safe_dump(spec))
+    result = run_cli("compare", path, "-o", tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "RGB against spectral (31 bands)" in result.stdout
+    rows = {o["label"]: o for o in json.loads((tmp_path / "spectral.json").read_text())["objects"]}
+    assert rows["orange"]["mean"] > 8 and rows["neutral_5"]["mean"] < 1  # measured 10.7 and 0.0
+    assert (tmp_path / "error_rgb_vs_spectral.png").stat().st_size > 0
+
+
+def test_compare_of_an_rgb_scene_has_no_spectral_report(tmp_path):
+    path = tmp_path / "plain.yaml"
+    path.write_text("version: 1\nrender: {size: [60, 40]}\nlights: [{type: directional, direction: [0, 0, -1]}]\n"
+                    "objects: [{source: {primitive: sphere}}]\n")
+    result = run_cli("compare", path, "-o", tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "spectral" not in result.stdout and not (tmp_path / "spectral.json").exists()

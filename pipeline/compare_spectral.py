@@ -1,0 +1,101 @@
+"""``shadepipe compare`` for a scene with spectra: its RGB render against its spectral one.
+
+A scene has spectra when ``render.spectral`` is on or a colour is a spectrum (an illuminant,
+a blackbody, a ColorChecker patch, a measured reflectance). Both renders are made on the GPU,
+the file's own and the other one (RGB without ``render.spectral``; spectral with the file's
+bands, or :data:`DEFAULT_BANDS`), and per object the report gives ΔE00 mean / p95 / max
+between them, and the steady frame time of each: how far RGB is off for these lights and
+materials, and what the spectrum costs.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass
+
+import numpy as np
+from pydantic import BaseModel
+from scipy import ndimage
+
+from pipeline.colors import Color
+from pipeline.config import LoadedConfig
+from pipeline.scene import load
+
+#: Bands of the spectral render when the file shades in RGB.
+DEFAULT_BANDS = 31
+
+
+@dataclass
+class SpectralDifference:
+    bands: int
+    objects: list[dict]  # label, pixels, mean, p95, max
+    rgb_frame_ms: float
+    spectral_frame_ms: float
+
+    def table(self) -> str:
+        rows = [f"RGB against spectral ({self.bands} bands), ΔE00 between the two GPU renders",
+                "object               pixels    mean     p95     max"]
+        rows += [f"{o['label'][:20]:20s} {o['pixels']:6d} {o['mean']:7.3f} {o['p95']:7.3f} {o['max']:7.2f}" for o in self.objects]
+        rows.append(f"steady frame: RGB {self.rgb_frame_ms:.2f} ms, spectral {self.spectral_frame_ms:.2f} ms")
+        return "\n".join(rows)
+
+    def json(self) -> str:
+        return json.dumps(asdict(self), indent=2)
+
+
+def has_spectra(loaded: LoadedConfig) -> bool:
+    """Whether the scene shades spectrally or names a spectrum anywhere."""
+    return loaded.config.render.spectral is not None or any(c.spectrum is not None for c in _colors(loaded.config))
+
+
+def _colors(node):
+    if isinstance(node, Color):
+        yield node
+    elif isinstance(node, BaseModel):
+        for name in type(node).model_fields:
+            yield from _colors(getattr(node, name))
+    elif isinstance(node, (list, tuple)):
+        for item in node:
+            yield from _colors(item)
+
+
+def with_bands(loaded: LoadedConfig, bands: int | None) -> LoadedConfig:
+    """The file's config shaded in ``bands`` bands, or in RGB for None."""
+    render = loaded.config.render.model_copy(update={"spectral": None})
+    if bands is not None:
+        render = loaded.config.render.model_validate(render.model_dump() | {"spectral": {"bands": bands}})
+    return LoadedConfig(loaded.config.model_copy(update={"render": render}), loaded.source, loaded.base_dir, loaded.lines)
+
+
+def rgb_against_spectral(loaded: LoadedConfig) -> tuple[SpectralDifference, np.ndarray]:
+    """The report and its per-pixel ΔE00 map (NaN off the objects)."""
+    from pipeline.compare import measure
+    from pipeline.reference import delta_e
+
+    spectral = loaded.config.render.spectral
+    bands = spectral.bands if spectral is not None else DEFAULT_BANDS
+    rgb_scene, spectral_scene = load(with_bands(loaded, None)), load(with_bands(loaded, bands))
+    rgb, rgb_ms, _ = measure(rgb_scene)
+    spec, spec_ms, _ = measure(spectral_scene)
+    de = delta_e(rgb[..., :3], spec[..., :3])
+    owner, labels = _object_index(rgb_scene, rgb)
+    de_map = np.full(de.shape, np.nan)
+    objects = []
+    for k, label in enumerate(labels):
+        mask = ndimage.binary_erosion(owner == k, iterations=2)
+        values = de[mask]
+        de_map[mask] = values
+        stats = (float(values.mean()), float(np.percentile(values, 95)), float(values.max())) if values.size else (0.0,) * 3
+        objects.append({"label": label, "pixels": int(values.size), "mean": stats[0], "p95": stats[1], "max": stats[2]})
+    return SpectralDifference(bands, objects, rgb_ms, spec_ms), de_map
+
+
+def _object_index(scene, image: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    """Which object each pixel shows, from the reference's ray cast, and the objects' labels;
+    where the reference has no geometry for an object, every pixel that is not background, as one."""
+    from pipeline.reference import render_reference
+
+    try:
+        return render_reference(scene, size=scene.size()).object_index, [obj.label for obj in scene.objects]
+    except NotImplementedError:
+        background = scene.config.render.background.pixel()
+        return np.where(np.any(image[..., :3] != background, axis=2), 0, -1), ["(all objects)"]
