@@ -1,4 +1,4 @@
-"""The ``shadepipe`` command: render, validate, schema, batch, sweep (SPEC §5).
+"""The ``shadepipe`` command: render, validate, schema, compare, batch, sweep (SPEC §5), lobe (§3b).
 
 Exit status: 0 ok, 2 invalid input (one line per problem: file, field path, what was
 expected), 1 internal error, 130 interrupted.
@@ -40,6 +40,26 @@ def _size(text: str) -> tuple[int, int]:
     return int(m[1]), int(m[2])
 
 
+def _incident(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not 0 <= value < 90:
+        raise argparse.ArgumentTypeError(f"expected degrees from the normal in [0, 90), got {text!r}")
+    return value
+
+
+def _step(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not (0.01 <= value <= 90 and abs(90 / value - round(90 / value)) < 1e-9):
+        raise argparse.ArgumentTypeError(f"expected degrees that divide 90 (e.g. 0.5, 1, 5), at least 0.01; got {text!r}")
+    return value
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="shadepipe", description="Render pipeline files with classic local illumination.")
     sub = p.add_subparsers(dest="command", required=True)
@@ -65,6 +85,22 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--set", action="append", required=True, metavar="PATH=V1,V2,...",
                    help="a field path as in error messages and its values (YAML), e.g. objects[0].material.shininess=8,32,128")
     _many_options(s)
+    lobe = sub.add_parser(
+        "lobe", help="plot an object's reflectance lobe: polar plot, 3D lobe, CSV",
+        description="The float64 R of an object's material for one light of E = 1 in the plane of incidence "
+        "(n = z, l = (sin θi, 0, cos θi), v = (-sin θo, 0, cos θo), θo in -90..90; the mirror direction is θo = θi). "
+        "Ambient light is left out. A colour by data uses its colormap's mid-range colour as C_d; a tangent or axis "
+        "from the mesh (u, v, curvature) is taken as x, the plane of incidence's axis.")
+    lobe.add_argument("file", help="pipeline file (YAML or JSON)")
+    lobe.add_argument("--object", metavar="NAME", help="the object's name, or objects[i] (default: the first object)")
+    lobe.add_argument("--incident", type=_incident, default=30.0, metavar="DEG",
+                      help="θi, the light's angle from the normal, in [0, 90) (default 30)")
+    lobe.add_argument("-o", "--output", required=True, metavar="PNG",
+                      help="the polar plot; the 3D lobe goes beside it with _3d added (lobe.png: lobe_3d.png)")
+    lobe.add_argument("--csv", metavar="CSV", help="also write theta_out_deg,r,g,b (linear), one row per θo")
+    lobe.add_argument("--step", type=_step, default=1.0, metavar="DEG", help="θo step of the plot and CSV; divides 90 (default 1)")
+    lobe.add_argument("--log", action="store_true", help="polar plot's radius in decades (4 below the peak; zeros at the centre)")
+    lobe.add_argument("--force", action="store_true", help="replace existing .png outputs that are not PNGs")
     return p
 
 
@@ -187,6 +223,12 @@ def _sweep(args) -> int:
     return sweep_command(args)
 
 
+def _lobe(args) -> int:
+    from pipeline.lobe_plots import lobe_command
+
+    return lobe_command(args)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run one command; its exit status. ``argv`` None means the process's own arguments."""
     args = _parser().parse_args(argv)
@@ -194,7 +236,7 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         return {"render": _render, "validate": _validate, "schema": _schema, "compare": _compare, "batch": _batch,
-                "sweep": _sweep}[args.command](args)
+                "sweep": _sweep, "lobe": _lobe}[args.command](args)
     except pipeline.PipelineError as exc:
         for problem in exc.problems:
             print(problem, file=sys.stderr)

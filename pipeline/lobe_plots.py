@@ -1,0 +1,190 @@
+"""``shadepipe lobe`` (SPEC §3b): a material's lobe as a polar plot, a 3D lobe and a CSV.
+
+The polar plot (matplotlib, Agg, imported only here) shows ``R(θo)`` per channel in the plane
+of incidence as seen along +y (x to the right, the normal up), so the light comes in on the
+right and its mirror direction lies on the left. The 3D lobe is a hemisphere of viewer
+directions, each pushed out to the largest channel of its ``R`` and coloured by ``R`` divided
+by that channel (its hue), rendered by shadepipe itself (lambert, a camera headlight and some
+ambient, so its shape reads); a disc marks the surface, an arrow the incoming light, a thin
+rod the mirror direction. :mod:`pipeline.lobe` computes the values.
+"""
+from __future__ import annotations
+
+import io
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from pipeline.cli import EXIT_INVALID, EXIT_OK
+from pipeline.errors import PipelineError, Problem
+from pipeline.lobe import assumptions, hemisphere, lobe, material_params, plane_direction, reflectance
+
+#: Decades below the peak that ``--log`` shows; smaller values (and zeros) sit at the centre.
+LOG_DECADES = 4
+LOBE3D_SIZE = (640, 480)
+CHANNELS = (("r", "tab:red", "-"), ("g", "tab:green", "--"), ("b", "tab:blue", ":"))
+
+
+def theta_grid(step_deg: float) -> np.ndarray:
+    """θo from −90 to 90 degrees every ``step_deg`` (which divides 90)."""
+    half = int(round(90 / step_deg))
+    return np.linspace(-90.0, 90.0, 2 * half + 1)
+
+
+def csv_text(theta_deg: np.ndarray, values: np.ndarray) -> str:
+    """``theta_out_deg,r,g,b`` and one row per θo; values as float64 round-trips them."""
+    rows = [f"{t:g},{r!r},{g!r},{b!r}" for t, (r, g, b) in zip(theta_deg.tolist(), values.tolist())]
+    return "\n".join(["theta_out_deg,r,g,b", *rows]) + "\n"
+
+
+def _log_radius(values: np.ndarray, peak: float) -> tuple[np.ndarray, int]:
+    """Decades above the floor ``10^bottom`` (``LOG_DECADES`` below the peak's decade), and ``bottom``."""
+    bottom = (math.ceil(math.log10(peak)) if peak > 0 else 0) - LOG_DECADES
+    return np.log10(np.maximum(values, 10.0**bottom)) - bottom, bottom
+
+
+def polar_png(theta_deg: np.ndarray, values: np.ndarray, incident_deg: float, title: str, log: bool = False) -> bytes:
+    """The polar plot of ``values`` ``(N, 3)`` over ``theta_deg`` as PNG bytes."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(7.5, 4.5), dpi=100)
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot(projection="polar")
+    ax.set_theta_zero_location("N")  # the normal up; θo > 0 (x < 0) to the left
+    ax.set_thetalim(-math.pi / 2, math.pi / 2)
+    peak = float(values.max())
+    if log:
+        radius, bottom = _log_radius(values, peak)
+        ax.set_rticks(range(LOG_DECADES + 1))
+        ax.set_yticklabels([f"1e{bottom + k}" for k in range(LOG_DECADES + 1)])
+    else:
+        radius = values
+    top = float(radius.max()) * 1.08 or 1.0
+    ax.set_rlim(0, top)
+    angles = np.radians(theta_deg)
+    for c, (name, color, style) in enumerate(CHANNELS):
+        ax.plot(angles, radius[:, c], color=color, linestyle=style, linewidth=1.8, label=name)
+    incident = math.radians(incident_deg)
+    ax.annotate("", xy=(-incident, 0.04 * top), xytext=(-incident, top),
+                arrowprops={"arrowstyle": "-|>", "mutation_scale": 18, "color": "orange", "lw": 2})
+    ax.plot([], [], color="orange", lw=2, label=f"incident θi = {incident_deg:g}°")
+    ax.plot([incident, incident], [0, top], color="gray", linestyle="-.", lw=1, label=f"mirror θo = {incident_deg:g}°")
+    scale = "log10 R (decades)" if log else "R (linear)"
+    ax.set_title(f"{title}\n{scale} against θo, degrees from n; the mirror side positive", fontsize=10)
+    ax.legend(loc="upper left", bbox_to_anchor=(0.9, 1.05), fontsize=8, frameon=False)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", bbox_inches="tight")
+    return buffer.getvalue()
+
+
+def lobe3d_image(material, incident_deg: float, size: tuple[int, int] = LOBE3D_SIZE) -> np.ndarray:
+    """The 3D lobe rendered off-screen by shadepipe, ``(H, W, 3)`` uint8."""
+    import pyvista as pv
+
+    import pipeline
+    from pipeline.colors import linear_to_srgb
+    from pipeline.scene import window_pixels
+    from pipeline.shaders.binding import compile_errors_raised
+
+    directions, faces, values = hemisphere(material, incident_deg)
+    radius = values.max(axis=1, keepdims=True)
+    hue = np.divide(values, radius, out=np.zeros_like(values), where=radius > 0)
+    mesh = pv.PolyData(directions * np.maximum(radius, 0.0), np.hstack([np.full((len(faces), 1), 3), faces]))
+    mesh.point_data["rgb"] = np.round(linear_to_srgb(np.clip(hue, 0, 1)) * 255).astype(np.uint8)
+    scale = float(radius.max()) or 1.0
+    l = plane_direction(incident_deg)
+    mirror = l * [-1.0, 1.0, 1.0]
+    arrow_end = float(reflectance(material_params(material), l, l[None]).max()) + 0.05 * scale  # just outside the lobe
+    pl = pv.Plotter(off_screen=True, window_size=size, lighting=None)
+    try:
+        pl.ren_win.SetMultiSamples(0)
+        pl.set_background("white")
+        shaded = {"lights": [{"type": "directional", "direction": [0, 0, -1], "frame": "camera", "intensity": 0.7}],
+                  "ambient": {"intensity": 0.3}}
+        pipeline.add_mesh(pl, mesh, {"model": "lambert", "ambient": 1.0}, two_sided=True, scalars="rgb", rgb=True, **shaded)
+        unlit = lambda color: {"model": "unlit", "color": color}  # noqa: E731
+        disc = pv.Disc(center=(0, 0, -0.002 * scale), inner=0, outer=1.25 * scale, c_res=72)
+        pipeline.add_mesh(pl, disc, unlit("lightgray"))
+        length = 1.5 * scale - arrow_end
+        pipeline.add_mesh(pl, pv.Arrow(start=1.5 * scale * l, direction=-l, scale=length, tip_length=0.08 * scale / length,
+                                       tip_radius=0.03 * scale / length, shaft_radius=0.012 * scale / length), unlit("orange"))
+        pipeline.add_mesh(pl, pv.Cylinder(center=0.7 * scale * mirror, direction=mirror, radius=0.008 * scale,
+                                          height=1.4 * scale), unlit("gray"))
+        pl.camera_position = [(0.45, -1.6, 0.9), (0, 0, 0.25 * scale), (0, 0, 1)]
+        pl.reset_camera()
+        pl.camera.zoom(1.3)
+        with compile_errors_raised():
+            pl.ren_win.Render()
+        return window_pixels(pl.ren_win)
+    finally:
+        pl.close()
+
+
+def _pick_object(loaded, name: str | None):
+    """The material of the object ``--object`` names (its name, or ``objects[i]``; the first when
+    None) and the object's label."""
+    objects = loaded.config.objects
+    labels = [obj.name or f"objects[{i}]" for i, obj in enumerate(objects)]
+    if name is None:
+        return objects[0].material, labels[0]
+    matches = [i for i, (obj, label) in enumerate(zip(objects, labels)) if name in (obj.name, label)]
+    if not matches:
+        message = f"no object named {name!r}; the file's objects: {', '.join(labels)}"
+        raise PipelineError([Problem(loaded.source, "--object", message)])
+    return objects[matches[0]].material, labels[matches[0]]
+
+
+def _csv_problem(path: Path, inputs: list[Path]) -> str | None:
+    """Why the CSV must not be written at ``path``, or None."""
+    if path.is_dir():
+        return "the output is a folder"
+    if any(i.exists() and path.exists() and i.samefile(path) for i in inputs):
+        return "the output is an input file; choose another name"
+    if not path.resolve().parent.is_dir():
+        return f"the output folder {path.resolve().parent} does not exist"
+    return None
+
+
+def lobe_command(args) -> int:
+    """``shadepipe lobe``: check every output, compute and draw everything, then write it all."""
+    from pipeline.config import load_config
+    from pipeline.png import output_problem, png_bytes, write_bytes
+
+    loaded = load_config(args.file)
+    material, label = _pick_object(loaded, args.object)
+    polar_path = Path(args.output)
+    lobe3d_path = polar_path.with_name(polar_path.stem + "_3d.png")
+    inputs = [Path(args.file)]
+    problems = [(f"-o {args.output}", output_problem(polar_path, inputs, args.force))]
+    if not problems[0][1]:
+        problems.append((f"-o {args.output} (its 3D lobe {lobe3d_path})", output_problem(lobe3d_path, inputs, args.force)))
+    if args.csv:
+        problems.append((f"--csv {args.csv}", _csv_problem(Path(args.csv), inputs + [polar_path, lobe3d_path])))
+    for where, problem in problems:
+        if problem:
+            print(f"{where}: {problem}", file=sys.stderr)
+            return EXIT_INVALID
+    theta = theta_grid(args.step)
+    values = lobe(material, args.incident, theta)
+    title = f"{Path(args.file).name}: {label} ({material.model}), θi = {args.incident:g}°"
+    outputs = {polar_path: polar_png(theta, values, args.incident, title, args.log),
+               lobe3d_path: png_bytes(lobe3d_image(material, args.incident))}
+    if args.csv:
+        outputs[Path(args.csv)] = csv_text(theta, values).encode()
+    try:
+        for path, data in outputs.items():
+            write_bytes(path, data)
+    except OSError as exc:
+        print(f"{path}: cannot write: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+    for note in assumptions(material):
+        print(f"note: {note}")
+    k = int(np.argmax(values.max(axis=1)))
+    peak = ", ".join(f"{c:.4g}" for c in values[k])
+    where = "for every θo" if np.all(values == values[0]) else f"at θo = {theta[k]:g}°"
+    print(f"{label} ({material.model}), θi = {args.incident:g}°: peak R = ({peak}) {where}")
+    print(f"wrote {', '.join(map(str, outputs))}")
+    return EXIT_OK
