@@ -83,7 +83,7 @@ def reflectance(params: StrictModel, l: np.ndarray, v: np.ndarray) -> np.ndarray
     model = get_model(params.model)
     needs = model.needs(params)
     v = np.asarray(v, dtype=np.float64)
-    rows = lambda a: np.broadcast_to(a, v.shape).copy()  # noqa: E731
+    rows = lambda a: np.broadcast_to(a, v.shape).copy()
     s = Surface(rows(NORMAL), np.zeros_like(v), v, Cd=rows(diffuse_rgb(params)) if "color" in needs else None,
                 t=rows(tangent_vector(params)) if "tangent" in needs else None)
     result = np.zeros_like(v)
@@ -130,7 +130,7 @@ def hemisphere(material: Mapping | StrictModel, incident_deg: float, step_deg: f
     φ = 0 at +x), the triangles ``(F, 3)`` joining them, and ``R`` ``(M, 3)`` there."""
     params = material_params(material)
     l = plane_direction(check_incident(incident_deg))
-    rings, count = int(round(90 / step_deg)), int(round(360 / step_deg))
+    rings, count = round(90 / step_deg), round(360 / step_deg)
     theta = np.repeat(np.arange(1, rings + 1) * (90 / rings), count)
     phi = np.radians(np.tile(np.arange(count) * (360 / count), rings))
     sin, _, cos = plane_direction(theta).T

@@ -24,12 +24,14 @@ from pipeline.lobe import assumptions, hemisphere, lobe, material_params, plane_
 #: Decades below the peak that ``--log`` shows; smaller values (and zeros) sit at the centre.
 LOG_DECADES = 4
 LOBE3D_SIZE = (640, 480)
+#: Where the 3D lobe is seen from: in front (−y), a little to the right and 29° above the surface.
+VIEW_FROM = np.array([0.45, -1.6, 0.9])
 CHANNELS = (("r", "tab:red", "-"), ("g", "tab:green", "--"), ("b", "tab:blue", ":"))
 
 
 def theta_grid(step_deg: float) -> np.ndarray:
     """θo from −90 to 90 degrees every ``step_deg`` (which divides 90)."""
-    half = int(round(90 / step_deg))
+    half = round(90 / step_deg)
     return np.linspace(-90.0, 90.0, 2 * half + 1)
 
 
@@ -101,19 +103,21 @@ def lobe3d_image(material, incident_deg: float, size: tuple[int, int] = LOBE3D_S
     pl = pv.Plotter(off_screen=True, window_size=size, lighting=None)
     try:
         pl.ren_win.SetMultiSamples(0)
-        pl.set_background("white")
+        pl.set_background("#3c4048")  # a white lobe (a metal's, a plastic's highlight) shows on it
         shaded = {"lights": [{"type": "directional", "direction": [0, 0, -1], "frame": "camera", "intensity": 0.7}],
                   "ambient": {"intensity": 0.3}}
-        pipeline.add_mesh(pl, mesh, {"model": "lambert", "ambient": 1.0}, two_sided=True, scalars="rgb", rgb=True, **shaded)
-        unlit = lambda color: {"model": "unlit", "color": color}  # noqa: E731
+        pipeline.add_mesh(pl, mesh, {"model": "lambert", "ambient": 1.0}, two_sided=True, scalars="rgb", rgb=True,
+                          edges={"silhouette": True, "color": "black"}, **shaded)
+        unlit = lambda color: {"model": "unlit", "color": color}
         disc = pv.Disc(center=(0, 0, -0.002 * scale), inner=0, outer=1.25 * scale, c_res=72)
-        pipeline.add_mesh(pl, disc, unlit("lightgray"))
+        pipeline.add_mesh(pl, disc, unlit("#8c8c8c"))
         length = 1.5 * scale - arrow_end
         pipeline.add_mesh(pl, pv.Arrow(start=1.5 * scale * l, direction=-l, scale=length, tip_length=0.08 * scale / length,
                                        tip_radius=0.03 * scale / length, shaft_radius=0.012 * scale / length), unlit("orange"))
         pipeline.add_mesh(pl, pv.Cylinder(center=0.7 * scale * mirror, direction=mirror, radius=0.008 * scale,
                                           height=1.4 * scale), unlit("gray"))
-        pl.camera_position = [(0.45, -1.6, 0.9), (0, 0, 0.25 * scale), (0, 0, 1)]
+        focus = np.array([0.0, 0.0, 0.25 * scale])
+        pl.camera_position = [focus + VIEW_FROM * scale, focus, (0, 0, 1)]  # x to the right, as the polar plot
         pl.reset_camera()
         pl.camera.zoom(1.3)
         with compile_errors_raised():

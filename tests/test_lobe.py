@@ -113,8 +113,8 @@ def test_ward_is_elongated_along_the_tangent():
     along_b = half_width(THETA, lobe(WARD | {"tangent": [0, 1, 0]}, 0, THETA)[:, 0])  # plane of incidence ∋ b
     assert along_t / along_b == pytest.approx(3.0, rel=0.05)
     # the same on the 3D lobe's hemisphere: along x (φ = 0) against along y (φ = 90°), 20° off the normal
-    dirs, faces, R = hemisphere(WARD | {"tangent": [1, 0, 0]}, 0.0)
-    at = lambda x, y: R[np.argmin(np.linalg.norm(dirs - [x, y, np.sqrt(1 - x * x - y * y)], axis=1)), 0]  # noqa: E731
+    dirs, _, R = hemisphere(WARD | {"tangent": [1, 0, 0]}, 0.0)
+    at = lambda x, y: R[np.argmin(np.linalg.norm(dirs - [x, y, np.sqrt(1 - x * x - y * y)], axis=1)), 0]
     s = np.sin(np.radians(20))
     assert at(s, 0) > 10 * at(0, s)
     assert at(s, 0) == pytest.approx(at(-s, 0), rel=RTOL) and at(0, s) == pytest.approx(at(0, -s), rel=RTOL)
@@ -226,21 +226,31 @@ def test_example_invocation_writes_both_pngs(scene, tmp_path):
         assert not_blank(read_png(tmp_path / name)), name
 
 
-def test_the_3d_lobe_shows_the_materials_colour(scene, tmp_path):
-    assert main(["lobe", str(scene), "-o", str(tmp_path / "lobe.png")]) == 0
+@pytest.mark.parametrize("material", [
+    "{model: blinn_phong, color: [0.8, 0.5, 0.2], shininess: 40}",  # peak R 1.4
+    "{model: blinn_phong, color: [0.8, 0.5, 0.2], metal: true, specular: 20, shininess: 40}",  # peak R 12.6
+])
+def test_the_3d_lobe_shows_the_materials_colour(tmp_path, material):
+    """Orange-hued pixels that are not the light's arrow: measured 11520 and 6605 of 640×480 (a
+    camera put below the surface by a large lobe, as once happened, showed none)."""
+    (tmp_path / "scene.yaml").write_text(f"objects:\n  - source: {{primitive: sphere}}\n    material: {material}\n")
+    assert main(["lobe", str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "lobe.png")]) == 0
     image = read_png(tmp_path / "lobe_3d.png").astype(int)
     assert image.shape == (480, 640, 3)
-    orange = (image[..., 0] > image[..., 1] + 40) & (image[..., 1] > image[..., 2] + 40)  # the lobe's hue (and the arrow)
-    assert orange.sum() > 5000
+    orange = (image[..., 0] > image[..., 1] + 40) & (image[..., 1] > image[..., 2] + 40)
+    arrow = np.abs(image - [255, 165, 0]).sum(axis=-1) < 6  # unlit "orange"
+    assert (orange & ~arrow).sum() > 4000
+
+
+NOT_REPLACED = "the output exists and is not a PNG; not replaced (use --force to replace it)"
 
 
 @pytest.mark.parametrize("extra, message", [
     (["--object", "nope"], "{scene} --object: no object named 'nope'; the file's objects: plastic, objects[1]"),
     (["-o", "{tmp}/lobe.jpg"], "-o {tmp}/lobe.jpg: the output must be a .png file, got 'lobe.jpg'"),
     (["-o", "{tmp}/missing/lobe.png"], "-o {tmp}/missing/lobe.png: the output folder {tmp}/missing does not exist"),
-    (["-o", "{tmp}/notes.png"], "-o {tmp}/notes.png: the output exists and is not a PNG; not replaced (use --force to replace it)"),
-    (["-o", "{tmp}/text.png"], "-o {tmp}/text.png (its 3D lobe {tmp}/text_3d.png): the output exists and is not a PNG; "
-                               "not replaced (use --force to replace it)"),
+    (["-o", "{tmp}/notes.png"], "-o {tmp}/notes.png: " + NOT_REPLACED),
+    (["-o", "{tmp}/text.png"], "-o {tmp}/text.png (its 3D lobe {tmp}/text_3d.png): " + NOT_REPLACED),
     (["--csv", "{tmp}"], "--csv {tmp}: the output is a folder"),
     (["--csv", "{scene}"], "--csv {scene}: the output is an input file; choose another name"),
 ])
@@ -260,7 +270,8 @@ def test_a_bad_pipeline_file_names_the_file_and_field(tmp_path, capsys):
     path = tmp_path / "bad.yaml"
     path.write_text("objects:\n  - source: {primitive: sphere}\n    material: {model: measured, file: nothing.binary}\n")
     assert main(["lobe", str(path), "-o", str(tmp_path / "lobe.png")]) == 2
-    assert capsys.readouterr().err == f"{path}:3 objects[0].material.file: measured BRDF file not found: {tmp_path}/nothing.binary\n"
+    missing = f"measured BRDF file not found: {tmp_path}/nothing.binary"
+    assert capsys.readouterr().err == f"{path}:3 objects[0].material.file: {missing}\n"
     assert main(["lobe", str(tmp_path / "none.yaml"), "-o", str(tmp_path / "lobe.png")]) == 2
     assert f"{tmp_path / 'none.yaml'}: " in capsys.readouterr().err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.yaml"]
