@@ -14,7 +14,7 @@ from pipeline.lighting import merl
 from pipeline.lobe import hemisphere, lobe
 from pipeline.png import PNG_SIGNATURE, read_png
 from tests._brdfs import lambert_table
-from tests.conftest import run_cli
+from tests.conftest import ROOT, run_cli
 
 #: Model code and the formulas here are both float64: measured differences are at most
 #: 4.5e-15 relative (operation order); 1e-12 leaves a wide margin and still fails a wrong term.
@@ -212,18 +212,35 @@ def test_the_csv_holds_the_lobe(scene, tmp_path, capsys):
 
 
 def not_blank(image: np.ndarray) -> bool:
-    return image.std() > 10 and len(np.unique(image.reshape(-1, 3), axis=0)) > 50
+    return image.std() > 10 and len(np.unique(image.reshape(-1, image.shape[-1]), axis=0)) > 50
 
 
-def test_example_invocation_writes_both_pngs(scene, tmp_path):
-    """The README's command line, as a user runs it."""
-    result = run_cli("lobe", scene, "--object", "objects[1]", "--incident", "45", "--log", "-o", "lobe.png", cwd=tmp_path)
+def test_example_invocation_writes_both_pngs(tmp_path):
+    """The README's command line, as a user runs it (the example's MERL table of Ward's steel)."""
+    result = run_cli("lobe", ROOT / "configs" / "measured_vs_analytic.yaml", "--incident", "45", "-o", "lobe.png",
+                     "--csv", "lobe.csv", cwd=tmp_path)
     assert result.returncode == 0 and result.stderr == ""
-    assert result.stdout.splitlines()[-1] == "wrote lobe.png, lobe_3d.png"
-    assert "for every θo" in result.stdout  # lambert: flat
+    assert result.stdout.splitlines() == ["measured (measured), θi = 45°: peak R = (6.87, 6.879, 6.897) at θo = 47°",
+                                          "wrote lobe.png, lobe_3d.png, lobe.csv"]
     for name in ("lobe.png", "lobe_3d.png"):
         assert (tmp_path / name).read_bytes().startswith(PNG_SIGNATURE)
         assert not_blank(read_png(tmp_path / name)), name
+
+
+def test_log_plot_of_a_flat_lobe_and_the_notes(tmp_path, capsys):
+    path = tmp_path / "scene.yaml"
+    path.write_text("objects:\n  - source: {primitive: sphere}\n    material: {model: lambert}\n"
+                    "  - name: brushed\n    source: {primitive: sphere}\n    material: {model: anisotropic, "
+                    "color: {array: elevation, cmap: viridis}, tangent: curvature}\n")
+    assert main(["lobe", str(path), "--object", "objects[0]", "--log", "-o", str(tmp_path / "flat.png")]) == 0
+    out = capsys.readouterr().out
+    assert "for every θo" in out and not_blank(read_png(tmp_path / "flat.png"))
+    assert main(["lobe", str(path), "--object", "brushed", "-o", str(tmp_path / "brushed.png")]) == 0
+    notes = [line for line in capsys.readouterr().out.splitlines() if line.startswith("note: ")]
+    assert notes == ["note: ambient light is left out: R is what one light of E = 1 gives",
+                     "note: C_d is the viridis colormap's mid-range colour (linear 0.01444, 0.2789, 0.2623): "
+                     "the object's colour follows its data",
+                     "note: the tangent is x, the plane of incidence's axis: the material's comes from a mesh"]
 
 
 @pytest.mark.parametrize("material", [
