@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import io
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -141,14 +142,17 @@ def _pick_object(loaded, name: str | None):
     return objects[matches[0]].material, labels[matches[0]]
 
 
-def _csv_problem(path: Path, inputs: list[Path]) -> str | None:
-    """Why the CSV must not be written at ``path``, or None."""
-    if path.is_dir():
+def _csv_problem(path: Path, inputs: list[Path], plots: list[Path]) -> str | None:
+    """Why the CSV must not be written at ``path`` (beside ``plots``), or None."""
+    target = Path(os.path.realpath(path))
+    if target.is_dir():
         return "the output is a folder"
-    if any(i.exists() and path.exists() and i.samefile(path) for i in inputs):
+    if any(i.exists() and target.exists() and i.samefile(target) for i in inputs):
         return "the output is an input file; choose another name"
-    if not path.resolve().parent.is_dir():
-        return f"the output folder {path.resolve().parent} does not exist"
+    if any(Path(os.path.realpath(p)) == target for p in plots):
+        return "the output is one of the plots; choose another name"
+    if not target.parent.is_dir():
+        return f"the output folder {target.parent} does not exist"
     return None
 
 
@@ -166,7 +170,7 @@ def lobe_command(args) -> int:
     if not problems[0][1]:
         problems.append((f"-o {args.output} (its 3D lobe {lobe3d_path})", output_problem(lobe3d_path, inputs, args.force)))
     if args.csv:
-        problems.append((f"--csv {args.csv}", _csv_problem(Path(args.csv), inputs + [polar_path, lobe3d_path])))
+        problems.append((f"--csv {args.csv}", _csv_problem(Path(args.csv), inputs, [polar_path, lobe3d_path])))
     for where, problem in problems:
         if problem:
             print(f"{where}: {problem}", file=sys.stderr)

@@ -270,6 +270,7 @@ NOT_REPLACED = "the output exists and is not a PNG; not replaced (use --force to
     (["-o", "{tmp}/text.png"], "-o {tmp}/text.png (its 3D lobe {tmp}/text_3d.png): " + NOT_REPLACED),
     (["--csv", "{tmp}"], "--csv {tmp}: the output is a folder"),
     (["--csv", "{scene}"], "--csv {scene}: the output is an input file; choose another name"),
+    (["--csv", "{tmp}/lobe_3d.png"], "--csv {tmp}/lobe_3d.png: the output is one of the plots; choose another name"),
 ])
 def test_bad_input_is_exit_2_and_nothing_is_written(scene, tmp_path, capsys, extra, message):
     (tmp_path / "notes.png").write_text("my notes")
