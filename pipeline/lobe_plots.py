@@ -77,7 +77,7 @@ def polar_png(theta_deg: np.ndarray, values: np.ndarray, incident_deg: float, ti
     ax.plot([incident, incident], [0, top], color="gray", linestyle="-.", lw=1, label=f"mirror θo = {incident_deg:g}°")
     scale = "log10 R (decades)" if log else "R (linear)"
     ax.set_title(f"{title}\n{scale} against θo, degrees from n; the mirror side positive", fontsize=10)
-    ax.legend(loc="upper left", bbox_to_anchor=(0.9, 1.05), fontsize=8, frameon=False)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.0, 0.9), fontsize=8, frameon=False)
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", bbox_inches="tight")
     return buffer.getvalue()
