@@ -63,7 +63,11 @@ def serve(read_fd: int, write_fd: int) -> None:
         if item is None:
             return
         index, task = item
-        outbox.send((index, run_task(task)))
+        outcome = run_task(task)
+        try:
+            outbox.send((index, outcome))
+        except BrokenPipeError:  # the parent went away (interrupted) while this one rendered
+            return
 
 
 class _Worker:
