@@ -4,9 +4,9 @@ number), and what each band costs.
     python benchmarks/spectral_bench.py colorchecker [--bands 31] [--sheet benchmarks/colorchecker_rgb_vs_spectral.png]
     python benchmarks/spectral_bench.py frames [--rounds 7] [--frames 10] [--band-counts 3 6 9 16 31 64 96]
 
-``colorchecker`` renders configs/colorchecker.yaml (the 24 ColorChecker N Ohta patches, lambert,
-lit head-on) under A, D65 and FL2 on the GPU, in RGB and in ``--bands`` bands, and prints per
-patch ΔE00 between the two renders and between each and colour-science's own 1 nm integral
+``colorchecker`` renders configs/colorchecker.yaml's 24 ColorChecker N Ohta patches (lambert),
+lit head-on by a directional light of A, D65 and FL2 on the GPU, in RGB and in ``--bands``
+bands, and prints per patch ΔE00 between the two renders and between each and colour-science's own 1 nm integral
 of the patch under the illuminant (the truth); it writes a contact sheet of the six charts.
 
 ``frames`` times steady frames of a 32,256-triangle sphere filling a 1920×1080 view (phong,
@@ -30,7 +30,7 @@ ILLUMINANTS = ("A", "D65", "FL2")
 
 
 def chart(config: dict, illuminant: str, bands: int | None) -> dict:
-    spec = dict(config, lights=[dict(config["lights"][0], color={"illuminant": illuminant})])
+    spec = dict(config, lights=[{"type": "directional", "direction": [0, 0, -1], "color": {"illuminant": illuminant}}])
     render = {k: v for k, v in config["render"].items() if k != "spectral"}
     spec["render"] = render | ({"spectral": {"bands": bands}} if bands else {})
     return spec

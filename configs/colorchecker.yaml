@@ -1,4 +1,4 @@
-# The 24 ColorChecker patches (N Ohta's reflectances) under fluorescent FL2, shaded in 31
+# The 24 ColorChecker patches (N Ohta's reflectances) under a fluorescent FL2 lamp, shaded in 31
 # bands. Remove render.spectral to see the RGB render: each patch then stands for its
 # sRGB colour under D65 and the lamp for its sRGB colour, and the two differ (benchmarks/
 # spectral_bench.py measures by how much, patch by patch, under A, D65 and FL2).
@@ -6,7 +6,7 @@ version: 1
 render: {size: [600, 400], background: '#202020', spectral: {bands: 31}}
 camera: {position: [0, 0, 10], focal_point: [0, 0, 0], projection: parallel, parallel_scale: 2.1}
 lights:
-  - {name: lamp, type: directional, direction: [0, 0, -1], color: {illuminant: FL2}}
+  - {name: lamp, type: point, position: [0, 0, 6], color: {illuminant: FL2}}
 objects:
   - name: dark_skin
     source: {primitive: plane, size: 0.95, resolution: 1}

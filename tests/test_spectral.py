@@ -44,7 +44,7 @@ def encode(linear_rgb) -> np.ndarray:
 
 def chart(illuminant: str, bands: int | None, size=(180, 120)) -> dict:
     spec = yaml.safe_load((ROOT / "configs" / "colorchecker.yaml").read_text())
-    spec["lights"][0]["color"] = {"illuminant": illuminant}
+    spec["lights"] = [{"type": "directional", "direction": [0, 0, -1], "color": {"illuminant": illuminant}}]  # head-on
     spec["render"] = {"size": list(size), "background": "black", **({"spectral": {"bands": bands}} if bands else {})}
     return spec
 
