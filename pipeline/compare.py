@@ -4,8 +4,10 @@ the time it costs, over interpolations and tessellations the user asks for (issu
 For each variant the report has, per object, CIEDE2000 mean / p95 / max over the object's
 interior pixels (a 2-pixel silhouette band excluded, as in the tests), the steady frame time
 (median of repeated renders of the built scene) and the first-frame time (building the
-actors, compiling the shaders, drawing once). The reference is the exact ray-cast of the
-primitives (all six); mesh files have none yet.
+actors, compiling the shaders, drawing once). Each object says which reference it was
+measured against (:data:`REFERENCES`): primitives are ray-cast exactly, so their figure includes
+the tessellation's error; mesh files and data sets are shaded from float G-buffers of their own
+mesh, so theirs is the shading's error on that mesh only.
 """
 from __future__ import annotations
 
@@ -19,11 +21,16 @@ import numpy as np
 from scipy import ndimage
 
 from pipeline.config import LoadedConfig
-from pipeline.errors import PipelineError
 from pipeline.scene import Scene, load, window_pixels
 
 #: Steady frames timed per variant (the median is reported).
 FRAMES = 10
+
+#: What each reference method measures, as the report states it.
+REFERENCES = {
+    "exact": "exact primitive, ray-cast in float64: the tessellation's error is part of the figure",
+    "gbuffer": "the object's own mesh, from float G-buffers: the tessellation's error is not part of the figure",
+}
 
 
 @dataclass
@@ -33,6 +40,8 @@ class ObjectError:
     mean: float
     p95: float
     max: float
+    reference: str  # a key of REFERENCES
+    reference_note: str
 
 
 @dataclass
@@ -85,11 +94,7 @@ def compare_variant(loaded: LoadedConfig, interpolation: str | None, resolution:
 
     scene = load(variant_config(loaded, interpolation, resolution))
     image, frame_ms, first_ms = measure(scene)
-    try:
-        ref = render_reference(scene, viewer="local")  # an infinite viewer's error shows against the local truth
-    except NotImplementedError as exc:
-        index = next(i for i, obj in enumerate(scene.objects) if _unsupported(obj))
-        raise PipelineError([scene.loaded.problem(("objects", index, "source"), f"compare: {exc}")]) from None
+    ref = render_reference(scene, viewer="local")  # an infinite viewer's error shows against the local truth
     de = delta_e(image[..., :3], ref.pixels)
     de_map = np.full(de.shape, np.nan)
     objects = []
@@ -98,14 +103,9 @@ def compare_variant(loaded: LoadedConfig, interpolation: str | None, resolution:
         values = de[mask]
         de_map[mask] = values
         stats = (float(values.mean()), float(np.percentile(values, 95)), float(values.max())) if values.size else (0.0,) * 3
-        objects.append(ObjectError(obj.label, int(values.size), *stats))
+        method = ref.methods[k]
+        objects.append(ObjectError(obj.label, int(values.size), *stats, method, REFERENCES[method]))
     return Variant(interpolation, resolution, objects, frame_ms, first_ms), de_map
-
-
-def _unsupported(obj) -> bool:
-    from pipeline.config import schema
-
-    return isinstance(obj.config.source, schema.MeshFile)
 
 
 def error_map_png(path: Path, de_map: np.ndarray, title: str) -> None:
@@ -154,10 +154,14 @@ def trade_plot_png(path: Path, variants: list[Variant]) -> None:
 
 
 def table(variants: list[Variant]) -> str:
-    rows = ["variant            object               mean     p95     max   frame ms  first ms"]
+    """The report as text: one row per variant and object, then what each reference used means."""
+    rows = ["variant            object               mean     p95     max   frame ms  first ms  reference"]
     for v in variants:
         for o in v.objects:
-            rows.append(f"{v.name:18s} {o.label[:20]:20s} {o.mean:6.3f} {o.p95:7.3f} {o.max:7.2f} {v.frame_ms:9.2f} {v.first_frame_ms:9.1f}")
+            rows.append(f"{v.name:18s} {o.label[:20]:20s} {o.mean:6.3f} {o.p95:7.3f} {o.max:7.2f} {v.frame_ms:9.2f} "
+                        f"{v.first_frame_ms:9.1f}  {o.reference}")
+    used = dict.fromkeys(o.reference for v in variants for o in v.objects)
+    rows += ["", "ΔE00 over interior pixels; reference:"] + [f"  {name}: {REFERENCES[name]}" for name in used]
     return "\n".join(rows)
 
 

@@ -1,6 +1,5 @@
 """``shadepipe compare``: the error a user's scene has against the float64 reference, and its cost."""
 import json
-import textwrap
 
 import pyvista as pv
 
@@ -24,7 +23,7 @@ def test_fine_sphere_small_error_coarse_sphere_large(tmp_path):
     report = {v["name"]: v for v in json.loads((tmp_path / "report.json").read_text())}
     assert set(report) == {"phong res 6", "phong res 128", "flat res 6", "flat res 128"}
     fine, coarse = report["phong res 128"]["objects"][0], report["phong res 6"]["objects"][0]
-    assert fine["label"] == "ball" and fine["pixels"] > 1500
+    assert fine["label"] == "ball" and fine["pixels"] > 1500 and fine["reference"] == "exact"
     assert fine["mean"] < 0.1 and coarse["mean"] > 2.0  # a 6-segment sphere is far from the sphere
     assert report["flat res 128"]["objects"][0]["mean"] > fine["mean"]  # flat costs accuracy at any tessellation
     for v in report.values():
@@ -35,15 +34,8 @@ def test_fine_sphere_small_error_coarse_sphere_large(tmp_path):
         assert image.n_points > 100 * 100
 
 
-def test_bad_files_and_sources_without_a_reference_exit_2(tmp_path):
+def test_bad_files_exit_2(tmp_path):
     (tmp_path / "bad.yaml").write_text("objects: [{source: {primitive: teapot}}]\n")
     bad = run_cli("compare", tmp_path / "bad.yaml", "-o", tmp_path)
     assert bad.returncode == 2 and "objects[0].source" in bad.stderr and "Traceback" not in bad.stderr
-    pv.Sphere().save(tmp_path / "ball.ply")
-    (tmp_path / "mesh.yaml").write_text(textwrap.dedent("""\
-        objects:
-          - source: {file: ball.ply}
-        """))
-    mesh = run_cli("compare", tmp_path / "mesh.yaml", "-o", tmp_path)
-    assert mesh.returncode == 2 and "mesh.yaml:2 objects[0].source: compare: the reference renderer has no exact" in mesh.stderr
     assert run_cli("compare", tmp_path / "bad.yaml", "--resolutions", "2").returncode == 2

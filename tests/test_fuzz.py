@@ -217,10 +217,7 @@ def test_any_pipeline_file(text):
 def _check_lit_where_the_reference_is(scene: Path, image: np.ndarray) -> None:
     """No black (NaN-driven) pixels inside an object where the float64 reference has light."""
     loaded = pipeline.load(scene)
-    try:
-        ref = render_reference(loaded)
-    except NotImplementedError:  # a primitive the reference has no exact form of
-        return
+    ref = render_reference(loaded)
     if ref.pixels.shape != image.shape:
         return
     lit = interior(ref.object_index >= 0, margin=2) & (ref.pixels.max(axis=2) >= 64)

@@ -3,6 +3,8 @@ renders imports it; ``compare`` and the tests do).
 
 - :mod:`pipeline.reference.raycast`: exact primitives ray-cast and shaded with each model's
   NumPy reference, and CIEDE2000 between images.
+- :mod:`pipeline.reference.gbuffer`: float G-buffers (position, normal, object, scalar) of the
+  meshes that have no exact form, which ``raycast`` shades the same way.
 - :mod:`pipeline.reference.mesh`: per-vertex (Gouraud) and per-face (flat) shading of the
   actual tessellation.
 """

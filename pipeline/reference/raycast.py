@@ -3,7 +3,8 @@
 Exact geometry and exact normals, the same camera rays as VTK's (pixel centres, vertical view
 angle), the same conventions (SPEC §2, §4). It renders what a finely tessellated GPU image
 converges to, so the two can be compared per pixel (CIEDE2000, :func:`delta_e`).
-Supported sources: every primitive (sphere, cube, plane, cylinder, cone, torus) under any object transform.
+Exact sources: every primitive (sphere, cube, plane, cylinder, cone, torus) under any object
+transform; every other object is shaded from float G-buffers of its own mesh (gbuffer.py).
 """
 from __future__ import annotations
 
@@ -17,8 +18,12 @@ from pipeline.colors import colour_science, encode_output
 from pipeline.config import schema
 from pipeline.lighting import get_model
 from pipeline.lighting.surface import Surface, unit
+from pipeline.reference.gbuffer import render_gbuffer
 from pipeline.shaders.compose import handed_lights
 from pipeline.scene import Scene, SceneObject
+
+#: Sources the ray-caster intersects exactly.
+PRIMITIVES = (schema.Sphere, schema.Cube, schema.Plane, schema.Cylinder, schema.Cone, schema.Torus)
 
 #: Intersections closer than this (relative to the ray parameter scale) are ignored.
 _T_MIN = 1e-9
@@ -34,6 +39,7 @@ class ReferenceImage:
     shaded: np.ndarray  # (H, W, 3) float64, before clamping and encoding (NaN on background)
     object_index: np.ndarray  # (H, W) int, -1 for background
     points: np.ndarray  # (H, W, 3) world-space hit points (NaN on background)
+    methods: list[str]  # per object: "exact" (ray-cast primitive) or "gbuffer" (its mesh, see gbuffer.py)
 
 
 def camera_rays(cam: Camera, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
@@ -308,18 +314,42 @@ def shade(scene: Scene, obj: SceneObject, s: Surface, cam: Camera) -> np.ndarray
     return np.broadcast_to(result, s.n.shape).copy()
 
 
+def has_exact(obj: SceneObject) -> bool:
+    """Whether ``obj`` is a primitive whose surface and direction field the ray-caster knows exactly."""
+    if not isinstance(obj.config.source, PRIMITIVES):
+        return False
+    try:
+        exact_tangents(obj, np.zeros((1, 3)), np.array([[0.0, 0.0, 1.0]]))
+    except NotImplementedError:
+        return False
+    return True
+
+
 def render_reference(scene: Scene, size: tuple[int, int] | None = None, viewer: str | None = None) -> ReferenceImage:
-    """Ray-cast ``scene`` in float64 at ``size`` (default: the scene's), with the scene's viewer
-    model unless ``viewer`` says otherwise (``local`` is the truth an infinite viewer approximates)."""
+    """Render ``scene`` in float64 at ``size`` (default: the scene's), with the scene's viewer
+    model unless ``viewer`` says otherwise (``local`` is the truth an infinite viewer approximates).
+
+    Primitives are ray-cast exactly; other objects (mesh files, data sets, a direction field
+    known only on the mesh) come from float G-buffers of their meshes
+    (:mod:`pipeline.reference.gbuffer`); the nearer surface along each ray wins."""
     viewer = viewer or scene.config.camera.viewer
     w, h = scene.size(size)
     cam = scene.camera((w, h))
     origins, dirs = camera_rays(cam, w, h)
+    methods = ["exact" if has_exact(obj) else "gbuffer" for obj in scene.objects]
+    buffered = [obj for obj, m in zip(scene.objects, methods) if m == "gbuffer"]
+    gb = render_gbuffer(scene, buffered, (w, h)) if buffered else None
     best_t = np.full(len(dirs), np.inf)
     best_obj = np.full(len(dirs), -1)
     normals = np.zeros_like(dirs)
     for k, obj in enumerate(scene.objects):
-        t, n = intersect(obj, origins, dirs)
+        if methods[k] == "exact":
+            t, n = intersect(obj, origins, dirs)
+        else:
+            on = gb.object_index.reshape(-1) == obj.index
+            points = gb.points.reshape(-1, 3)
+            t = np.where(on, np.einsum("ij,ij->i", np.where(on[:, None], points, 0.0) - origins, dirs), np.inf)
+            n = gb.normals.reshape(-1, 3)
         closer = t < best_t
         best_t[closer], best_obj[closer], normals[closer] = t[closer], k, n[closer]
     shaded = np.full_like(dirs, np.nan)
@@ -328,18 +358,27 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None, viewer: 
         sel = best_obj == k
         if not sel.any():
             continue
-        p = origins[sel] + best_t[sel, None] * dirs[sel]
+        tangents, values = None, None
+        if methods[k] == "exact":
+            p = origins[sel] + best_t[sel, None] * dirs[sel]
+        else:
+            p = gb.points.reshape(-1, 3)[sel]
+            tangents = None if gb.tangents is None else gb.tangents.reshape(-1, 3)[sel]
+            values = None if gb.scalars is None else gb.scalars.reshape(-1)[sel]
         points[sel] = p
         v = -dirs[sel] if viewer == "local" else np.broadcast_to(cam.view_matrix()[2, :3], p.shape).copy()
         n = normals[sel]
         if obj.config.two_sided:
             n = np.where(np.einsum("ij,ij->i", n, v)[:, None] < 0, -n, n)
-        shaded[sel] = shade(scene, obj, surface(obj, scene.color_space, p, n, v, exact_tangents(obj, p, n)), cam)
+        if methods[k] == "exact" or "Tangent" not in obj.mesh.point_data:  # a constant vector field, or none
+            tangents = exact_tangents(obj, p, n)
+        shaded[sel] = shade(scene, obj, surface(obj, scene.color_space, p, n, v, tangents, values), cam)
     pixels = np.empty((len(dirs), 3), dtype=np.uint8)
     pixels[:] = scene.config.render.background.pixel()
     hit = best_obj >= 0
     pixels[hit] = encode_output(shaded[hit], scene.color_space)
-    return ReferenceImage(pixels.reshape(h, w, 3), shaded.reshape(h, w, 3), best_obj.reshape(h, w), points.reshape(h, w, 3))
+    return ReferenceImage(pixels.reshape(h, w, 3), shaded.reshape(h, w, 3), best_obj.reshape(h, w),
+                          points.reshape(h, w, 3), methods)
 
 
 def delta_e(a: np.ndarray, b: np.ndarray) -> np.ndarray:
