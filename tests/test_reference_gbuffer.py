@@ -183,3 +183,13 @@ def test_rendering_does_not_load_the_reference():
             "print(sorted(m for m in sys.modules if m.startswith('pipeline.reference')))\n")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=cli_env(), timeout=120)
     assert result.returncode == 0 and result.stdout.strip() == "[]", result.stdout + result.stderr
+
+
+def test_which_objects_are_exact():
+    """Primitives are ray-cast unless a filter reshaped them or their direction field is known only on the mesh."""
+    def obj(**extra):
+        return {"source": {"primitive": "sphere", "resolution": 16}, **extra}
+    scene = pipeline.load({"lights": LIGHTS, "objects": [
+        obj(), obj(filters=[{"smooth": {"iterations": 5}}]),
+        obj(material={"model": "anisotropic", "tangent": [1, 0, 0]}), obj(material={"model": "anisotropic", "tangent": "curvature"})]})
+    assert [raycast.has_exact(o) for o in scene.objects] == [True, False, True, False]

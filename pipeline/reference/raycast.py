@@ -24,6 +24,8 @@ from pipeline.scene import Scene, SceneObject
 
 #: Sources the ray-caster intersects exactly.
 PRIMITIVES = (schema.Sphere, schema.Cube, schema.Plane, schema.Cylinder, schema.Cone, schema.Torus)
+#: Filters after which a primitive's mesh is no longer that primitive's surface (moved or cut).
+SHAPE_FILTERS = ("contour", "threshold", "smooth")
 
 #: Intersections closer than this (relative to the ray parameter scale) are ignored.
 _T_MIN = 1e-9
@@ -315,8 +317,9 @@ def shade(scene: Scene, obj: SceneObject, s: Surface, cam: Camera) -> np.ndarray
 
 
 def has_exact(obj: SceneObject) -> bool:
-    """Whether ``obj`` is a primitive whose surface and direction field the ray-caster knows exactly."""
-    if not isinstance(obj.config.source, PRIMITIVES):
+    """Whether ``obj`` is a primitive, not reshaped by its filters, whose surface and direction
+    field the ray-caster knows exactly."""
+    if not isinstance(obj.config.source, PRIMITIVES) or any(step.name in SHAPE_FILTERS for step in obj.config.filters):
         return False
     try:
         exact_tangents(obj, np.zeros((1, 3)), np.array([[0.0, 0.0, 1.0]]))
