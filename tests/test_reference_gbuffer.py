@@ -148,22 +148,27 @@ def test_mixed_scene_primitive_exact_mesh_from_gbuffer_nearer_wins(ball):
     assert (behind & (ref.object_index == 1)).sum() > 1000
 
 
-@pytest.mark.parametrize("where", ["point", "cell"])
-def test_colour_by_data_on_a_mesh(tmp_path, where):
-    """A point array interpolated across faces, a cell array one colour per face, both through
-    viridis. Measured mean ΔE00 1e-5 (point) and 2e-5 (cell), no pixel above 1."""
-    mesh = pv.Sphere(radius=1, theta_resolution=80, phi_resolution=80)
-    if where == "point":
-        mesh.point_data["value"] = mesh.points[:, 0] + mesh.points[:, 1] ** 2
-    else:
-        mesh.cell_data["value"] = np.arange(mesh.n_cells) % 7
-    mesh.save(tmp_path / "data.vtp")
-    color = {"array": "value", "cmap": "viridis"}
-    scene = _scene({"file": str(tmp_path / "data.vtp")}, {"model": "phong", "color": color, "specular": 0.3})
+def test_colour_by_data_on_meshes(tmp_path):
+    """A point array interpolated across faces and a cell array one colour per face, through
+    viridis, in one scene (one G-buffer). Measured: every interior pixel equal (mean, max 0.0);
+    each alone, with the camera farther, mean 1e-5 and 2e-5, no pixel above 1."""
+    mesh = pv.Sphere(radius=0.6, theta_resolution=80, phi_resolution=80)
+    mesh.point_data["value"] = mesh.points[:, 0] + mesh.points[:, 1] ** 2
+    mesh.save(tmp_path / "point.vtp")
+    mesh.clear_data()
+    mesh.cell_data["value"] = np.arange(mesh.n_cells) % 7
+    mesh.save(tmp_path / "cell.vtp")
+    material = {"model": "phong", "color": {"array": "value", "cmap": "viridis"}, "specular": 0.3}
+    scene = pipeline.load({
+        "render": {"size": list(SIZE), "background": "black"}, "lights": LIGHTS,
+        "camera": {"position": [0, 0, 4.5], "focal_point": [0, 0, 0]},
+        "objects": [{"source": {"file": str(tmp_path / f"{where}.vtp")}, "material": material,
+                     "transform": {"translate": [x, 0, 0]}} for where, x in (("point", -0.7), ("cell", 0.7))]})
     ref = render_reference(scene)
-    mask = interior(ref.object_index == 0)
-    de = delta_e(scene.render(), ref.pixels)[mask]
-    assert de.mean() < REFERENCE_MEAN and de.max() < REFERENCE_P99
+    de = delta_e(scene.render(), ref.pixels)
+    for k in (0, 1):
+        mask = interior(ref.object_index == k)
+        assert mask.sum() > 3000 and de[mask].mean() < REFERENCE_MEAN and de[mask].max() < REFERENCE_P99, (k, de[mask].mean())
 
 
 def test_mesh_only_scene_through_the_cli(tmp_path, ball):
@@ -193,3 +198,22 @@ def test_which_objects_are_exact():
         obj(), obj(filters=[{"smooth": {"iterations": 5}}]),
         obj(material={"model": "anisotropic", "tangent": [1, 0, 0]}), obj(material={"model": "anisotropic", "tangent": "curvature"})]})
     assert [raycast.has_exact(o) for o in scene.objects] == [True, False, True, False]
+
+
+def test_two_meshes_in_parallel_projection(ball):
+    """Depth between two G-buffer objects is the GL's; rays are parallel. Measured: mean and max 0.0
+    for both (before the meshes were drawn as one actor, the front one read the other's values:
+    mean 6.7)."""
+    scene = pipeline.load({
+        "render": {"size": list(SIZE), "background": "black"},
+        "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0], "projection": "parallel", "parallel_scale": 1.6},
+        "lights": LIGHTS,
+        "objects": [{"source": {"file": str(ball)}, "material": {"model": "blinn_phong", "color": "tan"}},
+                    {"source": {"file": str(ball)}, "transform": {"scale": [0.5, 0.5, 0.5], "translate": [0.6, 0.3, 1]},
+                     "material": {"model": "lambert", "color": "steelblue"}}]})
+    ref = render_reference(scene)
+    assert ref.methods == ["gbuffer", "gbuffer"]
+    de = delta_e(scene.render(), ref.pixels)
+    for k in (0, 1):
+        mask = interior(ref.object_index == k)
+        assert mask.sum() > 1500 and de[mask].mean() < 0.01 and de[mask].max() < 1.0

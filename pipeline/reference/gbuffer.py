@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 from vtkmodules.vtkRenderingOpenGL2 import vtkCameraPass, vtkRenderPassCollection, vtkSequencePass, vtkValuePass
 
@@ -67,7 +68,7 @@ def _buffer_mesh(obj: SceneObject, mesh: pv.PolyData, with_scalars: bool, with_t
         point = cmap is not None and cmap.array in mesh.point_data
         values = scalars(np.asarray(mesh.point_data[cmap.array]), cmap.component) if point else np.zeros(mesh.n_points)
         out.point_data["gb_s"] = values.astype(np.float32)
-        out.cell_data["gb_cell"] = np.arange(mesh.n_cells, dtype=np.float32)
+        out.cell_data["gb_cell"] = np.arange(mesh.n_cells, dtype=np.float32)  # exact below 2**24 cells
     if with_tangents:
         tangent = mesh.point_data["Tangent"] if "Tangent" in mesh.point_data else np.zeros((mesh.n_points, 3))
         out.point_data["gb_t"] = np.asarray(tangent, dtype=np.float32)
@@ -75,7 +76,8 @@ def _buffer_mesh(obj: SceneObject, mesh: pv.PolyData, with_scalars: bool, with_t
 
 
 def render_gbuffer(scene: Scene, objects: list[SceneObject], size: tuple[int, int]) -> GBuffer:
-    """Draw ``objects``' meshes (only these; depth among them by the GL) with the scene's camera at ``size``."""
+    """Draw ``objects``' meshes (only these; depth among them by the GL's depth test) with the
+    scene's camera at ``size``."""
     w, h = size
     with_scalars = any(obj.color_map is not None for obj in objects)
     with_tangents = any("tangent" in get_model(obj.config.material.model).needs(obj.config.material) for obj in objects)
@@ -84,13 +86,18 @@ def render_gbuffer(scene: Scene, objects: list[SceneObject], size: tuple[int, in
     pl = pv.Plotter(off_screen=True, window_size=(w, h), lighting=None)
     try:
         pl.ren_win.SetMultiSamples(0)  # one sample per pixel centre, as the rays
+        # One actor for all: vtkValuePass keeps one value buffer, so a second actor would be
+        # drawn with the first one's values (measured: its object index read 0).
+        append = vtkAppendPolyData()
         for mesh in meshes:
-            mapper = vtkPolyDataMapper()  # not PyVista's vtkDataSetMapper: the value pass reads zeros through it
-            mapper.SetInputData(mesh)
-            actor = vtkActor()
-            actor.SetMapper(mapper)
-            pl.renderer.AddActor(actor)
-        Scene._set_camera(pl, scene.camera((w, h)))
+            append.AddInputData(mesh)
+        append.Update()
+        mapper = vtkPolyDataMapper()  # not PyVista's vtkDataSetMapper: the value pass reads zeros through it
+        mapper.SetInputData(append.GetOutput())
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        pl.renderer.AddActor(actor)
+        Scene._set_camera(pl, scene.camera((w, h)))  # the scene's own camera setter: the same view as its render
         value = vtkValuePass()
         passes = vtkRenderPassCollection()
         passes.AddItem(value)
@@ -110,9 +117,7 @@ def render_gbuffer(scene: Scene, objects: list[SceneObject], size: tuple[int, in
         def vector(name: str) -> np.ndarray:
             return np.stack([draw(name, c) for c in range(3)], axis=-1)
 
-        index = draw("gb_obj")
-        hit = np.isfinite(index)
-        object_index = np.where(hit, np.rint(np.where(hit, index, -1)), -1).astype(int)
+        object_index = np.rint(np.nan_to_num(draw("gb_obj"), nan=-1.0)).astype(int)  # NaN where nothing is drawn
         points, normals = vector("gb_p"), vector("gb_n")
         length = np.linalg.norm(normals, axis=-1, keepdims=True)
         normals = np.where(length > 0, normals / np.where(length > 0, length, 1.0), 0.0)
