@@ -6,7 +6,8 @@ Each mutation is a (file, text, replacement, what it breaks) in the spirit of a 
 transformed by the wrong matrix. The copy is made with ``git worktree`` (committed code
 only); the accuracy tests run there with ``PYTHONPATH`` pointing at it.
 
-Run: ``python3 benchmarks/mutations.py [--tests tests/test_x.py ...]`` (about a minute a mutation).
+Run: ``python3 benchmarks/mutations.py [--tests tests/test_x.py ...] [--match TEXT]`` (about a
+minute a mutation).
 """
 from __future__ import annotations
 
@@ -41,9 +42,12 @@ MUTATIONS = [
      "colormap colours 2 % bright"),
     ("pipeline/colormap.py", "np.floor((np.nan_to_num(s, nan=lo) - lo) / (hi - lo) * n)",
      "np.rint((np.nan_to_num(s, nan=lo) - lo) / (hi - lo) * n)", "colormap entry rounded instead of floored (reference)"),
+    ("pipeline/reference/gbuffer.py", ".reshape(h, w)[::-1]", ".reshape(h, w)", "G-buffer rows read top-down (not flipped)"),
+    ("pipeline/reference/gbuffer.py", "normals / np.where(length > 0, length, 1.0)", "0.98 * normals / np.where(length > 0, length, 1.0)",
+     "G-buffer normals 2 % short"),
 ]
 TESTS = ["tests/test_hand_values.py", "tests/test_lighting_reference.py", "tests/test_models_gpu.py",
-         "tests/test_models_hand_values.py", "tests/test_colormap.py", "tests/test_vtk_peer.py"]
+         "tests/test_models_hand_values.py", "tests/test_colormap.py", "tests/test_vtk_peer.py", "tests/test_reference_gbuffer.py"]
 
 
 def run(mutation, tests: list[str]) -> tuple[bool, str]:
@@ -70,10 +74,11 @@ def run(mutation, tests: list[str]) -> tuple[bool, str]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tests", nargs="+", default=TESTS)
+    parser.add_argument("--match", default="", help="only the mutations whose description contains this")
     args = parser.parse_args()
     missed = 0
     print("| mutation | caught | first failing test |\n|---|---|---|")
-    for mutation in MUTATIONS:
+    for mutation in (m for m in MUTATIONS if args.match in m[3]):
         caught, detail = run(mutation, args.tests)
         missed += not caught
         print(f"| {mutation[3]} | {'yes' if caught else 'NO'} | {detail} |", flush=True)
