@@ -6,7 +6,8 @@ Each mutation is a (file, text, replacement, what it breaks) in the spirit of a 
 transformed by the wrong matrix. The copy is made with ``git worktree`` (committed code
 only); the accuracy tests run there with ``PYTHONPATH`` pointing at it.
 
-Run: ``python3 benchmarks/mutations.py [--tests tests/test_x.py ...] [--match TEXT]`` (about a minute a mutation).
+Run: ``python3 benchmarks/mutations.py [--tests tests/test_x.py ...] [--match TEXT]`` (about a
+minute a mutation).
 """
 from __future__ import annotations
 
@@ -51,9 +52,13 @@ MUTATIONS = [
      'code += f"  for (sp_g = 0; sp_g < {groups - 1}; ++sp_g) {{\\n"', "spectral: the band loop stops a group early (GPU)"),
     ("pipeline/reference/raycast.py", "        return group.uplift(rgb)\n", "        return group.uplift(rgb[:, ::-1])\n",
      "spectral: a colormap's colour uplifted with its channels swapped (reference)"),
+    ("pipeline/reference/gbuffer.py", ".reshape(h, w)[::-1]", ".reshape(h, w)", "G-buffer rows read top-down (not flipped)"),
+    ("pipeline/reference/gbuffer.py", "normals / np.where(length > 0, length, 1.0)", "0.98 * normals / np.where(length > 0, length, 1.0)",
+     "G-buffer normals 2 % short"),
 ]
 TESTS = ["tests/test_hand_values.py", "tests/test_lighting_reference.py", "tests/test_models_gpu.py",
-         "tests/test_models_hand_values.py", "tests/test_colormap.py", "tests/test_vtk_peer.py", "tests/test_spectral.py"]
+         "tests/test_models_hand_values.py", "tests/test_colormap.py", "tests/test_vtk_peer.py", "tests/test_spectral.py",
+         "tests/test_reference_gbuffer.py"]
 
 
 def run(mutation, tests: list[str]) -> tuple[bool, str]:
