@@ -77,10 +77,10 @@ def rgb_against_spectral(loaded: LoadedConfig) -> tuple[SpectralDifference, np.n
     rgb, rgb_ms, _ = measure(rgb_scene)
     spec, spec_ms, _ = measure(spectral_scene)
     de = delta_e(rgb[..., :3], spec[..., :3])
-    owner, labels = _object_index(rgb_scene, rgb)
+    owner = _object_index(rgb_scene)
     de_map = np.full(de.shape, np.nan)
     objects = []
-    for k, label in enumerate(labels):
+    for k, label in enumerate(obj.label for obj in rgb_scene.objects):
         mask = ndimage.binary_erosion(owner == k, iterations=2)
         values = de[mask]
         de_map[mask] = values
@@ -89,13 +89,8 @@ def rgb_against_spectral(loaded: LoadedConfig) -> tuple[SpectralDifference, np.n
     return SpectralDifference(bands, objects, rgb_ms, spec_ms), de_map
 
 
-def _object_index(scene, image: np.ndarray) -> tuple[np.ndarray, list[str]]:
-    """Which object each pixel shows, from the reference's ray cast, and the objects' labels;
-    where the reference has no geometry for an object, every pixel that is not background, as one."""
+def _object_index(scene) -> np.ndarray:
+    """Which object each pixel shows (the reference's ray cast or G-buffer), -1 for none."""
     from pipeline.reference import render_reference
 
-    try:
-        return render_reference(scene, size=scene.size()).object_index, [obj.label for obj in scene.objects]
-    except NotImplementedError:
-        background = scene.config.render.background.pixel()
-        return np.where(np.any(image[..., :3] != background, axis=2), 0, -1), ["(all objects)"]
+    return render_reference(scene).object_index
