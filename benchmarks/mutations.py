@@ -20,7 +20,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 MUTATIONS = [
-    ("pipeline/lighting/lambert.py", "return L.E * sp_kd * s.Cd", "return 1.02 * L.E * sp_kd * s.Cd", "k_d 2 % high on the GPU"),
+    ("pipeline/lighting/lambert.py", 'DIFFUSE_COLOR_GLSL = "sp_kd * s.Cd"', 'DIFFUSE_COLOR_GLSL = "1.02 * sp_kd * s.Cd"',
+     "k_d 2 % high on the GPU"),
     ("pipeline/lighting/lambert.py", "return L.E * params.diffuse * s.Cd", "return 1.02 * L.E * params.diffuse * s.Cd",
      "k_d 2 % high in the float64 reference"),
     ("pipeline/lights/base.py", 'self.intensity * self.color.values(color_space)', 'self.intensity * self.color.values("display")',

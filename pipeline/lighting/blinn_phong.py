@@ -16,11 +16,12 @@ from pipeline.lighting.specular import SpecularModel, SpecularParams
 
 
 # l + v vanishes only for a light exactly opposite the viewer; there n·h is taken as 0.
+# n·(l + v) = n·l + n·v: n·l is the diffuse term's and n·v the same for every light, so the
+# compiler shares both.
 BLINN_LOBE_GLSL = """\
 float sp_lobe(vec3 n, vec3 l, vec3 v) {
-  vec3 h = l + v;
-  float len_h = length(h);
-  return len_h > 0.0 ? dot(n, h) / len_h : 0.0;
+  float len_h = length(l + v);
+  return len_h > 0.0 ? (dot(n, l) + dot(n, v)) / len_h : 0.0;
 }
 """
 

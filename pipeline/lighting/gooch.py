@@ -28,7 +28,7 @@ from pipeline.colormap import DiffuseColor
 from pipeline.config.types import MAX_MAGNITUDE, ColorField, StrictModel
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.blinn_phong import BLINN_LOBE_GLSL, blinn_lobe
-from pipeline.lighting.specular import reference_specular, specular_glsl, specular_uniforms
+from pipeline.lighting.specular import reference_specular, specular_color_glsl, specular_glsl, specular_uniforms
 from pipeline.lighting.surface import LightSample, Surface, dot
 from pipeline.lighting.unlit import WHITE
 
@@ -84,8 +84,10 @@ class Gooch(LightingModel):
         if params.specular == 0:
             return TONE_GLSL + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_tone(s.Cd, dot(s.n, L.l)); }\n"
         return (
-            TONE_GLSL + BLINN_LOBE_GLSL + specular_glsl(metal=False)
-            + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_tone(s.Cd, dot(s.n, L.l)) + sp_specular(s, L); }\n"
+            TONE_GLSL + BLINN_LOBE_GLSL + specular_glsl()
+            + "vec3 sp_light(sp_Surface s, sp_LightSample L) {\n"
+            + f"  return sp_tone(s.Cd, dot(s.n, L.l)) + L.E * ({specular_color_glsl(metal=False)}) * sp_specular(s, L);\n"
+            + "}\n"
         )
 
     def uniforms(self, params: GoochParams, color_space: str) -> dict:

@@ -26,8 +26,15 @@ from pipeline.lighting.unlit import WHITE
 
 #: GLSL of the ambient term; ``sp_ambient`` is the scene's ambient colour × intensity.
 AMBIENT_GLSL = "vec3 sp_base(sp_Surface s) { return sp_ka * s.Cd * sp_ambient; }\n"
-#: GLSL of the diffuse term of one light (max(n·l, 0): no light from behind the surface).
-DIFFUSE_GLSL = "vec3 sp_diffuse(sp_Surface s, sp_LightSample L) { return L.E * sp_kd * s.Cd * max(dot(s.n, L.l), 0.0); }\n"
+#: GLSL of the diffuse weight of one light, max(n·l, 0): no light from behind the surface.
+DIFFUSE_GLSL = "float sp_diffuse(sp_Surface s, sp_LightSample L) { return max(dot(s.n, L.l), 0.0); }\n"
+#: ``k_d · C_d``, the colour every light's diffuse weight scales: written alike in each light's
+#: term (grouped, not ``L.E * k_d * C_d * …`` left to right), the product is one expression
+#: the compiler computes once per fragment instead of once per light, as VTK multiplies its
+#: summed lights by the material colour once.
+DIFFUSE_COLOR_GLSL = "sp_kd * s.Cd"
+#: GLSL of what one light adds to a Lambert surface.
+LAMBERT_LIGHT_GLSL = f"vec3 sp_light(sp_Surface s, sp_LightSample L) {{ return L.E * (({DIFFUSE_COLOR_GLSL}) * sp_diffuse(s, L)); }}\n"
 
 
 class LambertParams(StrictModel):
@@ -68,7 +75,7 @@ class Lambert(LightingModel):
         return (
             ambient_glsl(params, ambient_on)
             + DIFFUSE_GLSL
-            + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_diffuse(s, L); }\n"
+            + LAMBERT_LIGHT_GLSL
         )
 
     def uniforms(self, params: LambertParams, color_space: str) -> dict:

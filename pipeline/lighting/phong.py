@@ -22,7 +22,9 @@ class PhongParams(SpecularParams):
 class Phong(SpecularModel):
     name = "phong"
     Params = PhongParams
-    LOBE_GLSL = "float sp_lobe(vec3 n, vec3 l, vec3 v) { return dot(2.0 * dot(n, l) * n - l, v); }\n"
+    # r·v = (2(n·l)n − l)·v = 2(n·l)(n·v) − l·v: n·l is the diffuse term's and n·v the same for
+    # every light, so the compiler shares them and a light costs one dot product here, not two.
+    LOBE_GLSL = "float sp_lobe(vec3 n, vec3 l, vec3 v) { return 2.0 * dot(n, l) * dot(n, v) - dot(l, v); }\n"
 
     @staticmethod
     def lobe(n, l, v):

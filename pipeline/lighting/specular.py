@@ -16,7 +16,9 @@ from pydantic import Field, model_validator
 from pipeline.config.types import MAX_MAGNITUDE, ColorField
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.lambert import (
+    DIFFUSE_COLOR_GLSL,
     DIFFUSE_GLSL,
+    LAMBERT_LIGHT_GLSL,
     LambertParams,
     ambient_glsl,
     diffuse_uniforms,
@@ -31,15 +33,21 @@ from pipeline.shaders.snippets import SAFE_POW_GLSL
 Lobe = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 
 
-def specular_glsl(metal: bool) -> str:
-    """GLSL of ``sp_specular(s, L)`` around ``float sp_lobe(n, l, v)``; a metal's C_s is the surface colour."""
-    color = "s.Cd" if metal else "sp_Cs"
-    return SAFE_POW_GLSL + f"""\
-vec3 sp_specular(sp_Surface s, sp_LightSample L) {{
-  if (dot(s.n, L.l) <= 0.0) return vec3(0.0);
-  return L.E * sp_ks * {color} * sp_pow(sp_lobe(s.n, L.l, s.v), sp_shininess);
-}}
+def specular_glsl() -> str:
+    """GLSL of ``float sp_specular(s, L)``, the highlight's weight ``max(c, 0)^p`` around
+    ``float sp_lobe(n, l, v)``, 0 where ``n·l <= 0``; the light's term multiplies it by
+    ``E · k_s · C_s`` (:func:`specular_color_glsl`)."""
+    return SAFE_POW_GLSL + """\
+float sp_specular(sp_Surface s, sp_LightSample L) {
+  return dot(s.n, L.l) > 0.0 ? sp_pow(sp_lobe(s.n, L.l, s.v), sp_shininess) : 0.0;
+}
 """
+
+
+def specular_color_glsl(metal: bool) -> str:
+    """``k_s · C_s`` (a metal's C_s is the surface colour): like ``k_d · C_d``, one product per
+    fragment, shared by every light's term."""
+    return "sp_ks * " + ("s.Cd" if metal else "sp_Cs")
 
 
 def specular_uniforms(params, color_space: str) -> dict:
@@ -94,10 +102,12 @@ class SpecularModel(LightingModel):
     def glsl(self, params: SpecularParams, ambient_on: bool) -> str:
         code = ambient_glsl(params, ambient_on) + DIFFUSE_GLSL
         if params.specular == 0:
-            return code + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_diffuse(s, L); }\n"
+            return code + LAMBERT_LIGHT_GLSL
         return (
-            code + self.LOBE_GLSL + specular_glsl(params.metal)
-            + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_diffuse(s, L) + sp_specular(s, L); }\n"
+            code + self.LOBE_GLSL + specular_glsl()
+            + "vec3 sp_light(sp_Surface s, sp_LightSample L) {\n"
+            + f"  return L.E * (({DIFFUSE_COLOR_GLSL}) * sp_diffuse(s, L) + ({specular_color_glsl(params.metal)}) * sp_specular(s, L));\n"
+            + "}\n"
         )
 
     def uniforms(self, params: SpecularParams, color_space: str) -> dict:

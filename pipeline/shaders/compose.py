@@ -55,9 +55,12 @@ CENTROID = VertexAttribute("sp_centroidMC", "Centroid")
 TANGENT = VertexAttribute("sp_tangentMC", "Tangent")
 
 # A zero normal from a broken mesh would normalise to NaN: take the view axis instead. A zero
-# direction field stays zero (the model that reads it picks a fallback).
+# direction field stays zero (the model that reads it picks a fallback). VTK's fragment
+# template has already normalised normalVCVSOutput (and flipped it on back faces; FACTS.md),
+# so it is only checked: NaN where it was zero fails the test.
 _UNIT_GLSL = """\
 vec3 sp_unit_normal(vec3 n) { return dot(n, n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0); }
+vec3 sp_checked_normal(vec3 n) { return dot(n, n) > 0.0 ? n : vec3(0.0, 0.0, 1.0); }
 vec3 sp_unit(vec3 a) { return dot(a, a) > 0.0 ? normalize(a) : vec3(0.0); }
 """
 _QUALIFIER = {"perspective": "smooth", "screen": "noperspective"}
@@ -223,8 +226,8 @@ class _Parts:
     def _attribute_decs(self) -> str:
         return "".join(f"in vec3 {a.glsl_name};\n" for a in self.attributes())
 
-    def _surface(self, n: str, p: str, v: str, t: str | None) -> str:
-        code = f"  sp_Surface s;\n  s.n = sp_unit_normal({n});\n"
+    def _surface(self, n: str, p: str, v: str, t: str | None, unit: bool = False) -> str:
+        code = f"  sp_Surface s;\n  s.n = {'sp_checked_normal' if unit else 'sp_unit_normal'}({n});\n"
         if self.interpolation == "phong" and not self.two_sided:
             # VTK has flipped normalVCVSOutput on back faces; one-sided shading undoes that flip
             # (SPEC §4: only two_sided shades back faces with −n).
@@ -263,7 +266,7 @@ class _Parts:
             inputs += f"{q} in vec3 sp_tVC;\n"
         impl = (
             header
-            + self._surface(n, p, self._view("cameraParallel"), self._tangent_expression(False))
+            + self._surface(n, p, self._view("cameraParallel"), self._tangent_expression(False), unit=self.space != "screen")
             + "  vec3 sp_color = sp_shade(s);\n"
             + out_impl
         )
