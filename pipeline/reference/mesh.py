@@ -121,7 +121,7 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         p = points
         n = np.asarray(obj.mesh.point_data["Normals"], dtype=np.float64)
         length = np.linalg.norm(n, axis=1, keepdims=True)
-        # the shader's sp_unit_normal: a zero normal becomes the view axis
+        # the shader's sp_unit_normal / sp_checked_normal: a zero normal becomes the view axis
         n = np.where(length > 0, n / np.where(length > 0, length, 1.0), _view_axis(cam))
     v = _view_vectors(p, cam, scene.config.camera.viewer)
     if tangent is None:
