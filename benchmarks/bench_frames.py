@@ -2,7 +2,7 @@
 five lights vs VTK's light kit, on the same mesh in one process.
 
     python benchmarks/bench_frames.py [--rounds 9] [--frames 10] [--root TREE]
-        [--cases phong kit] [--sizes 800x600 1920x1080] [--resolutions 224 708]
+        [--cases phong kit] [--sizes 800x600 1920x1080] [--resolutions 224 708] [--clock wall|cpu]
 
 Each round renders ``--frames`` orbiting frames (the camera moves every frame, so each
 really redraws) with shadepipe's plotter, then as many with VTK's; a round's ratio is the
@@ -14,6 +14,10 @@ triangles, 708 is 999,696.
 - ``kit``: VTK's ``lighting="light_kit"`` (key, fill, two back lights, headlight) vs the same
   five lights as shadepipe camera-frame directional lights (directions, colours and
   intensities read from the kit), same material.
+
+``--clock cpu`` times each frame by this process's CPU time (all threads: llvmpipe's
+rasteriser threads block, they do not spin) instead of the wall clock: on a machine shared
+with other work it counts the frame's own work, not the time spent waiting for a core.
 """
 from __future__ import annotations
 
@@ -47,23 +51,26 @@ def main() -> None:
     ap.add_argument("--cases", nargs="+", default=["phong", "kit"])
     ap.add_argument("--sizes", nargs="+", default=["800x600", "1920x1080"])
     ap.add_argument("--resolutions", type=int, nargs="+", default=[224, 708])
+    ap.add_argument("--clock", choices=["wall", "cpu"], default="wall")
     args = ap.parse_args()
     use_tree(args.root)
     import pipeline
     import pyvista as pv
     from vtkmodules.vtkRenderingCore import vtkLight
 
+    clock = time.perf_counter if args.clock == "wall" else time.process_time
+
     def frames(pl) -> float:
         times = []
         for _ in range(args.frames):
             pl.camera.Azimuth(360.0 / args.frames / 3)
-            t = time.perf_counter()
+            t = clock()
             pl.ren_win.Render()
             pl.ren_win.WaitForCompletion()
-            times.append(time.perf_counter() - t)
+            times.append(clock() - t)
         return statistics.median(times)
 
-    print(f"steady frames, {machine()}, tree {args.root.resolve()}")
+    print(f"steady frames ({args.clock} clock), {machine()}, tree {args.root.resolve()}")
     print(HEADER)
     for case in args.cases:
         lights = kit_lights(pv) if case == "kit" else [{"type": "directional", "direction": [-1, -1, -1]}]
