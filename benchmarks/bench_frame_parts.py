@@ -1,0 +1,153 @@
+"""Where a steady frame's time goes: the benchmark scene of bench_frames.py drawn with parts of
+shadepipe's fragment shader taken out, next to VTK's own, in one process.
+
+    python benchmarks/bench_frame_parts.py [--case phong|kit] [--size 1920x1080] [--resolution 224]
+        [--rounds 10] [--frames 6] [--before TREE]
+
+Variants (each its own plotter, all drawn in turns, the order reversed every other round):
+
+- ``shadepipe``: the composed shader as it is;
+- ``no encode``: ``color_space: display``'s output line (no sRGB encode);
+- ``no lighting``: ``sp_shade`` replaced by ``C_d · n_z`` (encode kept): what the light terms cost;
+- ``neither``: both taken out: the frame's cost outside our code (rasterising, VTK's vertex
+  shader and fragment template);
+- ``before``, with ``--before TREE``: the fragment shader the tree at TREE composes for the
+  same scene (its text, read in a child process), with this tree's uniforms for the values.
+
+Times are this process's CPU time per frame (llvmpipe's threads included; see bench_frames.py
+``--clock cpu``), reported as a ratio to VTK's frame with the spread of the per-round ratios.
+Only for reading where time goes: the variants draw wrong pictures.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from _compare import ROOT, machine, use_tree
+
+ENCODED = "sp_encode_srgb(clamp(sp_color, 0.0, 1.0))"
+SHADED = "vec3 sp_color = sp_shade(s);"
+
+
+def spec(case: str, size, resolution: int, pv) -> dict:
+    from bench_frames import MATERIAL, kit_lights
+
+    lights = kit_lights(pv) if case == "kit" else [{"type": "directional", "direction": [-1, -1, -1]}]
+    return {
+        "render": {"size": list(size), "background": "black"},
+        "camera": {"position": [0, 0, 4], "focal_point": [0, 0, 0]},
+        "lights": lights,
+        "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": resolution}, "material": MATERIAL}],
+    }
+
+
+def fragment_of(tree: Path, case: str) -> dict:
+    """The fragment parts the tree at ``tree`` composes for the benchmark scene."""
+    code = (
+        "import json, sys, pyvista as pv, pipeline\n"
+        f"sys.path.insert(0, {str(ROOT / 'benchmarks')!r})\n"
+        "from bench_frame_parts import spec\n"
+        f"scene = pipeline.load(spec({case!r}, (64, 48), 8, pv))\n"
+        "sh = scene.shader(scene.objects[0])\n"
+        "print(json.dumps({'fragment_dec': sh.fragment_dec, 'fragment_impl': sh.fragment_impl}))\n"
+    )
+    env = dict(os.environ, PYTHONPATH=str(Path(tree).resolve()), VTK_DEFAULT_OPENGL_WINDOW="vtkEGLRenderWindow")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def variant(shader, name: str, before: dict | None):
+    dec, impl = shader.fragment_dec, shader.fragment_impl
+    if name == "before":
+        dec, impl = before["fragment_dec"], before["fragment_impl"]
+    if name in ("no encode", "neither"):
+        assert ENCODED in impl, "the output line changed: update bench_frame_parts.ENCODED"
+        impl = impl.replace(ENCODED, "clamp(sp_color, 0.0, 1.0)")
+    if name in ("no lighting", "neither"):
+        assert SHADED in impl, "the shading line changed: update bench_frame_parts.SHADED"
+        impl = impl.replace(SHADED, "vec3 sp_color = s.Cd * s.n.z;")
+    return dataclasses.replace(shader, fragment_dec=dec, fragment_impl=impl)
+
+
+def main() -> None:
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--case", choices=["phong", "kit"], default="phong")
+    ap.add_argument("--size", default="1920x1080")
+    ap.add_argument("--resolution", type=int, default=224)
+    ap.add_argument("--rounds", type=int, default=10)
+    ap.add_argument("--frames", type=int, default=6)
+    ap.add_argument("--before", type=Path, help="a shadepipe tree whose composed fragment shader to time too")
+    args = ap.parse_args()
+    use_tree(ROOT)
+    import pyvista as pv
+
+    import pipeline
+    from pipeline.scene import Scene
+    from vtkmodules.vtkRenderingCore import vtkLight
+
+    size = tuple(int(v) for v in args.size.split("x"))
+    before = fragment_of(args.before, args.case) if args.before else None
+    names = (["before"] if before else []) + ["shadepipe", "no encode", "no lighting", "neither"]
+    composed = Scene.shader
+    plotters = {}
+    try:
+        for name in names:
+            Scene.shader = lambda self, obj, name=name: variant(composed(self, obj), name, before)
+            scene = pipeline.load(spec(args.case, size, args.resolution, pv))
+            plotters[name] = scene.plotter()
+    finally:
+        Scene.shader = composed
+    peer = pv.Plotter(off_screen=True, window_size=size, lighting="light_kit" if args.case == "kit" else None)
+    peer.ren_win.SetMultiSamples(0)
+    peer.set_background("black")
+    peer.add_mesh(scene.objects[0].mesh, color="tan", smooth_shading=True, specular=0.5, specular_power=32)
+    if args.case == "phong":
+        light = vtkLight()
+        light.SetLightTypeToSceneLight()
+        light.SetPositional(False)
+        light.SetPosition(1, 1, 1)
+        light.SetFocalPoint(0, 0, 0)
+        peer.renderer.AddLight(light)
+    peer.camera_position = [(0, 0, 4), (0, 0, 0), (0, 1, 0)]
+    peer.render()
+    plotters["VTK"] = peer
+
+    def frames(pl) -> float:
+        times = []
+        for _ in range(args.frames):
+            pl.camera.Azimuth(360.0 / args.frames / 3)
+            t = time.process_time()
+            pl.ren_win.Render()
+            pl.ren_win.WaitForCompletion()
+            times.append(time.process_time() - t)
+        return statistics.median(times)
+
+    results = {name: [] for name in plotters}
+    order = list(plotters)
+    for r in range(args.rounds + 1):  # round 0 warms up
+        for name in order if r % 2 == 0 else order[::-1]:
+            t = frames(plotters[name])
+            if r:
+                results[name].append(t)
+    print(f"frame parts, {args.case}, {scene.objects[0].mesh.n_cells:,} triangles, {args.size}, {machine()}")
+    print("| variant | CPU ms per frame | / VTK | middle half of per-round ratios | min–max |\n|---|---:|---:|---:|---:|")
+    vtk = results["VTK"]
+    for name, times in results.items():
+        ratios = sorted(a / b for a, b in zip(times, vtk))
+        q = statistics.quantiles(ratios, n=4)
+        print(f"| {name} | {statistics.median(times) * 1e3:.1f} | {statistics.median(times) / statistics.median(vtk):.2f} | "
+              f"{q[0]:.2f}–{q[2]:.2f} | {ratios[0]:.2f}–{ratios[-1]:.2f} |")
+    for pl in plotters.values():
+        pl.close()
+
+
+if __name__ == "__main__":
+    main()
