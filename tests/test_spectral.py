@@ -22,6 +22,9 @@ from tests._brdfs import lambert_table
 from tests.conftest import REFERENCE_MEAN, REFERENCE_P99, ROOT, interior, run_cli
 
 colour = pytest.importorskip("colour")
+#: The truths below integrate colour-science's 5 nm data against its 1 nm observer: it warns
+#: that it aligns the shapes (it interpolates, as it should). shadepipe itself warns nothing.
+pytestmark = pytest.mark.filterwarnings("ignore:Aligning:colour.utilities.ColourRuntimeWarning")
 OBSERVER = "CIE 1931 2 Degree Standard Observer"
 CHECKER = colour.SDS_COLOURCHECKERS["ColorChecker N Ohta"]
 
