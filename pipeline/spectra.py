@@ -54,9 +54,6 @@ class Spectrum:
     values: np.ndarray  # (351,) float64
     label: str = ""
 
-    def band_values(self, bands: Bands) -> np.ndarray:
-        return bands.average(self.values)
-
 
 def _aligned(sd) -> np.ndarray:
     """A colour-science distribution at :data:`WAVELENGTHS` (its own interpolator; constant
