@@ -17,14 +17,14 @@ interpolation says (the seeds, "Shading interpolation"):
 - ``flat``: once per face (its right-handed normal, at its centroid), a ``flat`` varying.
 
 ``interpolation_space: screen`` makes the varyings ``noperspective`` (the seeds' depth
-distortion); the default is perspective-correct.
+distortion); the default is perspective-correct. The fragment shader always ends the same
+way: clamp the sum to [0, 1], sRGB-encode (linear mode), write ``fragOutput0``.
 
 A spectral render (SPEC §3b) shades the bands three at a time: ``sp_shade_bands`` runs
 ``sp_shade`` once per band group ``sp_g`` and sums each group's values through its
 bands-to-sRGB matrix. The models' GLSL is unchanged: every value that differs between groups
-(colours, light colours) becomes a ``const`` array indexed by ``sp_g``, under the uniform's own
-name by ``#define``; values equal in every group stay uniforms. The fragment shader always ends the same
-way: clamp the sum to [0, 1], sRGB-encode (linear mode), write ``fragOutput0``.
+(colours, light colours) becomes a ``const`` array indexed by ``sp_g``, under the uniform's
+own name by ``#define``; values equal in every group stay uniforms.
 
 Parts go into VTK's polydata templates by shader replacement (replace-first): declarations
 after ``//VTK::Light::Dec`` of each stage (the tag kept, so VTK's own declarations stay in
@@ -44,7 +44,7 @@ from pipeline.lighting.base import ShaderTexture
 from pipeline.lighting.surface import surface_struct_glsl
 from pipeline.lights import Light
 from pipeline.lights.base import light_color, to_frame, vec3
-from pipeline.shaders.snippets import SRGB_DECODE_GLSL, SRGB_ENCODE_GLSL
+from pipeline.shaders.snippets import SRGB_DECODE_GLSL, SRGB_ENCODE_GLSL, glsl_float
 from pipeline.spectra import Bands
 
 
@@ -211,19 +211,13 @@ def compose(
     return parts.per_vertex(shade, header, out_dec, out_impl, common)
 
 
-def _glsl_float(x: float) -> str:
-    """A float literal that rounds to the same float32 as ``x``."""
-    text = f"{float(np.float32(x)):.9g}"
-    return text if any(c in text for c in ".en") else text + ".0"
-
-
 def _glsl_vec3(v) -> str:
-    return f"vec3({', '.join(_glsl_float(c) for c in v)})"
+    return f"vec3({', '.join(glsl_float(c) for c in v)})"
 
 
 def _glsl_mat3(m: np.ndarray) -> str:
     """A ``mat3`` constructor of the 3×3 matrix ``m`` (GLSL takes it column by column)."""
-    return f"mat3({', '.join(_glsl_float(c) for c in np.asarray(m).T.ravel())})"
+    return f"mat3({', '.join(glsl_float(c) for c in np.asarray(m).T.ravel())})"
 
 
 def _const_array(kind: str, name: str, items: list[str]) -> str:

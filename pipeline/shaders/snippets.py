@@ -36,9 +36,9 @@ def srgb_code_steps() -> np.ndarray:
     return np.append(step, np.float32(2.0))
 
 
-def _glsl_float(x: float) -> str:
-    """A GLSL literal that reads back as exactly the float32 ``x`` (9 significant digits)."""
-    text = f"{float(x):.9g}"
+def glsl_float(x: float) -> str:
+    """A GLSL literal that reads back as exactly ``x`` rounded to float32 (9 significant digits)."""
+    text = f"{float(np.float32(x)):.9g}"
     return text if any(ch in text for ch in ".e") else text + ".0"
 
 
@@ -50,7 +50,7 @@ def _glsl_float(x: float) -> str:
 # k/255 is written to the 8-bit target as exactly k.
 SRGB_ENCODE_GLSL = (
     "const float sp_srgb_steps[256] = float[256]("
-    + ", ".join(_glsl_float(s) for s in srgb_code_steps())
+    + ", ".join(glsl_float(s) for s in srgb_code_steps())
     + ");\n"
     + """\
 vec3 sp_encode_srgb(vec3 c) {
@@ -63,7 +63,7 @@ vec3 sp_encode_srgb(vec3 c) {
   vec3 next = vec3(sp_srgb_steps[j.r], sp_srgb_steps[j.g], sp_srgb_steps[j.b]);
   return (vec3(j) + vec3(greaterThanEqual(c, next))) / 255.0;
 }
-""" % (*(_glsl_float(w) for w in SRGB_APPROX_WEIGHTS), _glsl_float(255.0 * 12.92), _glsl_float(ENCODE_THRESHOLD))
+""" % (*(glsl_float(w) for w in SRGB_APPROX_WEIGHTS), glsl_float(255.0 * 12.92), glsl_float(ENCODE_THRESHOLD))
 )
 
 # IEC 61966-2-1 sRGB decoding of mapped colours (VTK hands them over encoded, as its colormaps store them).
