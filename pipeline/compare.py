@@ -2,7 +2,8 @@
 the time it costs, over interpolations and tessellations the user asks for (issue 11).
 
 For each variant the report has, per object, CIEDE2000 mean / p95 / max over the object's
-interior pixels (a 2-pixel silhouette band excluded, as in the tests), the steady frame time
+interior pixels (a 2-pixel silhouette band excluded, as in the tests; edge lines and scalar
+bars too, which the reference does not draw), the steady frame time
 (median of repeated renders of the built scene) and the first-frame time (building the
 actors, compiling the shaders, drawing once). Each object says which reference it was
 measured against (:data:`REFERENCES`): primitives are ray-cast exactly, so their figure includes
@@ -72,8 +73,9 @@ def variant_config(loaded: LoadedConfig, interpolation: str | None, resolution: 
     return LoadedConfig(config, loaded.source, loaded.base_dir, loaded.lines)
 
 
-def measure(scene: Scene, frames: int = FRAMES) -> tuple[np.ndarray, float, float]:
-    """The GPU image, the median steady frame time and the first-frame time (ms)."""
+def measure(scene: Scene, frames: int = FRAMES) -> tuple[np.ndarray, float, float, np.ndarray]:
+    """The GPU image, the median steady frame time and the first-frame time (ms), and the
+    pixels of its overlays (:func:`overlay_pixels`)."""
     start = time.perf_counter()
     pl = scene.plotter()
     first = (time.perf_counter() - start) * 1e3
@@ -83,9 +85,25 @@ def measure(scene: Scene, frames: int = FRAMES) -> tuple[np.ndarray, float, floa
             t = time.perf_counter()
             pl.ren_win.Render()
             times.append((time.perf_counter() - t) * 1e3)
-        return window_pixels(pl.ren_win), statistics.median(times), first
+        image = window_pixels(pl.ren_win)
+        return image, statistics.median(times), first, overlay_pixels(pl, image)
     finally:
         pl.close()
+
+
+def overlay_pixels(pl, image: np.ndarray) -> np.ndarray:
+    """``(H, W)`` bool: where edge lines or a scalar bar change the picture. The reference draws
+    neither, so these pixels are left out of the figures. Found by drawing the frame again
+    with only the shaded surfaces (the actors carrying shadepipe's shader replacements)."""
+    hidden = [a for a in pl.renderer.GetActors() if a.GetShaderProperty().GetNumberOfShaderReplacements() == 0]
+    hidden += list(pl.renderer.GetActors2D())
+    for actor in hidden:
+        actor.SetVisibility(False)
+    pl.ren_win.Render()
+    surfaces_only = window_pixels(pl.ren_win)
+    for actor in hidden:
+        actor.SetVisibility(True)
+    return np.any(image != surfaces_only, axis=2)
 
 
 def compare_variant(loaded: LoadedConfig, interpolation: str | None, resolution: int | None) -> tuple[Variant, np.ndarray]:
@@ -93,13 +111,13 @@ def compare_variant(loaded: LoadedConfig, interpolation: str | None, resolution:
     from pipeline.reference import delta_e, render_reference  # the float64 renderer: only for comparisons
 
     scene = load(variant_config(loaded, interpolation, resolution))
-    image, frame_ms, first_ms = measure(scene)
+    image, frame_ms, first_ms, overlay = measure(scene)
     ref = render_reference(scene, viewer="local")  # an infinite viewer's error shows against the local truth
     de = delta_e(image[..., :3], ref.pixels)
     de_map = np.full(de.shape, np.nan)
     objects = []
     for k, obj in enumerate(scene.objects):
-        mask = ndimage.binary_erosion(ref.object_index == k, iterations=2)
+        mask = ndimage.binary_erosion(ref.object_index == k, iterations=2) & ~overlay
         values = de[mask]
         de_map[mask] = values
         stats = (float(values.mean()), float(np.percentile(values, 95)), float(values.max())) if values.size else (0.0,) * 3

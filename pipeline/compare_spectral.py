@@ -74,14 +74,14 @@ def rgb_against_spectral(loaded: LoadedConfig) -> tuple[SpectralDifference, np.n
     spectral = loaded.config.render.spectral
     bands = spectral.bands if spectral is not None else DEFAULT_BANDS
     rgb_scene, spectral_scene = load(with_bands(loaded, None)), load(with_bands(loaded, bands))
-    rgb, rgb_ms, _ = measure(rgb_scene)
-    spec, spec_ms, _ = measure(spectral_scene)
+    rgb, rgb_ms, _, overlay = measure(rgb_scene)
+    spec, spec_ms, _, _ = measure(spectral_scene)
     de = delta_e(rgb[..., :3], spec[..., :3])
     owner = _object_index(rgb_scene)
     de_map = np.full(de.shape, np.nan)
     objects = []
     for k, label in enumerate(obj.label for obj in rgb_scene.objects):
-        mask = ndimage.binary_erosion(owner == k, iterations=2)
+        mask = ndimage.binary_erosion(owner == k, iterations=2) & ~overlay
         values = de[mask]
         de_map[mask] = values
         stats = (float(values.mean()), float(np.percentile(values, 95)), float(values.max())) if values.size else (0.0,) * 3

@@ -39,3 +39,23 @@ def test_bad_files_exit_2(tmp_path):
     bad = run_cli("compare", tmp_path / "bad.yaml", "-o", tmp_path)
     assert bad.returncode == 2 and "objects[0].source" in bad.stderr and "Traceback" not in bad.stderr
     assert run_cli("compare", tmp_path / "bad.yaml", "--resolutions", "2").returncode == 2
+
+
+def test_edge_lines_and_scalar_bars_are_left_out_of_the_figures(tmp_path):
+    """The reference draws no edge lines or scalar bars: their pixels are not the shading's
+    error. A Gooch cube (crease lines along its edges) with a colormap bar: measured mean
+    7.2 with them counted, 0.000 left out."""
+    path = tmp_path / "cube.yaml"
+    path.write_text(
+        "version: 1\nrender: {size: [160, 120]}\n"
+        "camera: {position: [2.5, 2, 3], focal_point: [0, 0, 0]}\n"
+        "lights: [{type: directional, direction: [-1, -2, -1.5]}]\n"
+        "objects:\n  - source: {primitive: cube, size: 1.5}\n"
+        "    filters: [{elevation: {low: [0, -1, 0], high: [0, 1, 0]}}]\n"
+        "    material: {model: gooch, color: {array: elevation, cmap: viridis, scalar_bar: true}}\n"
+        "    edges: {silhouette: true, crease: true, width: 2}\n"
+    )
+    result = run_cli("compare", path, "-o", tmp_path)
+    assert result.returncode == 0, result.stderr
+    [cube] = json.loads((tmp_path / "report.json").read_text())[0]["objects"]
+    assert cube["mean"] < 0.05 and cube["max"] < 3
