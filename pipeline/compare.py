@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 from scipy import ndimage
+from vtkmodules.vtkRenderingCore import vtkActor2D
 
 from pipeline.config import LoadedConfig
 from pipeline.scene import Scene, load, window_pixels
@@ -96,7 +97,7 @@ def overlay_pixels(pl, image: np.ndarray) -> np.ndarray:
     neither, so these pixels are left out of the figures. Found by drawing the frame again
     with only the shaded surfaces (the actors carrying shadepipe's shader replacements)."""
     hidden = [a for a in pl.renderer.GetActors() if a.GetShaderProperty().GetNumberOfShaderReplacements() == 0]
-    hidden += list(pl.renderer.GetActors2D())
+    hidden += [p for p in pl.renderer.GetViewProps() if isinstance(p, vtkActor2D)]  # the scalar bars
     for actor in hidden:
         actor.SetVisibility(False)
     pl.ren_win.Render()
