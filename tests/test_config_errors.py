@@ -8,6 +8,7 @@ import pyvista as pv
 import pipeline
 from pipeline import PipelineError
 from pipeline.config.schema import json_schema
+from tests.conftest import run_cli
 
 
 def problems_of(spec) -> list[str]:
@@ -201,3 +202,11 @@ def test_bad_face_indices_and_all_degenerate_faces_are_input_errors(tmp_path):
 def test_missing_package_is_an_input_error():
     (found,) = problems_of({"objects": [{"source": {"file": "x.ply", "package": "no_such_pkg.sub"}}]})
     assert found == "<dict> objects[0].source: package 'no_such_pkg.sub' is not installed (or is not a package)"
+
+
+def test_a_value_where_a_mapping_belongs_names_the_keys_not_a_class(tmp_path):
+    path = tmp_path / "scene.yaml"
+    path.write_text("version: 1\nrender: {spectral: 31}\nobjects: [{source: {primitive: sphere}}]\n")
+    result = run_cli("validate", path)
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"{path}:2 render.spectral: must be a mapping of bands, got 31"

@@ -189,8 +189,11 @@ def _message(err: dict, loc: tuple, data: Any) -> str:
         return str(ctx.get("error", err["msg"]))
     if kind == "finite_number":
         return f"must be a finite number, got {short(value)}"
+    if kind == "model_type":  # pydantic names the class; a user wrote a mapping's place
+        allowed = _allowed_keys(loc, data)
+        return "must be a mapping" + (f" of {', '.join(allowed)}" if allowed else "") + f", got {short(value)}"
     message = err["msg"].replace("Input should be", "must be")
-    if value is not None and not isinstance(value, (dict, list)) and kind != "model_type":
+    if value is not None and not isinstance(value, (dict, list)):
         message += f", got {short(value)}"
     return message
 
