@@ -88,3 +88,37 @@ def machine() -> str:
     return (f"{os.cpu_count()} cores ({cpu}), Python {platform.python_version()}, VTK {vtkVersion.GetVTKVersion()}, "
             f"PyVista {pv.__version__}, {datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC, load {load:.1f}")
 
+
+def orbit_frame_time(pl, frames: int, clock: Callable[[], float] = time.perf_counter) -> float:
+    """Median time of ``frames`` redraws of plotter ``pl``, the camera orbiting a little before
+    each (so that each really redraws), by ``clock``."""
+    times = []
+    for _ in range(frames):
+        pl.camera.Azimuth(360.0 / frames / 3)
+        t = clock()
+        pl.ren_win.Render()
+        pl.ren_win.WaitForCompletion()
+        times.append(clock() - t)
+    return statistics.median(times)
+
+
+def vtk_peer(mesh, size: tuple[int, int], case: str):
+    """VTK's own Phong on ``mesh`` (k_s 0.5, p 32, tan), seen from (0, 0, 4): lit by one scene
+    light from (1, 1, 1) for ``phong``, by VTK's light kit for ``kit``; multisampling off."""
+    import pyvista as pv
+    from vtkmodules.vtkRenderingCore import vtkLight
+
+    peer = pv.Plotter(off_screen=True, window_size=size, lighting="light_kit" if case == "kit" else None)
+    peer.ren_win.SetMultiSamples(0)
+    peer.set_background("black")
+    peer.add_mesh(mesh, color="tan", smooth_shading=True, specular=0.5, specular_power=32)
+    if case == "phong":
+        light = vtkLight()
+        light.SetLightTypeToSceneLight()
+        light.SetPositional(False)
+        light.SetPosition(1, 1, 1)
+        light.SetFocalPoint(0, 0, 0)
+        peer.renderer.AddLight(light)
+    peer.camera_position = [(0, 0, 4), (0, 0, 0), (0, 1, 0)]
+    peer.render()
+    return peer

@@ -29,7 +29,7 @@ import sys
 import time
 from pathlib import Path
 
-from _compare import ROOT, machine, use_tree
+from _compare import ROOT, machine, orbit_frame_time, use_tree, vtk_peer
 
 ENCODED = "sp_encode_srgb(clamp(sp_color, 0.0, 1.0))"
 SHADED = "vec3 sp_color = sp_shade(s);"
@@ -91,7 +91,6 @@ def main() -> None:
 
     import pipeline
     from pipeline.scene import Scene
-    from vtkmodules.vtkRenderingCore import vtkLight
 
     size = tuple(int(v) for v in args.size.split("x"))
     before = fragment_of(args.before, args.case) if args.before else None
@@ -105,30 +104,11 @@ def main() -> None:
             plotters[name] = scene.plotter()
     finally:
         Scene.shader = composed
-    peer = pv.Plotter(off_screen=True, window_size=size, lighting="light_kit" if args.case == "kit" else None)
-    peer.ren_win.SetMultiSamples(0)
-    peer.set_background("black")
-    peer.add_mesh(scene.objects[0].mesh, color="tan", smooth_shading=True, specular=0.5, specular_power=32)
-    if args.case == "phong":
-        light = vtkLight()
-        light.SetLightTypeToSceneLight()
-        light.SetPositional(False)
-        light.SetPosition(1, 1, 1)
-        light.SetFocalPoint(0, 0, 0)
-        peer.renderer.AddLight(light)
-    peer.camera_position = [(0, 0, 4), (0, 0, 0), (0, 1, 0)]
-    peer.render()
+    peer = vtk_peer(scene.objects[0].mesh, size, args.case)
     plotters["VTK"] = peer
 
     def frames(pl) -> float:
-        times = []
-        for _ in range(args.frames):
-            pl.camera.Azimuth(360.0 / args.frames / 3)
-            t = time.process_time()
-            pl.ren_win.Render()
-            pl.ren_win.WaitForCompletion()
-            times.append(time.process_time() - t)
-        return statistics.median(times)
+        return orbit_frame_time(pl, args.frames, time.process_time)
 
     results = {name: [] for name in plotters}
     order = list(plotters)

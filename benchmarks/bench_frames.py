@@ -21,12 +21,11 @@ with other work it counts the frame's own work, not the time spent waiting for a
 """
 from __future__ import annotations
 
-import statistics
 import time
 
 import numpy as np
 
-from _compare import HEADER, alternate, line, machine, parser, summary, use_tree
+from _compare import HEADER, alternate, line, machine, orbit_frame_time, parser, summary, use_tree, vtk_peer
 
 MATERIAL = {"model": "phong", "color": "tan", "specular": 0.5, "shininess": 32}
 
@@ -56,19 +55,11 @@ def main() -> None:
     use_tree(args.root)
     import pipeline
     import pyvista as pv
-    from vtkmodules.vtkRenderingCore import vtkLight
 
     clock = time.perf_counter if args.clock == "wall" else time.process_time
 
     def frames(pl) -> float:
-        times = []
-        for _ in range(args.frames):
-            pl.camera.Azimuth(360.0 / args.frames / 3)
-            t = clock()
-            pl.ren_win.Render()
-            pl.ren_win.WaitForCompletion()
-            times.append(clock() - t)
-        return statistics.median(times)
+        return orbit_frame_time(pl, args.frames, clock)
 
     print(f"steady frames ({args.clock} clock), {machine()}, tree {args.root.resolve()}")
     print(HEADER)
@@ -84,19 +75,7 @@ def main() -> None:
                     "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": res}, "material": MATERIAL}],
                 })
                 ours = scene.plotter()
-                peer = pv.Plotter(off_screen=True, window_size=size, lighting="light_kit" if case == "kit" else None)
-                peer.ren_win.SetMultiSamples(0)
-                peer.set_background("black")
-                peer.add_mesh(scene.objects[0].mesh, color="tan", smooth_shading=True, specular=0.5, specular_power=32)
-                if case == "phong":
-                    light = vtkLight()
-                    light.SetLightTypeToSceneLight()
-                    light.SetPositional(False)
-                    light.SetPosition(1, 1, 1)
-                    light.SetFocalPoint(0, 0, 0)
-                    peer.renderer.AddLight(light)
-                peer.camera_position = [(0, 0, 4), (0, 0, 0), (0, 1, 0)]
-                peer.render()
+                peer = vtk_peer(scene.objects[0].mesh, size, case)
                 s = summary(*alternate(lambda: frames(ours), lambda: frames(peer), args.rounds))
                 label = {"phong": "phong, 1 light vs VTK Phong", "kit": "5 lights vs VTK light kit"}[case]
                 print(line(f"{label}, {scene.objects[0].mesh.n_cells:,} triangles, {size_text}", s, "ms", 1e3), flush=True)

@@ -16,7 +16,6 @@ the loop costs anything).
 """
 from __future__ import annotations
 
-import statistics
 import sys
 import time
 import warnings
@@ -24,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from _compare import ROOT, alternate, machine, parser, summary, use_tree
+from _compare import ROOT, alternate, machine, orbit_frame_time, parser, summary, use_tree
 
 ILLUMINANTS = ("A", "D65", "FL2")
 
@@ -117,14 +116,7 @@ def frames(args) -> None:
         })
 
     def timed(pl) -> float:
-        times = []
-        for _ in range(args.frames):
-            pl.camera.Azimuth(360.0 / args.frames / 3)
-            t = time.perf_counter()
-            pl.ren_win.Render()
-            pl.ren_win.WaitForCompletion()
-            times.append(time.perf_counter() - t)
-        return statistics.median(times)
+        return orbit_frame_time(pl, args.frames)
 
     def first_frame(bands) -> float:
         t = time.perf_counter()
