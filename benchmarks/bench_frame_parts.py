@@ -122,7 +122,7 @@ def main() -> None:
     vtk = results["VTK"]
     for name, times in results.items():
         ratios = sorted(a / b for a, b in zip(times, vtk))
-        q = statistics.quantiles(ratios, n=4)
+        q = statistics.quantiles(ratios, n=4) if len(ratios) > 1 else ratios * 3
         print(f"| {name} | {statistics.median(times) * 1e3:.1f} | {statistics.median(times) / statistics.median(vtk):.2f} | "
               f"{q[0]:.2f}–{q[2]:.2f} | {ratios[0]:.2f}–{ratios[-1]:.2f} |")
     for pl in plotters.values():
