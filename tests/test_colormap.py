@@ -13,6 +13,15 @@ from tests.conftest import interior
 KEY = {"name": "key", "type": "directional", "direction": [-1, -1, -1]}
 
 
+
+def assert_four_plasma_bands(image: np.ndarray) -> None:
+    """A 200-pixel-wide image whose x range [-0.5, 0.5] shows plasma's 4 entries in equal
+    bands: band k covers columns 50k..50k+49 (two columns of margin each side)."""
+    entries = pv.LookupTable("plasma", n_values=4).values[:, :3]
+    for k in range(4):
+        band = image[:, 50 * k + 2: 50 * k + 48].reshape(-1, 3)
+        assert (band == entries[k]).all(), f"band {k}: {np.unique(band, axis=0)} vs {entries[k]}"
+
 def decode(c):
     """IEC 61966-2-1, written out."""
     c = np.asarray(c, dtype=np.float64)
@@ -42,12 +51,7 @@ def test_unlit_bands_come_out_as_the_colormaps_entries():
             "objects": [{"source": {"primitive": "plane", "size": 1, "resolution": 40},
                          "filters": [{"elevation": {"low": [-0.5, 0, 0], "high": [0.5, 0, 0]}}],
                          "material": {"model": "unlit", "color": {"array": "elevation", "cmap": "plasma", "n_colors": 4}}}]}
-    image = pipeline.load(spec).render()
-    entries = pv.LookupTable("plasma", n_values=4).values[:, :3]
-    # the visible x range is [-0.5, 0.5]: band k covers columns 50k..50k+49 (two columns of margin)
-    for k in range(4):
-        band = image[:, 50 * k + 2: 50 * k + 48].reshape(-1, 3)
-        assert (band == entries[k]).all(), f"band {k}: {np.unique(band, axis=0)} vs {entries[k]}"
+    assert_four_plasma_bands(pipeline.load(spec).render())
 
 
 def sphere_by_z(model, interpolation="phong", resolution=160, **material):
@@ -95,11 +99,7 @@ def test_cell_arrays_give_one_colour_per_face(tmp_path, interpolation):
             "camera": {"position": [0, 0, 2], "focal_point": [0, 0, 0], "projection": "parallel", "parallel_scale": 0.25},
             "objects": [{"source": {"file": str(tmp_path / "parts.vtp")}, "interpolation": interpolation,
                          "material": {"model": "unlit", "color": {"array": "part", "cmap": "plasma", "n_colors": 4}}}]}
-    image = pipeline.load(spec).render()
-    entries = pv.LookupTable("plasma", n_values=4).values[:, :3]
-    for k in range(4):
-        band = image[:, 50 * k + 2: 50 * k + 48].reshape(-1, 3)
-        assert (band == entries[k]).all(), f"face column {k}"
+    assert_four_plasma_bands(pipeline.load(spec).render())
 
 
 def test_missing_and_unusable_arrays_are_input_errors(tmp_path):
