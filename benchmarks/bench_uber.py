@@ -35,7 +35,7 @@ import pipeline  # noqa: E402  (selects the off-screen window first)
 from _compare import machine  # noqa: E402
 from pipeline.lighting.surface import surface_struct_glsl  # noqa: E402
 from pipeline.shaders.compose import _UNIT_GLSL, ComposedShader  # noqa: E402
-from pipeline.shaders.snippets import SAFE_POW_GLSL, SRGB_ENCODE_GLSL  # noqa: E402
+from pipeline.shaders.snippets import SAFE_POW_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL  # noqa: E402
 from pipeline.scene import window_pixels  # noqa: E402
 
 MAX_LIGHTS = 8
@@ -133,7 +133,8 @@ def uber_shader(scene: pipeline.Scene, obj) -> UberShader:
     dec = surface_struct_glsl(frozenset({"color"})) + _UNIT_GLSL + SAFE_POW_GLSL + UBER_GLSL + SRGB_ENCODE_GLSL
     # the composed surface record and output, with the uber sum in place of the composed one
     impl = composed.fragment_impl.replace("sp_shade(s)", "sp_uber(s)")
-    return UberShader(fragment_dec=dec, fragment_impl=impl, uniforms=uniforms, lights=lights)
+    return UberShader(fragment_dec=dec, fragment_impl=impl, uniforms=uniforms, lights=lights,
+                      fragment_extensions=(SRGB_ENCODE_EXTENSION,))
 
 
 MATERIALS = {

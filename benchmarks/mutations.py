@@ -57,10 +57,14 @@ MUTATIONS = [
     ("pipeline/reference/gbuffer.py", ".reshape(h, w)[::-1]", ".reshape(h, w)", "G-buffer rows read top-down (not flipped)"),
     ("pipeline/reference/gbuffer.py", "normals / np.where(length > 0, length, 1.0)", "0.98 * normals / np.where(length > 0, length, 1.0)",
      "G-buffer normals 2 % short"),
+    ("pipeline/shaders/snippets.py", "ivec3(greaterThanEqual(b & ", "ivec3(greaterThan(b & ",
+     "sRGB encode: the float32 where a code starts gets the code below (GPU)"),
+    ("pipeline/shaders/compose.py", 'f"{name} += L.E * {weight}(s, L);"', 'f"{name} += {weight}(s, L);"',
+     "summed light terms without the light's colour and intensity (GPU)"),
 ]
 TESTS = ["tests/test_hand_values.py", "tests/test_lighting_reference.py", "tests/test_models_gpu.py",
          "tests/test_models_hand_values.py", "tests/test_colormap.py", "tests/test_vtk_peer.py", "tests/test_spectral.py",
-         "tests/test_reference_gbuffer.py"]
+         "tests/test_reference_gbuffer.py", "tests/test_srgb_encode.py"]
 
 
 #: Example data the tests would otherwise generate in each copy (minutes; not committed).

@@ -1,4 +1,6 @@
 """The composed shader holds only what the scene uses, and frame-to-frame changes never rebuild it."""
+import re
+
 import numpy as np
 import pytest
 import pyvista as pv
@@ -19,10 +21,16 @@ POINT = {"name": "bulb", "type": "point", "position": [0, 2, 2], "falloff": "inv
 SPOT = {"name": "spot", "type": "spot", "position": [0, 2, 2], "direction": [0, -1, -1], "cone_angle": 25}
 
 
+def lights_summed(src: str) -> int:
+    """How many light samples sp_shade sums (either form)."""
+    return len(re.findall(r"sp_sample_\d+\(s\.p\)", src))
+
+
 def test_directional_lambert_has_no_point_spot_specular_or_ambient_code():
     src = shader_of({"model": "lambert"}, [DIRECTIONAL])
     print(src)
-    assert "sp_color += sp_light(s, sp_sample_0(s.p));" in src
+    assert "{ sp_LightSample L = sp_sample_0(s.p); sp_sum0 += L.E * sp_diffuse(s, L); }" in src
+    assert "return (sp_kd * s.Cd) * sp_sum0;" in src
     assert "return sp_LightSample(sp_L0_l, sp_L0_E);" in src
     for absent in ("sp_specular", "sp_pow", "sp_L0_pos", "cos_cone", "float r", "sp_ambient", "sp_L1", "s.t", "sampler"):
         assert absent not in src, absent
@@ -31,7 +39,10 @@ def test_directional_lambert_has_no_point_spot_specular_or_ambient_code():
 def test_each_light_type_brings_only_its_own_code():
     src = shader_of({"model": "blinn_phong"}, [DIRECTIONAL, POINT, SPOT], ambient={"intensity": 0.2})
     print(src)
-    assert src.count("sp_color += sp_light(") == 3
+    assert lights_summed(src) == 3
+    # the weights are summed over the lights and the material colours multiply once (as VTK does)
+    assert src.count("sp_sum1 += L.E * sp_specular(s, L);") == 3
+    assert "return sp_base(s) + (sp_kd * s.Cd) * sp_sum0 + (sp_ks * sp_Cs) * sp_sum1;" in src
     assert "sp_L1_E / (r * r)" in src  # inverse-square falloff on the point light
     assert "sp_L2_cos_cone" in src and "sp_L1_cos_cone" not in src
     assert "sp_ka * s.Cd * sp_ambient" in src and "sp_specular" in src and "sp_lobe" in src
@@ -43,16 +54,22 @@ def test_each_light_type_brings_only_its_own_code():
 def test_zero_specular_compiles_no_specular_code_and_unlinked_lights_are_absent():
     src = shader_of({"model": "phong", "specular": 0}, [DIRECTIONAL, POINT, SPOT], lights=["bulb"])
     assert "sp_specular" not in src and "sp_pow" not in src and "sp_lobe" not in src
-    assert src.count("sp_color += sp_light(") == 1 and "sp_L0_pos" in src
+    assert lights_summed(src) == 1 and "sp_sum1" not in src and "sp_L0_pos" in src
     assert "cos_cone" not in src and "sp_L1" not in src
+
+
+def test_a_model_with_its_own_light_term_is_summed_light_by_light():
+    src = shader_of({"model": "anisotropic", "tangent": [1, 0, 0]}, [DIRECTIONAL, POINT])
+    assert src.count("sp_color += sp_light(s, sp_sample_") == 2 and "sp_sum0" not in src
 
 
 def test_unlit_uses_no_lights_and_display_mode_no_encoding():
     src = shader_of({"model": "unlit"}, [DIRECTIONAL, POINT])
     assert "sp_light" not in src and "normalVCVSOutput" not in src
-    assert "sp_encode_srgb" in src
+    assert "sp_encode_srgb" in src and "#extension GL_ARB_shader_bit_encoding : require" in src
     scene = pipeline.load({"render": {"color_space": "display"}, "objects": [{"source": {"primitive": "cube"}}]})
     assert "sp_encode_srgb" not in scene.shader(scene.objects[0]).source
+    assert "#extension" not in scene.shader(scene.objects[0]).source
 
 
 def test_camera_moves_and_value_changes_do_not_rebuild_the_shader():

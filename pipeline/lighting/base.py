@@ -7,7 +7,9 @@ surface point and one light sample give:
 
 - ``glsl(params, ambient_on)`` defines ``vec3 sp_base(sp_Surface s)`` when :meth:`has_base`
   (the light-independent part: ambient, or the unlit colour) and, unless ``lights`` is
-  ``"none"``, ``vec3 sp_light(sp_Surface s, sp_LightSample L)``: what one light adds.
+  ``"none"``, ``vec3 sp_light(sp_Surface s, sp_LightSample L)``: what one light adds; or,
+  for a model whose light adds ``E · Σ_k colour_k · weight_k`` (:meth:`light_terms`), the
+  weight functions, which the composer sums over the lights before the colours multiply.
 - ``reference_base`` / ``reference_light`` are the same two functions over
   :class:`~pipeline.lighting.surface.Surface` and :class:`~pipeline.lighting.surface.LightSample`
   arrays; the reference renderer sums them exactly as the composed shader does.
@@ -86,9 +88,19 @@ class LightingModel(ABC):
         """Whether ``sp_base`` is non-zero (and so emitted) for these parameters."""
         return self.reads_ambient(params, ambient_on)
 
+    def light_terms(self, params) -> tuple[tuple[str, str], ...]:
+        """``(colour, weight)`` pairs when what one light adds is ``E · Σ colour · weight(s, L)``:
+        GLSL colour expressions that no light changes (``sp_kd * s.Cd``) and the names of the
+        ``float weight(sp_Surface s, sp_LightSample L)`` functions that :meth:`glsl` then
+        defines in place of ``sp_light``. The composer sums ``E · weight`` over the lights and
+        multiplies each sum by its colour once, as VTK's own lighting does. Empty (the
+        default) for a model that defines ``sp_light``."""
+        return ()
+
     @abstractmethod
     def glsl(self, params, ambient_on: bool) -> str:
-        """GLSL defining ``sp_base`` (if :meth:`has_base`) and ``sp_light`` (unless ``lights == "none"``)."""
+        """GLSL defining ``sp_base`` (if :meth:`has_base`) and, unless ``lights == "none"``,
+        ``sp_light`` or the weights :meth:`light_terms` names."""
 
     @abstractmethod
     def uniforms(self, params, color_space) -> dict[str, UniformValue]:

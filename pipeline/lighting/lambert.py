@@ -28,13 +28,10 @@ from pipeline.lighting.unlit import WHITE
 AMBIENT_GLSL = "vec3 sp_base(sp_Surface s) { return sp_ka * s.Cd * sp_ambient; }\n"
 #: GLSL of the diffuse weight of one light, max(n·l, 0): no light from behind the surface.
 DIFFUSE_GLSL = "float sp_diffuse(sp_Surface s, sp_LightSample L) { return max(dot(s.n, L.l), 0.0); }\n"
-#: ``k_d · C_d``, the colour every light's diffuse weight scales: written alike in each light's
-#: term (grouped, not ``L.E * k_d * C_d * …`` left to right), the product is one expression
-#: the compiler computes once per fragment instead of once per light, as VTK multiplies its
-#: summed lights by the material colour once.
+#: ``k_d · C_d``, the colour that the lights' summed diffuse weights scale (``light_terms``).
 DIFFUSE_COLOR_GLSL = "sp_kd * s.Cd"
-#: GLSL of what one light adds to a Lambert surface.
-LAMBERT_LIGHT_GLSL = f"vec3 sp_light(sp_Surface s, sp_LightSample L) {{ return L.E * (({DIFFUSE_COLOR_GLSL}) * sp_diffuse(s, L)); }}\n"
+#: What one light adds, ``E · k_d · C_d · max(n·l, 0)``, as the composer's light terms.
+LAMBERT_TERMS = ((DIFFUSE_COLOR_GLSL, "sp_diffuse"),)
 
 
 class LambertParams(StrictModel):
@@ -71,12 +68,11 @@ class Lambert(LightingModel):
     def reads_ambient(self, params: LambertParams, ambient_on: bool) -> bool:
         return has_ambient(params, ambient_on)
 
+    def light_terms(self, params: LambertParams) -> tuple[tuple[str, str], ...]:
+        return LAMBERT_TERMS
+
     def glsl(self, params: LambertParams, ambient_on: bool) -> str:
-        return (
-            ambient_glsl(params, ambient_on)
-            + DIFFUSE_GLSL
-            + LAMBERT_LIGHT_GLSL
-        )
+        return ambient_glsl(params, ambient_on) + DIFFUSE_GLSL
 
     def uniforms(self, params: LambertParams, color_space: str) -> dict:
         return diffuse_uniforms(params)

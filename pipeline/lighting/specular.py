@@ -16,9 +16,8 @@ from pydantic import Field, model_validator
 from pipeline.config.types import MAX_MAGNITUDE, ColorField
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.lambert import (
-    DIFFUSE_COLOR_GLSL,
     DIFFUSE_GLSL,
-    LAMBERT_LIGHT_GLSL,
+    LAMBERT_TERMS,
     LambertParams,
     ambient_glsl,
     diffuse_uniforms,
@@ -35,8 +34,8 @@ Lobe = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 
 def specular_glsl() -> str:
     """GLSL of ``float sp_specular(s, L)``, the highlight's weight ``max(c, 0)^p`` around
-    ``float sp_lobe(n, l, v)``, 0 where ``n·l <= 0``; the light's term multiplies it by
-    ``E · k_s · C_s`` (:func:`specular_color_glsl`)."""
+    ``float sp_lobe(n, l, v)``, 0 where ``n·l <= 0``; the light's term is ``E · k_s · C_s``
+    (:func:`specular_color_glsl`) times it."""
     return SAFE_POW_GLSL + """\
 float sp_specular(sp_Surface s, sp_LightSample L) {
   return dot(s.n, L.l) > 0.0 ? sp_pow(sp_lobe(s.n, L.l, s.v), sp_shininess) : 0.0;
@@ -45,8 +44,7 @@ float sp_specular(sp_Surface s, sp_LightSample L) {
 
 
 def specular_color_glsl(metal: bool) -> str:
-    """``k_s · C_s`` (a metal's C_s is the surface colour): like ``k_d · C_d``, one product per
-    fragment, shared by every light's term."""
+    """``k_s · C_s`` (a metal's C_s is the surface colour)."""
     return "sp_ks * " + ("s.Cd" if metal else "sp_Cs")
 
 
@@ -99,16 +97,16 @@ class SpecularModel(LightingModel):
     def reads_ambient(self, params: SpecularParams, ambient_on: bool) -> bool:
         return has_ambient(params, ambient_on)
 
+    def light_terms(self, params: SpecularParams) -> tuple[tuple[str, str], ...]:
+        if params.specular == 0:
+            return LAMBERT_TERMS
+        return LAMBERT_TERMS + ((specular_color_glsl(params.metal), "sp_specular"),)
+
     def glsl(self, params: SpecularParams, ambient_on: bool) -> str:
         code = ambient_glsl(params, ambient_on) + DIFFUSE_GLSL
         if params.specular == 0:
-            return code + LAMBERT_LIGHT_GLSL
-        return (
-            code + self.LOBE_GLSL + specular_glsl()
-            + "vec3 sp_light(sp_Surface s, sp_LightSample L) {\n"
-            + f"  return L.E * (({DIFFUSE_COLOR_GLSL}) * sp_diffuse(s, L) + ({specular_color_glsl(params.metal)}) * sp_specular(s, L));\n"
-            + "}\n"
-        )
+            return code
+        return code + self.LOBE_GLSL + specular_glsl()
 
     def uniforms(self, params: SpecularParams, color_space: str) -> dict:
         values = diffuse_uniforms(params)

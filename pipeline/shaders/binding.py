@@ -44,6 +44,9 @@ _PLACES = (
     (vtkShader.Fragment, "//VTK::Light::Dec", True),
     (vtkShader.Fragment, "//VTK::Light::Impl", False),
 )
+#: Where the fragment shader's #extension lines go: after VTK's #version line, which replaces
+#: this tag after ours has run (an extension line must come before any code).
+_EXTENSIONS = (vtkShader.Fragment, "//VTK::System::Dec", True)
 
 
 class ShaderBinding:
@@ -71,7 +74,7 @@ class ShaderBinding:
         # their tag (VTK's text then lands in front of ours); Light::Impl loses it, so VTK's
         # lighting code is never inserted.
         texts = (shader.vertex_dec, shader.vertex_impl, shader.fragment_dec, shader.fragment_impl)
-        for (stage, tag, keep), text in zip(_PLACES, texts):
+        for (stage, tag, keep), text in zip((_EXTENSIONS,) + _PLACES, (shader.fragment_system_dec,) + texts):
             if text or not keep:
                 self._add_replacement(stage, tag, (tag + "\n" if keep else "") + text)
         self.uniforms = self._custom_uniforms()[0 if shader.shading_stage == "vertex" else 1]
@@ -95,7 +98,7 @@ class ShaderBinding:
             self.actor.clear_shader_replacements(_feature_name=FEATURE)
         else:
             prop = self.actor.GetShaderProperty()
-            for stage, tag, _keep in _PLACES:
+            for stage, tag, _keep in (_EXTENSIONS,) + _PLACES:
                 prop.ClearShaderReplacement(stage, tag, True)
         for uniforms in self._custom_uniforms():
             names = [uniforms.GetNthUniformName(i) for i in range(uniforms.GetNumberOfUniforms())]

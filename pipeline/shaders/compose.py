@@ -9,7 +9,9 @@ varyings, vertex attributes and tables the interpolation and the model need.
 
 The composer owns the loop over lights: ``vec3 sp_shade(sp_Surface s)`` is the model's
 ``sp_base(s)`` plus ``sp_light(s, sp_sample_i(s.p))`` for each light handed to it (every
-linked light, or the key light alone, as the model declares). It is evaluated where the
+linked light, or the key light alone, as the model declares). A model whose light adds
+``E · Σ colour · weight`` (lambert, phong, blinn_phong: ``light_terms``) is summed as VTK sums
+its own lights: ``Σ E · weight`` per term, times the colour once. It is evaluated where the
 interpolation says (the seeds, "Shading interpolation"):
 
 - ``phong``: per fragment, from interpolated normals and positions.
@@ -44,7 +46,7 @@ from pipeline.lighting.base import ShaderTexture
 from pipeline.lighting.surface import surface_struct_glsl
 from pipeline.lights import Light
 from pipeline.lights.base import light_color, to_frame, vec3
-from pipeline.shaders.snippets import SRGB_DECODE_GLSL, SRGB_ENCODE_GLSL, glsl_float
+from pipeline.shaders.snippets import SRGB_DECODE_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL, glsl_float
 from pipeline.spectra import Bands
 
 
@@ -88,6 +90,7 @@ class ComposedShader:
     textures: tuple[ShaderTexture, ...] = ()  # float tables, bound by the installer
     tangent_vector: tuple[float, float, float] | None = None  # a constant direction field, world frame
     mapped_colors: str | None = None  # "vertex" or "fragment": where s.Cd reads VTK's mapped colours
+    fragment_extensions: tuple[str, ...] = ()  # GLSL extensions the fragment shader requires
 
     def view_uniforms(self, view: np.ndarray, parallel: bool, model: np.ndarray | None = None) -> dict:
         """Camera-dependent values: light positions and directions in view space, a constant
@@ -102,9 +105,15 @@ class ComposedShader:
         return values
 
     @property
+    def fragment_system_dec(self) -> str:
+        """The fragment shader's ``#extension`` lines (after VTK's ``#version`` line)."""
+        return "".join(f"#extension {name} : require\n" for name in self.fragment_extensions)
+
+    @property
     def source(self) -> str:
         """All parts, labelled, for inspection and tests."""
-        parts = [("vertex //VTK::Light::Dec", self.vertex_dec), ("vertex //VTK::CustomEnd::Impl", self.vertex_impl),
+        parts = [("fragment //VTK::System::Dec", self.fragment_system_dec),
+                 ("vertex //VTK::Light::Dec", self.vertex_dec), ("vertex //VTK::CustomEnd::Impl", self.vertex_impl),
                  ("fragment //VTK::Light::Dec", self.fragment_dec), ("fragment //VTK::Light::Impl", self.fragment_impl)]
         return "".join(f"// --- {where} ---\n{text}" for where, text in parts if text)
 
@@ -123,21 +132,34 @@ def handed_lights(model, lights: list[Light]) -> tuple[Light, ...]:
 def _shade_function(model, material, lights: tuple[Light, ...], ambient_on: bool) -> str:
     """Light sample functions, the model's terms, and ``vec3 sp_shade(sp_Surface s)`` summing them."""
     has_base = model.has_base(material, ambient_on)
-    body = ["vec3 sp_shade(sp_Surface s) {\n", f"  vec3 sp_color = {'sp_base(s)' if has_base else 'vec3(0.0)'};\n"]
-    for i, light in enumerate(lights):
-        label = f" {light.name!r}" if light.name else ""
-        body.append(f"  sp_color += sp_light(s, sp_sample_{i}(s.p));  // {light.kind}{label}, {light.frame} frame\n")
-    body.append("  return sp_color;\n}\n")
+    base = "sp_base(s)" if has_base else "vec3(0.0)"
+    labels = [f"{light.kind}{f' {light.name!r}' if light.name else ''}, {light.frame} frame" for light in lights]
+    terms = model.light_terms(material) if lights else ()
+    body = ["vec3 sp_shade(sp_Surface s) {\n"]
+    if terms:
+        sums = [f"sp_sum{k}" for k in range(len(terms))]
+        body.append(f"  vec3 {', '.join(f'{name} = vec3(0.0)' for name in sums)};\n")
+        for i, label in enumerate(labels):
+            added = " ".join(f"{name} += L.E * {weight}(s, L);" for name, (_, weight) in zip(sums, terms))
+            body.append(f"  {{ sp_LightSample L = sp_sample_{i}(s.p); {added} }}  // {label}\n")
+        summed = [f"({color}) * {name}" for name, (color, _) in zip(sums, terms)]
+        body.append(f"  return {' + '.join((['sp_base(s)'] if has_base else []) + summed)};\n}}\n")
+    else:
+        body.append(f"  vec3 sp_color = {base};\n")
+        body += [f"  sp_color += sp_light(s, sp_sample_{i}(s.p));  // {label}\n" for i, label in enumerate(labels)]
+        body.append("  return sp_color;\n}\n")
     helpers = "".join(dict.fromkeys(light.glsl_helpers() for light in lights))
     samples = "".join(light.glsl(i) for i, light in enumerate(lights))
     return helpers + samples + model.glsl(material, ambient_on) + "".join(body)
 
 
-def _output(color_space: str) -> tuple[str, str]:
-    """Fragment declarations and statements that turn ``sp_color`` into ``fragOutput0``."""
+def _output(color_space: str) -> tuple[str, str, tuple[str, ...]]:
+    """Fragment declarations and statements that turn ``sp_color`` into ``fragOutput0``, and
+    the extensions they require."""
     if color_space == "linear":
-        return SRGB_ENCODE_GLSL, "  fragOutput0 = vec4(sp_encode_srgb(clamp(sp_color, 0.0, 1.0)), opacity);\n"
-    return "", "  fragOutput0 = vec4(clamp(sp_color, 0.0, 1.0), opacity);\n"
+        return (SRGB_ENCODE_GLSL, "  fragOutput0 = vec4(sp_encode_srgb(clamp(sp_color, 0.0, 1.0)), opacity);\n",
+                (SRGB_ENCODE_EXTENSION,))
+    return "", "  fragOutput0 = vec4(clamp(sp_color, 0.0, 1.0), opacity);\n", ()
 
 
 def compose(
@@ -190,7 +212,7 @@ def compose(
     color_stage = ("vertex" if model.lights != "none" and interpolation != "phong" else "fragment") if mapped else None
     if mapped:
         parts.map_colors(color_space, in_vertex_stage=color_stage == "vertex")
-    out_dec, out_impl = _output(color_space)
+    out_dec, out_impl, extensions = _output(color_space)
     header = f"  // shadepipe: {model.name}, {len(lights)} light(s), {interpolation} ({interpolation_space}), {color_space}"
     header += f", {spectral.n} bands\n" if spectral is not None else "\n"
     shade = surface_struct_glsl(needs) + _UNIT_GLSL + parts.decode + bands_code + _shade_function(model, material, lights, ambient_on)
@@ -198,7 +220,7 @@ def compose(
         shade += _shade_bands(spectral, "color" in needs, mapped)
         parts.entry = "sp_shade_bands"
     common = dict(uniforms=uniforms, lights=lights, textures=model.textures(material), tangent_vector=parts.tangent_vector,
-                  mapped_colors=color_stage)
+                  mapped_colors=color_stage, fragment_extensions=extensions)
 
     if model.lights == "none":  # unlit: no normals, positions or varyings at all
         return ComposedShader(
