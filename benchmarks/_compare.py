@@ -1,8 +1,9 @@
 """What the side-by-side benchmarks share: alternating two contenders and reporting the ratio.
 
 Every benchmark runs contender A (shadepipe) and B (the PyVista/VTK way of doing the same
-job) in turns, A B A B, in one run, so that load on this shared machine falls on both
-alike; it reports each side's median, the ratio of the medians and the spread of the
+job) in turns, A B, B A, A B, … in one run, so that load on this shared machine falls on both
+alike, and so does going first in a round (measured: a steady frame drawn first in its round
+took 8–15 % longer than the same frame drawn second); it reports each side's median, the ratio of the medians and the spread of the
 per-round ratios (min–max and the middle half).
 """
 from __future__ import annotations
@@ -50,10 +51,15 @@ def run_process(cmd: list[str], cwd: Path | None = None) -> dict:
 
 
 def alternate(a: Callable[[], dict | float], b: Callable[[], dict | float], rounds: int, warmup: int = 1) -> tuple[list, list]:
-    """Call ``a`` then ``b``, ``rounds`` times (after ``warmup`` discarded rounds); their results."""
+    """Call ``a`` and ``b`` in turns, ``rounds`` times (after ``warmup`` discarded rounds), ``a``
+    first in even rounds and ``b`` first in odd ones; their results."""
     ra, rb = [], []
     for i in range(warmup + rounds):
-        x, y = a(), b()
+        if i % 2:
+            y = b()
+            x = a()
+        else:
+            x, y = a(), b()
         if i >= warmup:
             ra.append(x if isinstance(x, dict) else {"s": x})
             rb.append(y if isinstance(y, dict) else {"s": y})

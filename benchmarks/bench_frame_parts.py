@@ -4,7 +4,7 @@ shadepipe's fragment shader taken out, next to VTK's own, in one process.
     python benchmarks/bench_frame_parts.py [--case phong|kit] [--size 1920x1080] [--resolution 224]
         [--rounds 10] [--frames 6] [--before TREE]
 
-Variants (each its own plotter, all drawn in turns, the order reversed every other round):
+Variants (each its own plotter, all drawn in turns, each round starting one variant further on):
 
 - ``shadepipe``: the composed shader as it is;
 - ``no encode``: ``color_space: display``'s output line (no sRGB encode);
@@ -82,7 +82,7 @@ def main() -> None:
     ap.add_argument("--case", choices=["phong", "kit"], default="phong")
     ap.add_argument("--size", default="1920x1080")
     ap.add_argument("--resolution", type=int, default=224)
-    ap.add_argument("--rounds", type=int, default=10)
+    ap.add_argument("--rounds", type=int, default=12, help="a multiple of the variant count puts each first equally often")
     ap.add_argument("--frames", type=int, default=6)
     ap.add_argument("--before", type=Path, help="a shadepipe tree whose composed fragment shader to time too")
     args = ap.parse_args()
@@ -113,7 +113,9 @@ def main() -> None:
     results = {name: [] for name in plotters}
     order = list(plotters)
     for r in range(args.rounds + 1):  # round 0 warms up
-        for name in order if r % 2 == 0 else order[::-1]:
+        # each round starts one variant further on, so each goes first equally often (a frame
+        # drawn first in its round takes longer: _compare.py)
+        for name in order[r % len(order):] + order[:r % len(order)]:
             t = frames(plotters[name])
             if r:
                 results[name].append(t)
