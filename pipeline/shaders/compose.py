@@ -132,7 +132,6 @@ def handed_lights(model, lights: list[Light]) -> tuple[Light, ...]:
 def _shade_function(model, material, lights: tuple[Light, ...], ambient_on: bool) -> str:
     """Light sample functions, the model's terms, and ``vec3 sp_shade(sp_Surface s)`` summing them."""
     has_base = model.has_base(material, ambient_on)
-    base = "sp_base(s)" if has_base else "vec3(0.0)"
     labels = [f"{light.kind}{f' {light.name!r}' if light.name else ''}, {light.frame} frame" for light in lights]
     terms = model.light_terms(material) if lights else ()
     body = ["vec3 sp_shade(sp_Surface s) {\n"]
@@ -145,7 +144,7 @@ def _shade_function(model, material, lights: tuple[Light, ...], ambient_on: bool
         summed = [f"({color}) * {name}" for name, (color, _) in zip(sums, terms)]
         body.append(f"  return {' + '.join((['sp_base(s)'] if has_base else []) + summed)};\n}}\n")
     else:
-        body.append(f"  vec3 sp_color = {base};\n")
+        body.append(f"  vec3 sp_color = {'sp_base(s)' if has_base else 'vec3(0.0)'};\n")
         body += [f"  sp_color += sp_light(s, sp_sample_{i}(s.p));  // {label}\n" for i, label in enumerate(labels)]
         body.append("  return sp_color;\n}\n")
     helpers = "".join(dict.fromkeys(light.glsl_helpers() for light in lights))
