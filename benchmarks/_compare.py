@@ -26,7 +26,7 @@ def parser(doc: str) -> argparse.ArgumentParser:
     """Arguments every benchmark takes: ``--root`` (the shadepipe tree to measure) and ``--rounds``."""
     ap = argparse.ArgumentParser(description=doc.splitlines()[0])
     ap.add_argument("--root", type=Path, default=ROOT, help="shadepipe source tree to measure (default: this one)")
-    ap.add_argument("--rounds", type=int, default=9, help="A B rounds")
+    ap.add_argument("--rounds", type=int, default=10, help="rounds of both contenders (an odd count gets one more)")
     return ap
 
 
@@ -51,11 +51,11 @@ def run_process(cmd: list[str], cwd: Path | None = None) -> dict:
 
 
 def alternate(a: Callable[[], dict | float], b: Callable[[], dict | float], rounds: int, warmup: int = 1) -> tuple[list, list]:
-    """Call ``a`` and ``b`` in turns, ``rounds`` times (after ``warmup`` discarded rounds), ``a``
-    first in even rounds and ``b`` first in odd ones; their results."""
+    """Call ``a`` and ``b`` in turns, ``rounds`` times (after ``warmup`` discarded rounds), each
+    first in half the counted rounds (an odd ``rounds`` gets one more); their results."""
     ra, rb = [], []
-    for i in range(warmup + rounds):
-        if i % 2:
+    for i in range(warmup + rounds + rounds % 2):
+        if (i - warmup) % 2:
             y = b()
             x = a()
         else:

@@ -2,7 +2,7 @@
 shadepipe's fragment shader taken out, next to VTK's own, in one process.
 
     python benchmarks/bench_frame_parts.py [--case phong|kit] [--size 1920x1080] [--resolution 224]
-        [--rounds 10] [--frames 6] [--before TREE]
+        [--rounds N] [--frames 6] [--before TREE]
 
 Variants (each its own plotter, all drawn in turns, each round starting one variant further on):
 
@@ -82,7 +82,8 @@ def main() -> None:
     ap.add_argument("--case", choices=["phong", "kit"], default="phong")
     ap.add_argument("--size", default="1920x1080")
     ap.add_argument("--resolution", type=int, default=224)
-    ap.add_argument("--rounds", type=int, default=12, help="a multiple of the variant count puts each first equally often")
+    ap.add_argument("--rounds", type=int, default=None,
+                    help="rounds, made a multiple of the variant count (default: two per variant)")
     ap.add_argument("--frames", type=int, default=6)
     ap.add_argument("--before", type=Path, help="a shadepipe tree whose composed fragment shader to time too")
     args = ap.parse_args()
@@ -112,10 +113,12 @@ def main() -> None:
 
     results = {name: [] for name in plotters}
     order = list(plotters)
-    for r in range(args.rounds + 1):  # round 0 warms up
+    rounds = -(-(args.rounds or 2 * len(order)) // len(order)) * len(order)
+    for r in range(rounds + 1):  # round 0 warms up
         # each round starts one variant further on, so each goes first equally often (a frame
         # drawn first in its round takes longer: _compare.py)
-        for name in order[r % len(order):] + order[:r % len(order)]:
+        start = (r - 1) % len(order)
+        for name in order[start:] + order[:start]:
             t = frames(plotters[name])
             if r:
                 results[name].append(t)

@@ -12,7 +12,8 @@ surface point and one light sample give:
   weight functions, which the composer sums over the lights before the colours multiply.
 - ``reference_base`` / ``reference_light`` are the same two functions over
   :class:`~pipeline.lighting.surface.Surface` and :class:`~pipeline.lighting.surface.LightSample`
-  arrays; the reference renderer sums them exactly as the composed shader does.
+  arrays; the reference renderer sums them light by light (the shader's per-term sums of
+  :meth:`light_terms` are the same sum, re-associated).
 - ``lights`` says which samples the composer hands over: every linked light (``"each"``),
   the object's key light alone (``"key"``, Gooch), or none (``"none"``, unlit).
 - :meth:`needs` names the optional surface members read (``color``, ``tangent``),

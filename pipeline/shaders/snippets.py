@@ -68,7 +68,8 @@ def srgb_code_buckets() -> np.ndarray:
 # written to the 8-bit target as exactly k. floatBitsToInt needs GLSL 3.30 or
 # SRGB_ENCODE_EXTENSION (VTK writes #version 150). The table is a uniform with an
 # initializer, not a const array: Mesa compiles a const int[1793] in 0.35 s more per shader,
-# the uniform in no measurable time, and both live in the same uniform storage.
+# the uniform in no measurable time. It takes 1793 default-block uniform components
+# (desktop drivers give 4096 or more when they pack scalar arrays, as Mesa does).
 SRGB_ENCODE_EXTENSION = "GL_ARB_shader_bit_encoding"
 SRGB_ENCODE_GLSL = (
     f"uniform int sp_srgb_buckets[{SRGB_BUCKETS}] = int[{SRGB_BUCKETS}]("
