@@ -3,8 +3,8 @@
 Every benchmark runs contender A (shadepipe) and B (the PyVista/VTK way of doing the same
 job) in turns, A B, B A, A B, … in one run, so that load on this shared machine falls on both
 alike, and so does going first in a round (measured: a steady frame drawn first in its round
-took 8–15 % longer than the same frame drawn second); it reports each side's median, the ratio of the medians and the spread of the
-per-round ratios (min–max and the middle half).
+took 8–15 % longer than the same frame drawn second); it reports each side's median, the
+ratio of the medians and the spread of the per-round ratios (min–max and the middle half).
 """
 from __future__ import annotations
 
