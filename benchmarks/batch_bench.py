@@ -16,8 +16,8 @@ import time
 from pathlib import Path
 
 import pipeline
-from pipeline.pool import outcomes
-from pipeline.render_worker import KeptWindow, Task, run_task
+from pipeline.batch.pool import outcomes
+from pipeline.batch.render_worker import KeptWindow, Task, run_task
 
 SMALL = """\
 version: 1

@@ -91,7 +91,7 @@ def main() -> None:
     import pyvista as pv
 
     import pipeline
-    from pipeline.scene import Scene
+    from pipeline.scene.scene import Scene
 
     size = tuple(int(v) for v in args.size.split("x"))
     before = fragment_of(args.before, args.case) if args.before else None

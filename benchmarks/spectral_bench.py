@@ -61,8 +61,8 @@ def colorchecker(args) -> None:
     import yaml
 
     import pipeline
-    from pipeline.contact_sheet import contact_sheet
-    from pipeline.png import write_png
+    from pipeline.batch.contact_sheet import contact_sheet
+    from pipeline.files.png import write_png
     from pipeline.reference import delta_e
 
     config = yaml.safe_load((ROOT / "configs" / "colorchecker.yaml").read_text())

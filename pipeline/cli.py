@@ -141,7 +141,7 @@ def _report_filters(scene) -> None:
 
 def _render(args) -> int:
     import pipeline
-    from pipeline.png import output_problem, png_bytes, write_png
+    from pipeline.files.png import output_problem, png_bytes, write_png
 
     start = time.perf_counter()
     scene = pipeline.load(args.file)
@@ -186,7 +186,7 @@ def _schema(args) -> int:
 
 
 def _compare(args) -> int:
-    from pipeline import compare, compare_spectral
+    from pipeline.analysis import compare, compare_spectral
     from pipeline.config import load_config
 
     loaded = load_config(args.file)
@@ -219,19 +219,19 @@ def _compare(args) -> int:
 
 
 def _batch(args) -> int:
-    from pipeline.batch import batch_command
+    from pipeline.batch.commands import batch_command
 
     return batch_command(args)
 
 
 def _sweep(args) -> int:
-    from pipeline.batch import sweep_command
+    from pipeline.batch.commands import sweep_command
 
     return sweep_command(args)
 
 
 def _lobe(args) -> int:
-    from pipeline.lobe_plots import lobe_command
+    from pipeline.analysis.lobe_plots import lobe_command
 
     return lobe_command(args)
 

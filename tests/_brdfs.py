@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.colors import srgb_to_linear
+from pipeline.values.colors import srgb_to_linear
 
 
 def lambert_table(encoded_rgb) -> np.ndarray:

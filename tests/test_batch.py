@@ -15,7 +15,7 @@ import pytest
 
 import pipeline
 from pipeline.cli import main
-from pipeline.png import read_png
+from pipeline.files.png import read_png
 from tests.conftest import ROOT, run_cli
 
 SMALL = """\

@@ -5,7 +5,7 @@ import pyvista as pv
 
 import pipeline
 from pipeline import PipelineError
-from pipeline.colormap import ColorMap, map_scalars
+from pipeline.values.colormap import ColorMap, map_scalars
 from pipeline.reference import delta_e, render_reference
 from pipeline.reference.mesh import render_interpolated
 from tests.conftest import interior

@@ -5,7 +5,7 @@ import pyvista as pv
 
 import pipeline
 from pipeline import PipelineError
-from pipeline.png import read_png
+from pipeline.files.png import read_png
 from tests.conftest import run_cli
 
 CUBE = [{"source": {"primitive": "cube", "size": 1}, "transform": {"scale": [2, 1, 0.5]}}]

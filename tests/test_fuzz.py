@@ -26,7 +26,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import pipeline
-from pipeline.png import read_png
+from pipeline.files.png import read_png
 from pipeline.reference import render_reference
 from tests.conftest import cli_env, interior
 

@@ -1,4 +1,4 @@
-"""``shadepipe lobe`` and :func:`pipeline.lobe.lobe` (SPEC §3b): lobes against SPEC §4's
+"""``shadepipe lobe`` and :func:`pipeline.analysis.lobe.lobe` (SPEC §3b): lobes against SPEC §4's
 formulas written out here (not the models' code), the CSV, the CLI's errors, the PNGs."""
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ import pytest
 from pipeline.cli import main
 from pipeline.errors import PipelineError
 from pipeline.lighting import merl
-from pipeline.lobe import hemisphere, lobe
-from pipeline.png import PNG_SIGNATURE, read_png
+from pipeline.analysis.lobe import hemisphere, lobe
+from pipeline.files.png import PNG_SIGNATURE, read_png
 from tests._brdfs import lambert_table
 from tests.conftest import ROOT, run_cli
 

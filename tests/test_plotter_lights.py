@@ -18,7 +18,7 @@ import pyvista as pv
 from vtkmodules.vtkRenderingCore import vtkLight
 
 import pipeline
-from pipeline.colors import parse_color
+from pipeline.values.colors import parse_color
 
 SIZE = (160, 120)
 PHONG = {"model": "phong", "color": "steelblue", "ambient": 0, "specular": 0.5, "shininess": 20}
@@ -235,7 +235,7 @@ ROUND_TRIP = [
 @pytest.mark.parametrize("spec", ROUND_TRIP, ids=lambda s: f"{s['type']}-{s.get('frame', 'world')}")
 def test_a_scene_light_given_to_vtk_reads_back_as_itself(spec):
     from pipeline.lights import LIGHT_TYPES
-    from pipeline.plotter_lights import renderer_lights, vtk_light
+    from pipeline.render.vtk_lights import renderer_lights, vtk_light
 
     light = LIGHT_TYPES[spec["type"]].model_validate(spec)
     pl = plotter()

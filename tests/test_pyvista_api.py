@@ -128,7 +128,7 @@ def test_a_users_vtk_lit_mesh_in_a_scenes_plotter_is_lit_by_the_scenes_lights():
     spec_empty = dict(spec, objects=[dict(obj, transform={"translate": [0, 40, 0]})])  # the scene's own object off view
     pl = pipeline.load(spec_empty).plotter()
     mesh = scene([obj]).objects[0].mesh
-    actor = pl.add_mesh(mesh, color=pipeline.colors.parse_color("steelblue").encoded, smooth_shading=True, ambient=0.0,
+    actor = pl.add_mesh(mesh, color=pipeline.values.colors.parse_color("steelblue").encoded, smooth_shading=True, ambient=0.0,
                         specular=0.6, specular_power=30)
     actor.prop.specular_color = "white"
     set_camera(pl)

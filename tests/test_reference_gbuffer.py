@@ -8,7 +8,7 @@ import pytest
 import pyvista as pv
 
 import pipeline
-from pipeline import compare
+from pipeline.analysis import compare
 from pipeline.config import load_config
 from pipeline.reference import delta_e, raycast, render_reference
 from pipeline.reference.gbuffer import render_gbuffer

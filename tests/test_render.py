@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import pipeline
-from pipeline.png import read_png
+from pipeline.files.png import read_png
 from pipeline.reference import delta_e, render_reference
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader

@@ -1,5 +1,5 @@
 """Spectral shading (SPEC §3b) against colour-science computed here, independently of
-pipeline.spectra: its 1 nm integrals, its own Mallett 2019 uplift, its sRGB conversions.
+pipeline.values.spectra: its 1 nm integrals, its own Mallett 2019 uplift, its sRGB conversions.
 
 Measured on this machine (llvmpipe):
 - the 24 ColorChecker patches lit head-on under A, D65 and FL2 at 31 bands, float64 reference
@@ -13,11 +13,11 @@ import pytest
 import yaml
 
 import pipeline
-from pipeline.colors import parse_color
+from pipeline.values.colors import parse_color
 from pipeline.reference import delta_e, render_reference
 from pipeline.reference.mesh import render_interpolated
 from pipeline.reference.raycast import project_points
-from pipeline.spectra import Bands
+from pipeline.values.spectra import Bands
 from tests._brdfs import lambert_table
 from tests.conftest import REFERENCE_MEAN, REFERENCE_P99, ROOT, interior, run_cli
 
@@ -86,7 +86,7 @@ def test_a_white_reflector_lit_head_on_by_intensity_one_has_luminance_one(light,
 def test_rgb_colours_are_uplifted_by_mallett_2019():
     rng = np.random.default_rng(3)
     rgb = rng.uniform(0, 1, (20, 3))
-    from pipeline import spectra
+    from pipeline.values import spectra
 
     mine = spectra.uplift(rgb)[:, ::5]  # 380, 385, ... nm
     theirs = np.array([colour.recovery.RGB_to_sd_Mallett2019(c).values for c in rgb])[:, : mine.shape[1]]

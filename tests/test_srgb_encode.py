@@ -10,7 +10,7 @@ arithmetic, bit for bit.
 import numpy as np
 
 import pipeline
-from pipeline.colors import encode_output, linear_to_srgb, srgb_to_linear
+from pipeline.values.colors import encode_output, linear_to_srgb, srgb_to_linear
 from pipeline.shaders.snippets import (
     SRGB_BUCKET_SHIFT,
     SRGB_BUCKETS,

@@ -2,7 +2,7 @@
 import numpy as np
 
 from pipeline.cli import main
-from pipeline.png import read_png
+from pipeline.files.png import read_png
 from tests.conftest import run_cli
 from tests.test_batch import cli
 

@@ -20,7 +20,7 @@ ATTENUATION = {"none": (1, 0, 0), "inverse": (0, 1, 0), "inverse_square": (0, 0,
 def vtk_light(spec: dict) -> vtkLight:
     light = vtkLight()
     light.SetLightTypeToSceneLight()
-    light.SetColor(*pipeline.colors.parse_color(spec.get("color", "white")).encoded)
+    light.SetColor(*pipeline.values.colors.parse_color(spec.get("color", "white")).encoded)
     light.SetIntensity(spec.get("intensity", 1.0))
     if spec["type"] == "directional":
         light.SetPositional(False)
@@ -52,7 +52,7 @@ def render_both(material: dict, lights: list[dict]):
     pl.set_background("black")
     actor = pl.add_mesh(scene.objects[0].mesh, smooth_shading=True)
     prop = actor.GetProperty()
-    prop.SetColor(*pipeline.colors.parse_color(material["color"]).encoded)
+    prop.SetColor(*pipeline.values.colors.parse_color(material["color"]).encoded)
     prop.SetAmbient(0.0)
     prop.SetDiffuse(material.get("diffuse", 1.0))
     prop.SetSpecular(material.get("specular", 0.0))

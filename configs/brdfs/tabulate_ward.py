@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.colors import srgb_to_linear
+from pipeline.values.colors import srgb_to_linear
 from pipeline.lighting import MODELS, merl
 from pipeline.lighting.surface import LightSample, Surface
 

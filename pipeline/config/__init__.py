@@ -1,4 +1,8 @@
-"""The pipeline-file contract: schema (SPEC §3) and loading with located error messages."""
+"""The pipeline-file contract: the schema, whose unions come from the model and light
+registries, and loading with located error messages (file, line, field path).
+
+May import: pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.lights.
+"""
 from pipeline.config.load import LoadedConfig, load_config
 from pipeline.config.schema import PipelineConfig
 

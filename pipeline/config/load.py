@@ -18,7 +18,7 @@ from pipeline.config.lines import RefusedYAML, line_of, load_yaml_with_lines
 from pipeline.config.schema import SOURCE_TAGS, PipelineConfig, light_link_problems
 from pipeline.config.lines import MAX_DEPTH
 from pipeline.errors import PipelineError, Problem, short
-from pipeline.file_checks import MAX_PIPELINE_FILE_BYTES, FileCheckError, read_bounded
+from pipeline.files.checks import MAX_PIPELINE_FILE_BYTES, FileCheckError, read_bounded
 from pipeline.lighting import MODELS, get_model
 from pipeline.lights import LIGHT_TYPES
 

@@ -11,12 +11,12 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import Discriminator, Field, Strict, Tag, field_validator, model_validator
 from pydantic.json_schema import GenerateJsonSchema
 
-from pipeline.colors import TRANSPARENT, Color, parse_color
-from pipeline.config.types import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
+from pipeline.values.colors import TRANSPARENT, Color, parse_color
+from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
 from pipeline.errors import short
 from pipeline.lighting import MODELS
 from pipeline.lights import DirectionalLight, PointLight, SpotLight
-from pipeline.spectra import BAND_RANGE
+from pipeline.values.spectra import BAND_RANGE
 
 #: Models whose objects draw silhouette and crease edges by default.
 ILLUSTRATION_MODELS = ("gooch", "gooch_metal")

@@ -1,4 +1,9 @@
-"""Lighting models, one module each (parameters + GLSL + float64 reference), by ``model:`` name."""
+"""Lighting models, one module each (parameters + GLSL + float64 reference), by ``model:`` name,
+with the records they read (:mod:`~pipeline.lighting.surface`) and the contract they keep
+(:mod:`~pipeline.lighting.base`).
+
+May import: pipeline.errors, pipeline.files, pipeline.values.
+"""
 from __future__ import annotations
 
 from pipeline.errors import short

@@ -21,7 +21,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, field_validator
 
-from pipeline.config.types import DirectionOrName
+from pipeline.values.fields import DirectionOrName
 from pipeline.lighting.base import LightingModel, TangentField
 from pipeline.lighting.lambert import AMBIENT_GLSL, diffuse_uniforms, has_ambient, reference_ambient
 from pipeline.lighting.specular import HighlightParams

@@ -31,7 +31,7 @@ from typing import ClassVar, Literal
 
 import numpy as np
 
-from pipeline.config.types import StrictModel
+from pipeline.values.fields import StrictModel
 from pipeline.lighting.surface import LightSample, Surface
 
 UniformValue = float | int | tuple[float, float, float] | list[float]  # a list is a float array
@@ -78,7 +78,7 @@ class LightingModel(ABC):
         return ()
 
     def diffuse_color(self, params):
-        """The :class:`~pipeline.colors.Color` that fills ``s.Cd``."""
+        """The :class:`~pipeline.values.colors.Color` that fills ``s.Cd``."""
         return params.color
 
     def reads_ambient(self, params, ambient_on: bool) -> bool:
@@ -106,7 +106,7 @@ class LightingModel(ABC):
     @abstractmethod
     def uniforms(self, params, color_space) -> dict[str, UniformValue]:
         """Values of the ``sp_*`` material uniforms that :meth:`glsl` reads. ``color_space`` is
-        ``linear``, ``display`` or a spectral :class:`~pipeline.spectra.BandGroup`, in which
+        ``linear``, ``display`` or a spectral :class:`~pipeline.values.spectra.BandGroup`, in which
         colours are three bands (``Color.values`` and ``colors.shading_triple`` give them)."""
 
     def reference_base(self, params, color_space: str, ambient: np.ndarray, s: Surface) -> np.ndarray:

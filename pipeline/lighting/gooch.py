@@ -25,9 +25,9 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.colormap import DiffuseColor
-from pipeline.colors import shading_triple
-from pipeline.config.types import MAX_MAGNITUDE, ColorField, StrictModel
+from pipeline.values.colormap import DiffuseColor
+from pipeline.values.colors import shading_triple
+from pipeline.values.fields import MAX_MAGNITUDE, ColorField, StrictModel
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.blinn_phong import BLINN_LOBE_GLSL, blinn_lobe
 from pipeline.lighting.specular import reference_specular, specular_color_glsl, specular_glsl, specular_uniforms

@@ -20,8 +20,8 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.colormap import DiffuseColor
-from pipeline.config.types import DirectionOrName
+from pipeline.values.colormap import DiffuseColor
+from pipeline.values.fields import DirectionOrName
 from pipeline.lighting.base import LightingModel, TangentField
 from pipeline.lighting.gooch import TONE_GLSL, ToneParams, reference_tone, tone_uniforms
 from pipeline.lighting.surface import LightSample, Surface, dot, unit

@@ -18,8 +18,8 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.colormap import DiffuseColor
-from pipeline.config.types import MAX_MAGNITUDE, StrictModel
+from pipeline.values.colormap import DiffuseColor
+from pipeline.values.fields import MAX_MAGNITUDE, StrictModel
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.surface import LightSample, Surface, dot
 from pipeline.lighting.unlit import WHITE

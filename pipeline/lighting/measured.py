@@ -21,8 +21,8 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, ValidationInfo, field_validator
 
-from pipeline.colors import shading_triple
-from pipeline.config.types import StrictModel
+from pipeline.values.colors import shading_triple
+from pipeline.values.fields import StrictModel
 from pipeline.lighting import merl
 from pipeline.lighting.base import LightingModel, ShaderTexture
 from pipeline.lighting.surface import LightSample, Surface, dot

@@ -13,7 +13,7 @@ from typing import Callable, ClassVar
 import numpy as np
 from pydantic import Field, model_validator
 
-from pipeline.config.types import MAX_MAGNITUDE, ColorField
+from pipeline.values.fields import MAX_MAGNITUDE, ColorField
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.lambert import (
     DIFFUSE_GLSL,

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pipeline.colors import parse_color
-from pipeline.colormap import DiffuseColor
-from pipeline.config.types import StrictModel
+from pipeline.values.colors import parse_color
+from pipeline.values.colormap import DiffuseColor
+from pipeline.values.fields import StrictModel
 from pipeline.lighting.base import LightingModel
 
 WHITE = parse_color("white")

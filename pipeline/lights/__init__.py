@@ -1,4 +1,7 @@
-"""Light types (SPEC §3, §4), one module each: schema, GLSL of one sample, float64 reference."""
+"""Light types (SPEC §3, §4), one module each: schema, GLSL of one sample, float64 reference.
+
+May import: pipeline.errors, pipeline.values, pipeline.lighting.
+"""
 from pipeline.lights.base import Light
 from pipeline.lights.directional import DirectionalLight
 from pipeline.lights.point import PointLight

@@ -15,7 +15,7 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.config.types import MAX_INTENSITY, ColorField, StrictModel
+from pipeline.values.fields import MAX_INTENSITY, ColorField, StrictModel
 from pipeline.lighting.surface import LightSample
 from pipeline.lighting.unlit import WHITE
 
@@ -79,7 +79,7 @@ class Light(StrictModel):
 
 def light_color(color, color_space) -> np.ndarray:
     """A light's colour in the shading colour space, or as an emission in a spectral
-    :class:`~pipeline.spectra.BandGroup` (SPEC §3b: normalised to Y = 1 per unit intensity)."""
+    :class:`~pipeline.values.spectra.BandGroup` (SPEC §3b: normalised to Y = 1 per unit intensity)."""
     return color.values(color_space) if isinstance(color_space, str) else color_space.emission(color)
 
 

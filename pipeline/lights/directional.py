@@ -5,7 +5,7 @@ from typing import Literal
 
 import numpy as np
 
-from pipeline.config.types import Direction
+from pipeline.values.fields import Direction
 from pipeline.lighting.surface import LightSample
 from pipeline.lights.base import Light, vec3
 

@@ -7,6 +7,9 @@ renders imports it; ``compare`` and the tests do).
   meshes that have no exact form, which ``raycast`` shades the same way.
 - :mod:`pipeline.reference.mesh`: per-vertex (Gouraud) and per-face (flat) shading of the
   actual tessellation.
+
+May import: filters, pipeline.errors, pipeline.values, pipeline.lighting, pipeline.lights, pipeline.config,
+pipeline.render, pipeline.shaders, pipeline.scene.
 """
 from pipeline.reference.raycast import ReferenceImage, delta_e, render_reference
 

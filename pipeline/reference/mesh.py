@@ -14,13 +14,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from filters import face_normals
-from pipeline.camera import Camera
-from pipeline.colormap import map_scalars, scalars
+from pipeline.scene.camera import Camera
+from pipeline.values.colormap import map_scalars, scalars
 from pipeline.lighting import get_model
 from pipeline.lighting.surface import Surface
-from pipeline.colors import encode_output
+from pipeline.values.colors import encode_output
 from pipeline.reference.raycast import camera_rays, exact_tangents, shade, surface
-from pipeline.scene import Scene, SceneObject
+from pipeline.scene.scene import Scene, SceneObject
 
 #: Ray-triangle pairs per block of the ray-triangle test: a dozen float64 arrays of this many
 #: 3-vectors are alive at once (~300 MB), whatever the mesh's size.

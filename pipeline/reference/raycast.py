@@ -12,15 +12,15 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from pipeline.camera import Camera
-from pipeline.colormap import map_scalars, scalars
-from pipeline.colors import colour_science, encode_output
+from pipeline.scene.camera import Camera
+from pipeline.values.colormap import map_scalars, scalars
+from pipeline.values.colors import colour_science, encode_output
 from pipeline.config import schema
 from pipeline.lighting import get_model
 from pipeline.lighting.surface import Surface, unit
 from pipeline.reference.gbuffer import render_gbuffer
 from pipeline.shaders.compose import handed_lights
-from pipeline.scene import Scene, SceneObject
+from pipeline.scene.scene import Scene, SceneObject
 
 #: Sources the ray-caster intersects exactly.
 PRIMITIVES = (schema.Sphere, schema.Cube, schema.Plane, schema.Cylinder, schema.Cone, schema.Torus)

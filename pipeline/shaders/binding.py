@@ -16,7 +16,7 @@ from vtkmodules.vtkRenderingOpenGL2 import vtkShader, vtkTextureObject
 
 from pipeline.errors import ShaderCompileError
 from pipeline.shaders.compose import ComposedShader
-from pipeline.vtk_messages import captured_vtk_messages, message_text
+from pipeline.render.vtk_messages import captured_vtk_messages, message_text
 
 
 def set_uniforms(uniforms, values: dict) -> None:

@@ -40,14 +40,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pipeline.colormap import ColorMap
+from pipeline.values.colormap import ColorMap
 from pipeline.lighting import get_model
 from pipeline.lighting.base import ShaderTexture
 from pipeline.lighting.surface import surface_struct_glsl
 from pipeline.lights import Light
 from pipeline.lights.base import light_color, to_frame, vec3
 from pipeline.shaders.snippets import SRGB_DECODE_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL, glsl_float
-from pipeline.spectra import Bands
+from pipeline.values.spectra import Bands
 
 
 @dataclass(frozen=True)
@@ -60,7 +60,7 @@ class VertexAttribute:
 
 #: Each exploded face's centroid at its three corners, for flat shading (filters.explode_faces).
 CENTROID = VertexAttribute("sp_centroidMC", "Centroid")
-#: The model's direction field per point, in model coordinates (pipeline.tangents).
+#: The model's direction field per point, in model coordinates (filters.texture_tangents, filters.curvature).
 TANGENT = VertexAttribute("sp_tangentMC", "Tangent")
 
 # A zero normal from a broken mesh would normalise to NaN: take the view axis instead. A zero

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.colors import encode_output, srgb_to_linear
+from pipeline.values.colors import encode_output, srgb_to_linear
 
 # GLSL leaves pow(0, p) undefined (NaN on some drivers): make 0^0 = 1 and 0^p = 0 as NumPy does.
 SAFE_POW_GLSL = """\
@@ -15,7 +15,7 @@ float sp_pow(float x, float p) { return x > 0.0 ? pow(x, p) : (p == 0.0 ? 1.0 : 
 
 def srgb_code_steps() -> np.ndarray:
     """``(256,) float32``: entry j is the smallest float32 linear value whose exact 8-bit code
-    (:func:`pipeline.colors.encode_output`, float64) is at least j + 1; entry 255 is 2 (none)."""
+    (:func:`pipeline.values.colors.encode_output`, float64) is at least j + 1; entry 255 is 2 (none)."""
     j = np.arange(255)
     step = srgb_to_linear((j + 0.5) / 255.0).astype(np.float32)
     code = lambda c: encode_output(c.astype(np.float64), "linear").astype(np.int64)  # noqa: E731

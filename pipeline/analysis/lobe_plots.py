@@ -6,7 +6,7 @@ right and its mirror direction lies on the left. The 3D lobe is a hemisphere of 
 directions, each pushed out to the largest channel of its ``R`` and coloured by ``R`` divided
 by that channel (its hue), rendered by shadepipe itself (lambert, a camera headlight and some
 ambient, so its shape reads); a disc marks the surface, an arrow the incoming light, a thin
-rod the mirror direction. :mod:`pipeline.lobe` computes the values.
+rod the mirror direction. :mod:`pipeline.analysis.lobe` computes the values.
 """
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ import numpy as np
 
 from pipeline.cli import EXIT_INVALID, EXIT_OK
 from pipeline.errors import PipelineError, Problem
-from pipeline.lobe import assumptions, hemisphere, lobe, material_params, plane_direction, reflectance
+from pipeline.analysis.lobe import assumptions, hemisphere, lobe, material_params, plane_direction, reflectance
 
 #: Decades below the peak that ``--log`` shows; smaller values (and zeros) sit at the centre.
 LOG_DECADES = 4
@@ -88,8 +88,8 @@ def lobe3d_image(material, incident_deg: float, size: tuple[int, int] = LOBE3D_S
     import pyvista as pv
 
     import pipeline
-    from pipeline.colors import linear_to_srgb
-    from pipeline.scene import window_pixels
+    from pipeline.values.colors import linear_to_srgb
+    from pipeline.scene.scene import window_pixels
     from pipeline.shaders.binding import compile_errors_raised
 
     directions, faces, values = hemisphere(material, incident_deg)
@@ -159,7 +159,7 @@ def _csv_problem(path: Path, inputs: list[Path], plots: list[Path]) -> str | Non
 def lobe_command(args) -> int:
     """``shadepipe lobe``: check every output, compute and draw everything, then write it all."""
     from pipeline.config import load_config
-    from pipeline.png import output_problem, png_bytes, write_bytes
+    from pipeline.files.png import output_problem, png_bytes, write_bytes
 
     loaded = load_config(args.file)
     material, label = _pick_object(loaded, args.object)

@@ -16,9 +16,9 @@ import numpy as np
 from pydantic import BaseModel
 from scipy import ndimage
 
-from pipeline.colors import Color
+from pipeline.values.colors import Color
 from pipeline.config import LoadedConfig
-from pipeline.scene import load
+from pipeline.scene.scene import load
 
 #: Bands of the spectral render when the file shades in RGB.
 DEFAULT_BANDS = 31
@@ -68,7 +68,7 @@ def with_bands(loaded: LoadedConfig, bands: int | None) -> LoadedConfig:
 
 def rgb_against_spectral(loaded: LoadedConfig) -> tuple[SpectralDifference, np.ndarray]:
     """The report and its per-pixel ΔE00 map (NaN off the objects)."""
-    from pipeline.compare import measure
+    from pipeline.analysis.compare import measure
     from pipeline.reference import delta_e
 
     spectral = loaded.config.render.spectral

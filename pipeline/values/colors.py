@@ -4,7 +4,7 @@ SPEC §2: a colour in a pipeline file is a CSS/matplotlib name, a hex string, an
 triple in 0..1 (all sRGB-encoded, as a user picks them) or ``{temperature: K}``, a blackbody
 normalised to luminance 1 (linear by construction). SPEC §3b adds spectra: ``{illuminant:
 NAME}``, ``{colorchecker: NAME}`` and ``{reflectance: {wavelengths, values}}``; each carries
-its :class:`~pipeline.spectra.Spectrum` for spectral renders and stands for its sRGB colour
+its :class:`~pipeline.values.spectra.Spectrum` for spectral renders and stands for its sRGB colour
 otherwise (an emission's at Y = 1, a reflectance's under D65). The transfer functions are the
 IEC 61966-2-1 piecewise sRGB curve, in NumPy (the same formulas, thresholds and branches as
 colour-science's ``cctf_encoding``/``cctf_decoding``, which the tests compare against);
@@ -21,7 +21,7 @@ import numpy as np
 import pyvista as pv
 
 from pipeline.errors import short
-from pipeline.spectra import Spectrum
+from pipeline.values.spectra import Spectrum
 
 #: Blackbody temperatures accepted, in kelvin (colour-science's CIE 1931 tables cover these well).
 TEMPERATURE_RANGE = (1000.0, 40000.0)
@@ -94,14 +94,14 @@ class Color:
 
     @classmethod
     def from_temperature(cls, kelvin: float) -> Color:
-        from pipeline.spectra import blackbody
+        from pipeline.values.spectra import blackbody
 
         return cls.from_linear(blackbody_linear(float(kelvin)), spectrum=blackbody(float(kelvin)))
 
     @classmethod
     def from_spectrum(cls, spectrum: Spectrum) -> Color:
         """An emission's sRGB colour at Y = 1, or a reflectance's under D65, carrying the spectrum."""
-        from pipeline.spectra import emission_srgb, reflectance_srgb
+        from pipeline.values.spectra import emission_srgb, reflectance_srgb
 
         to_srgb = emission_srgb if spectrum.kind == "emission" else reflectance_srgb
         return cls.from_linear(to_srgb(spectrum), spectrum=spectrum)
@@ -118,7 +118,7 @@ class Color:
 
     def values(self, color_space) -> np.ndarray:
         """The triple that shading uses: linear for ``linear``, encoded for ``display``, three
-        bands of a surface colour for a :class:`~pipeline.spectra.BandGroup`."""
+        bands of a surface colour for a :class:`~pipeline.values.spectra.BandGroup`."""
         if not isinstance(color_space, str):
             return color_space.surface(self)
         return np.array(self.linear if color_space == "linear" else self.encoded, dtype=np.float64)
@@ -127,7 +127,7 @@ class Color:
 def shading_triple(rgb, color_space) -> np.ndarray:
     """RGB values given in the shading colour space (Gooch's tones, a measured table's entries,
     ``(..., 3)``) as a model uses them: as they are in RGB, uplifted to three bands in a
-    spectral :class:`~pipeline.spectra.BandGroup`."""
+    spectral :class:`~pipeline.values.spectra.BandGroup`."""
     return np.asarray(rgb, dtype=np.float64) if isinstance(color_space, str) else color_space.uplift(rgb)
 
 
@@ -174,7 +174,7 @@ def _parse_mapping(value: dict) -> Color:
         if not lo <= arg <= hi:
             raise ValueError(f"temperature must be between {lo:g} and {hi:g} K, got {arg:g}")
         return replace(Color.from_temperature(arg), spec={"temperature": arg})
-    from pipeline import spectra
+    from pipeline.values import spectra
 
     if key == "reflectance":
         return replace(Color.from_spectrum(_reflectance(arg)), spec={"reflectance": arg})
@@ -201,7 +201,7 @@ def _numbers(value, what: str) -> np.ndarray:
 
 def _reflectance(arg) -> Spectrum:
     """``{wavelengths: [nm...], values: [0..1 ...]}``: linear between samples, constant beyond."""
-    from pipeline import spectra
+    from pipeline.values import spectra
 
     if not isinstance(arg, dict) or set(arg) != {"wavelengths", "values"}:
         raise ValueError(f"reflectance takes {{wavelengths: [nm, ...], values: [0..1, ...]}}, got {short(arg)}")

@@ -26,7 +26,7 @@ import numpy as np
 from pydantic import ValidationError
 from vtkmodules.vtkRenderingCore import vtkLight, vtkRenderer
 
-from pipeline.colors import Color, parse_color
+from pipeline.values.colors import Color, parse_color
 from pipeline.errors import PipelineError, Problem
 from pipeline.lights import LIGHT_TYPES, Light
 
@@ -148,7 +148,7 @@ def vtk_light(light: Light, camera_distance: float) -> vtkLight:
 
 
 def scene_vtk_lights(lights: list[Light], camera) -> list[vtkLight]:
-    """A scene's lights for VTK (:func:`vtk_light`) under ``camera`` (a :class:`pipeline.camera.Camera`);
+    """A scene's lights for VTK (:func:`vtk_light`) under ``camera`` (a :class:`pipeline.scene.camera.Camera`);
     one headlight of intensity 0 when there are none, so that VTK still hands normals to the shaders."""
     distance = float(np.linalg.norm(np.subtract(camera.focal_point, camera.position)))
     out = [vtk_light(light, distance) for light in lights]

@@ -11,23 +11,23 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkRenderingCore import vtkPolyDataMapper, vtkWindowToImageFilter
 
 import filters
-from pipeline.camera import Camera, fit_camera
-from pipeline.colormap import ColorMap, array_problem, data_range
-from pipeline.colors import TRANSPARENT
+from pipeline.scene.camera import Camera, fit_camera
+from pipeline.values.colormap import ColorMap, array_problem, data_range
+from pipeline.values.colors import TRANSPARENT
 from pipeline.config import LoadedConfig, load_config
 from pipeline.config.schema import DATASET_FILTERS, MAX_PIXELS, ObjectConfig
-from pipeline.edges import SURFACE_OFFSET, edge_actors
+from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError, Problem, short
-from pipeline.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
+from pipeline.render.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
 from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.lights.base import light_color
-from pipeline.plotter_lights import scene_vtk_lights
+from pipeline.render.vtk_lights import scene_vtk_lights
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader, compose
-from pipeline.spectra import Bands
-from pipeline.sources import SourceError, check_coordinates, is_volume, load_source, prepared_surface, surface_of
-from pipeline.transforms import is_identity, object_matrix
+from pipeline.values.spectra import Bands
+from pipeline.scene.sources import SourceError, check_coordinates, is_volume, load_source, prepared_surface, surface_of
+from pipeline.scene.transforms import is_identity, object_matrix
 
 
 @dataclass

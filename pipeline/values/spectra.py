@@ -40,8 +40,8 @@ COLORCHECKER = "ColorChecker N Ohta"
 
 
 def colour_science():
-    """colour-science, imported on first use (:func:`pipeline.colors.colour_science`)."""
-    from pipeline.colors import colour_science as load
+    """colour-science, imported on first use (:func:`pipeline.values.colors.colour_science`)."""
+    from pipeline.values.colors import colour_science as load
 
     return load()
 
@@ -236,14 +236,14 @@ class BandGroup:
         return np.asarray(linear_rgb, dtype=np.float64) @ self.uplift_matrix.T
 
     def surface(self, color) -> np.ndarray:
-        """A :class:`~pipeline.colors.Color` as a surface colour in this group's bands."""
+        """A :class:`~pipeline.values.colors.Color` as a surface colour in this group's bands."""
         spectrum = color.spectrum
         if spectrum is not None and spectrum.kind == "reflectance":
             return self._take(self.bands.average(spectrum.values))
         return self.uplift(np.asarray(color.linear))
 
     def emission(self, color) -> np.ndarray:
-        """A :class:`~pipeline.colors.Color` as a light colour in this group's bands, relative to
+        """A :class:`~pipeline.values.colors.Color` as a light colour in this group's bands, relative to
         D65 (an RGB colour or a reflectance: D65 seen through that colour)."""
         spectrum = color.spectrum
         if spectrum is not None and spectrum.kind == "emission":

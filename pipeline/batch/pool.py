@@ -1,7 +1,7 @@
 """Rendering many scenes: in this process, in local worker processes, or on Dask (SPEC §5).
 
 Every worker is long-lived and renders its tasks one after another in its kept window
-(:mod:`pipeline.render_worker`). Results come back as they finish, tagged with their index.
+(:mod:`pipeline.batch.render_worker`). Results come back as they finish, tagged with their index.
 """
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ from typing import Iterable, Iterator
 import numpy as np
 
 from pipeline.errors import PipelineError
-from pipeline.render_worker import Outcome, RenderError, Spec, Task, run_task
+from pipeline.batch.render_worker import Outcome, RenderError, Spec, Task, run_task
 
 
 def outcomes(tasks: list[Task], jobs: int = 1, dask=None, isolated: bool = False) -> Iterator[tuple[int, Outcome]]:
@@ -24,7 +24,7 @@ def outcomes(tasks: list[Task], jobs: int = 1, dask=None, isolated: bool = False
     else (``jobs=1``, not ``isolated``) here, in order. ``isolated``: worker processes even for
     one job, so a crash fails one scene, not the caller."""
     if dask is not None:
-        from pipeline.dask_pool import dask_outcomes
+        from pipeline.batch.dask_pool import dask_outcomes
 
         yield from dask_outcomes(tasks, dask)
     elif isolated or (jobs > 1 and len(tasks) > 1):
@@ -82,7 +82,7 @@ class _Worker:
     def __init__(self) -> None:
         task_r, task_w = os.pipe()
         done_r, done_w = os.pipe()
-        code = f"from pipeline.pool import serve; serve({task_r}, {done_w})"
+        code = f"from pipeline.batch.pool import serve; serve({task_r}, {done_w})"
         env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
         self.process = subprocess.Popen([sys.executable, "-c", code], pass_fds=(task_r, done_w), env=env,
                                         stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, start_new_session=True)

@@ -55,7 +55,7 @@ class Variant:
         return " ".join(self.values)
 
     def load(self):
-        from pipeline.scene import load
+        from pipeline.scene.scene import load
 
         return load(load_data(self.data, self.source, self.base_dir, self.lines))
 

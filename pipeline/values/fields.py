@@ -6,7 +6,7 @@ from typing import Annotated
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, PlainSerializer, PlainValidator, WithJsonSchema
 
-from pipeline.colors import Color, parse_color
+from pipeline.values.colors import Color, parse_color
 from pipeline.errors import short
 
 
@@ -69,7 +69,7 @@ def _color_as_written(color: Color):
     return color.spec if color.spec is not None else list(color.encoded)
 
 
-#: A colour as written in a pipeline file, parsed to a :class:`~pipeline.colors.Color`.
+#: A colour as written in a pipeline file, parsed to a :class:`~pipeline.values.colors.Color`.
 ColorField = Annotated[
     Color, PlainValidator(parse_color), PlainSerializer(_color_as_written), WithJsonSchema(_COLOR_JSON_SCHEMA)
 ]

@@ -16,8 +16,8 @@ import numpy as np
 import pyvista as pv
 from pydantic import Discriminator, Field, Tag, field_validator
 
-from pipeline.colors import parse_color, srgb_to_linear
-from pipeline.config.types import ColorField, StrictModel
+from pipeline.values.colors import parse_color, srgb_to_linear
+from pipeline.values.fields import ColorField, StrictModel
 
 GRAY = parse_color("gray")
 

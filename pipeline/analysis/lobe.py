@@ -21,9 +21,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from pipeline.colormap import ColorMap, map_scalars
+from pipeline.values.colormap import ColorMap, map_scalars
 from pipeline.config import load_config
-from pipeline.config.types import StrictModel
+from pipeline.values.fields import StrictModel
 from pipeline.errors import PipelineError, Problem, short
 from pipeline.lighting import MODELS, get_model
 from pipeline.lighting.surface import LightSample, Surface, unit

@@ -1,6 +1,6 @@
 """Rendering on Dask distributed: a ``LocalCluster`` of worker processes, or a running scheduler.
 
-Tasks are :func:`pipeline.render_worker.run_task` calls; each Dask worker process imports
+Tasks are :func:`pipeline.batch.render_worker.run_task` calls; each Dask worker process imports
 shadepipe once and keeps its window and shader cache across the tasks it runs. Workers need
 shadepipe installed, and input files at the same paths (a shared file system), since a task
 carries the file's path, not its contents.
@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 from typing import Iterator
 
-from pipeline.render_worker import Outcome, Task, run_task
+from pipeline.batch.render_worker import Outcome, Task, run_task
 
 _LOCAL = re.compile(r"local:([1-9]\d*)")
 

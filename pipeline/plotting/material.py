@@ -13,15 +13,15 @@ from vtkmodules.vtkRenderingCore import VTK_SURFACE, vtkActor, vtkLight, vtkMapp
 import filters as shadepipe_filters
 from pipeline.config import load_config
 from pipeline.config.schema import DATASET_FILTERS
-from pipeline.edges import SURFACE_OFFSET, edge_actors
+from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError, Problem, ShaderCompileError
 from pipeline.lighting import get_model
-from pipeline.plotter_lights import lights_layout, renderer_lights
-from pipeline.scene import FilterError, MaterialInputError, with_tangent_field
-from pipeline.scene import _run_filter as run_filter  # the file's filter step, errors named by entry
+from pipeline.render.vtk_lights import lights_layout, renderer_lights
+from pipeline.scene.scene import FilterError, MaterialInputError, with_tangent_field
+from pipeline.scene.scene import _run_filter as run_filter  # the file's filter step, errors named by entry
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import CENTROID, TANGENT, compose, handed_lights
-from pipeline.sources import SourceError, is_volume, prepared_surface, surface_of
+from pipeline.scene.sources import SourceError, is_volume, prepared_surface, surface_of
 
 _SOURCE = "apply_material"
 
@@ -55,7 +55,7 @@ def apply_material(
     its own lookup table and range map become ``C_d``.
 
     Without ``lights``, the actor is lit by ``renderer``'s own lights (``pyvista.Light`` /
-    ``vtkLight``; see :mod:`pipeline.plotter_lights` for how they map), re-read at every
+    ``vtkLight``; see :mod:`pipeline.render.vtk_lights` for how they map), re-read at every
     render, so lights the user moves, recolours or switches still count; without ``renderer``
     either, by one camera-frame headlight. ``lights`` and ``ambient`` are written as in a
     pipeline file; world-frame lights need ``renderer`` (a ``vtkRenderer`` or

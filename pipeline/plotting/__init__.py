@@ -1,0 +1,7 @@
+"""shadepipe materials in ordinary PyVista plotting code (SPEC §5): ``apply_material``,
+``remove_material`` and ``add_mesh``. (Named ``plotting``, not ``pyvista``, so that it never
+reads as the library itself.)
+
+May import: filters, pipeline.errors, pipeline.values, pipeline.lighting, pipeline.lights, pipeline.config,
+pipeline.render, pipeline.shaders, pipeline.scene.
+"""

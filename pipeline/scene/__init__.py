@@ -1,0 +1,11 @@
+"""From a pipeline file to meshes ready to shade, and the renders made from them.
+
+- :mod:`~pipeline.scene.sources`: primitives and mesh files read into datasets.
+- :mod:`~pipeline.scene.transforms`: the object transform's matrix.
+- :mod:`~pipeline.scene.camera`: the camera, fitted to the scene.
+- :mod:`~pipeline.scene.edges`: silhouette and crease line actors.
+- :mod:`~pipeline.scene.scene`: :class:`Scene` and :func:`load`.
+
+May import: filters, pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.lights,
+pipeline.config, pipeline.render, pipeline.shaders.
+"""

@@ -1,0 +1,11 @@
+"""The values a pipeline file holds, parsed and checked: colours, spectra, colormaps, and
+the vectors and strict base model every schema node is built from.
+
+- :mod:`~pipeline.values.colors`: :class:`Color`, sRGB curves, named colours, blackbodies.
+- :mod:`~pipeline.values.spectra`: spectra and spectral bands (SPEC §3b).
+- :mod:`~pipeline.values.colormap`: colour by a data array through a colormap.
+- :mod:`~pipeline.values.fields`: ``StrictModel``, ``Vec3``, ``Direction``, ``ColorField`` and the magnitude limits.
+- :mod:`~pipeline.values.colour_science`: colour-science, imported on first use.
+
+May import: pipeline.errors.
+"""
