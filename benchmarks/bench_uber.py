@@ -34,7 +34,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pipeline  # noqa: E402  (selects the off-screen window first)
 from _compare import machine  # noqa: E402
 from pipeline.lighting.surface import surface_struct_glsl  # noqa: E402
-from pipeline.shaders.compose import _UNIT_GLSL, ComposedShader  # noqa: E402
+from pipeline.shaders.compose import NORMAL_GLSL, ComposedShader  # noqa: E402
 from pipeline.shaders.snippets import SAFE_POW_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL  # noqa: E402
 from pipeline.scene.scene import window_pixels  # noqa: E402
 
@@ -130,7 +130,7 @@ def uber_shader(scene: pipeline.Scene, obj) -> UberShader:
         "sp_u_cos_cone": pad(float(np.cos(np.radians(getattr(light, "cone_angle", 180.0)))) for light in lights),
         "sp_u_exponent": pad(getattr(light, "exponent", 0.0) for light in lights),
     }
-    dec = surface_struct_glsl(frozenset({"color"})) + _UNIT_GLSL + SAFE_POW_GLSL + UBER_GLSL + SRGB_ENCODE_GLSL
+    dec = surface_struct_glsl(frozenset({"color"})) + NORMAL_GLSL + SAFE_POW_GLSL + UBER_GLSL + SRGB_ENCODE_GLSL
     # the composed surface record and output, with the uber sum in place of the composed one
     impl = composed.fragment_impl.replace("sp_shade(s)", "sp_uber(s)")
     return UberShader(fragment_dec=dec, fragment_impl=impl, uniforms=uniforms, lights=lights,

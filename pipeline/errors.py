@@ -4,6 +4,10 @@ from __future__ import annotations
 import reprlib
 from dataclasses import dataclass
 
+#: The command line's exit statuses: 0 ok, 1 internal error, 2 invalid input (one line per
+#: problem: file, field path, what was expected), 130 interrupted.
+EXIT_OK, EXIT_INTERNAL, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
+
 #: Longest quoted value in a message: a value as long as the file must not make the message so.
 MAX_QUOTED = 80
 

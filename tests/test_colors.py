@@ -59,7 +59,7 @@ def test_output_is_clamped_encoded_and_rounded():
 def test_srgb_curve_equals_colour_science_over_a_dense_sweep():
     """Independent check of the NumPy curve: colour-science's cctf, bit for bit, on 2M values
     across both branches, their thresholds and the odd extension below 0."""
-    from pipeline.values.colors import colour_science
+    from pipeline.values.lazy_colour import colour_science
 
     colour = colour_science()
     values = np.concatenate([np.linspace(-0.1, 1.2, 2_000_001), np.nextafter(0.0031308, [-1, 0, 2]),

@@ -66,7 +66,7 @@ def assumptions(params: StrictModel) -> list[str]:
     model = get_model(params.model)
     needs = model.needs(params)
     notes = []
-    if model.reads_ambient(params, True):
+    if "sp_ambient" in model.shader(params, COLOR_SPACE, ambient_on=True).reads:
         notes.append("ambient light is left out: R is what one light of E = 1 gives")
     color = model.diffuse_color(params) if "color" in needs else None
     if isinstance(color, ColorMap):
@@ -86,9 +86,7 @@ def reflectance(params: StrictModel, l: np.ndarray, v: np.ndarray) -> np.ndarray
     rows = lambda a: np.broadcast_to(a, v.shape).copy()
     s = Surface(rows(NORMAL), np.zeros_like(v), v, Cd=rows(diffuse_rgb(params)) if "color" in needs else None,
                 t=rows(tangent_vector(params)) if "tangent" in needs else None)
-    result = np.zeros_like(v)
-    if model.has_base(params, False):  # no ambient: only a base that is not ambient (unlit's C_d)
-        result = result + model.reference_base(params, COLOR_SPACE, np.zeros(3), s)
+    result = model.reference_base(params, COLOR_SPACE, np.zeros(3), s)  # no ambient: only unlit's C_d remains
     if model.lights != "none":
         result = result + model.reference_light(params, COLOR_SPACE, s, LightSample(rows(l), np.ones_like(v)))
     return np.broadcast_to(result, v.shape).copy()

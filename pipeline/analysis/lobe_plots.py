@@ -18,8 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.cli import EXIT_INVALID, EXIT_OK
-from pipeline.errors import PipelineError, Problem
+from pipeline.errors import EXIT_INVALID, EXIT_OK, PipelineError, Problem
 from pipeline.analysis.lobe import assumptions, hemisphere, lobe, material_params, plane_direction, reflectance
 
 #: Decades below the peak that ``--log`` shows; smaller values (and zeros) sit at the centre.
@@ -87,7 +86,7 @@ def lobe3d_image(material, incident_deg: float, size: tuple[int, int] = LOBE3D_S
     """The 3D lobe rendered off-screen by shadepipe, ``(H, W, 3)`` uint8."""
     import pyvista as pv
 
-    import pipeline
+    from pipeline.plotting.material import add_mesh
     from pipeline.values.colors import linear_to_srgb
     from pipeline.scene.scene import window_pixels
     from pipeline.shaders.binding import compile_errors_raised
@@ -107,15 +106,15 @@ def lobe3d_image(material, incident_deg: float, size: tuple[int, int] = LOBE3D_S
         pl.set_background("#3c4048")  # a white lobe (a metal's, a plastic's highlight) shows on it
         shaded = {"lights": [{"type": "directional", "direction": [0, 0, -1], "frame": "camera", "intensity": 0.7}],
                   "ambient": {"intensity": 0.3}}
-        pipeline.add_mesh(pl, mesh, {"model": "lambert", "ambient": 1.0}, two_sided=True, scalars="rgb", rgb=True,
+        add_mesh(pl, mesh, {"model": "lambert", "ambient": 1.0}, two_sided=True, scalars="rgb", rgb=True,
                           edges={"silhouette": True, "color": "black"}, **shaded)
         unlit = lambda color: {"model": "unlit", "color": color}
         disc = pv.Disc(center=(0, 0, -0.002 * scale), inner=0, outer=1.25 * scale, c_res=72)
-        pipeline.add_mesh(pl, disc, unlit("#8c8c8c"))
+        add_mesh(pl, disc, unlit("#8c8c8c"))
         length = 1.5 * scale - arrow_end
-        pipeline.add_mesh(pl, pv.Arrow(start=1.5 * scale * l, direction=-l, scale=length, tip_length=0.08 * scale / length,
+        add_mesh(pl, pv.Arrow(start=1.5 * scale * l, direction=-l, scale=length, tip_length=0.08 * scale / length,
                                        tip_radius=0.03 * scale / length, shaft_radius=0.012 * scale / length), unlit("orange"))
-        pipeline.add_mesh(pl, pv.Cylinder(center=0.7 * scale * mirror, direction=mirror, radius=0.008 * scale,
+        add_mesh(pl, pv.Cylinder(center=0.7 * scale * mirror, direction=mirror, radius=0.008 * scale,
                                           height=1.4 * scale), unlit("gray"))
         focus = np.array([0.0, 0.0, 0.25 * scale])
         pl.camera_position = [focus + VIEW_FROM * scale, focus, (0, 0, 1)]  # x to the right, as the polar plot

@@ -11,17 +11,15 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import Discriminator, Field, Strict, Tag, field_validator, model_validator
 from pydantic.json_schema import GenerateJsonSchema
 
-from pipeline.values.colors import TRANSPARENT, Color, parse_color
+from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
 from pipeline.errors import short
 from pipeline.lighting import MODELS
-from pipeline.lights import DirectionalLight, PointLight, SpotLight
+from pipeline.lights import LIGHT_TYPES, DirectionalLight
 from pipeline.values.spectra import BAND_RANGE
 
-#: Models whose objects draw silhouette and crease edges by default.
-ILLUSTRATION_MODELS = ("gooch", "gooch_metal")
-WHITE = parse_color("white")
-BLACK = parse_color("black")
+#: Models whose objects draw silhouette and crease edges by default (technical illustration).
+OUTLINED_MODELS = tuple(name for name, model in MODELS.items() if model.outlines)
 Resolution = Annotated[int, Field(ge=3, le=4096)]
 #: Largest width or height of an image (OpenGL drivers allow renderbuffers up to 16384).
 MAX_PIXELS = 16384
@@ -96,7 +94,8 @@ class AmbientConfig(StrictModel):
     intensity: float = Field(0.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False)
 
 
-LightConfig = Annotated[Union[DirectionalLight, PointLight, SpotLight], Field(discriminator="type")]
+#: A light, tagged by ``type`` (the registry :data:`pipeline.lights.LIGHT_TYPES`).
+LightConfig = Annotated[Union[tuple(LIGHT_TYPES.values())], Field(discriminator="type")]
 
 
 class Sphere(StrictModel):
@@ -282,6 +281,7 @@ class EdgesConfig(StrictModel):
     width: float = Field(1.0, gt=0, le=32, allow_inf_nan=False, description="line width, pixels")
 
 
+#: A material, tagged by ``model`` (the registry :data:`pipeline.lighting.MODELS`).
 Material = Annotated[Union[tuple(m.Params for m in MODELS.values())], Field(discriminator="model")]
 
 
@@ -304,9 +304,9 @@ class ObjectConfig(StrictModel):
     @model_validator(mode="before")
     @classmethod
     def _illustration_edges(cls, value):
-        """gooch and gooch_metal draw silhouettes and creases unless ``edges`` says otherwise (the paper's outlines)."""
+        """Outlined models (gooch, gooch_metal) draw silhouettes and creases unless ``edges`` says otherwise (the paper's outlines)."""
         if isinstance(value, dict) and isinstance(value.get("material"), dict):
-            if value["material"].get("model") in ILLUSTRATION_MODELS:
+            if value["material"].get("model") in OUTLINED_MODELS:
                 edges = value.get("edges", {})
                 if isinstance(edges, dict):
                     value = {**value, "edges": {"silhouette": True, "crease": True, **edges}}

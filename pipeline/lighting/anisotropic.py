@@ -22,8 +22,8 @@ import numpy as np
 from pydantic import Field, field_validator
 
 from pipeline.values.fields import DirectionOrName
-from pipeline.lighting.base import LightingModel, TangentField
-from pipeline.lighting.lambert import AMBIENT_GLSL, diffuse_uniforms, has_ambient, reference_ambient
+from pipeline.lighting.base import LightingModel, ModelShader, TangentField
+from pipeline.lighting.lambert import AMBIENT_GLSL, has_ambient, reference_ambient
 from pipeline.lighting.specular import HighlightParams
 from pipeline.lighting.surface import LightSample, Surface, dot, unit
 
@@ -122,22 +122,20 @@ class Anisotropic(LightingModel):
             return TangentField(params.tangent)
         return TangentField("vector", params.tangent)
 
-    def reads_ambient(self, params, ambient_on: bool) -> bool:
-        return has_ambient(params, ambient_on)
-
-    def glsl(self, params: AnisotropicParams, ambient_on: bool) -> str:
-        base = AMBIENT_GLSL if has_ambient(params, ambient_on) else ""
+    def shader(self, params: AnisotropicParams, color_space, ambient_on: bool) -> ModelShader:
+        ambient = has_ambient(params, ambient_on)
+        values = {"sp_ka": params.ambient} if ambient else {}
+        values["sp_kd"] = params.diffuse
         if params.specular == 0:
-            return base + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return L.E * max(dot(s.n, L.l), 0.0) * sp_kd * s.Cd; }\n"
-        return base + ward_glsl(params.metal)
-
-    def uniforms(self, params: AnisotropicParams, color_space: str) -> dict:
-        values = diffuse_uniforms(params)
-        if params.specular > 0:
+            glsl = "vec3 sp_light(sp_Surface s, sp_LightSample L) { return L.E * max(dot(s.n, L.l), 0.0) * sp_kd * s.Cd; }\n"
+        else:
+            glsl = ward_glsl(params.metal)
             values |= {"sp_ks": params.specular, "sp_roughness_x": params.roughness[0], "sp_roughness_y": params.roughness[1]}
             if not params.metal:
                 values["sp_Cs"] = tuple(float(c) for c in params.specular_rgb.values(color_space))
-        return values
+        if not ambient:
+            return ModelShader(glsl, values)
+        return ModelShader(AMBIENT_GLSL + glsl, values, reads=frozenset({"sp_ambient"}), base=True)
 
     def reference_base(self, params, color_space, ambient, s):
         return reference_ambient(params, ambient, s)

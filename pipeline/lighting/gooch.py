@@ -26,13 +26,12 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.values.colormap import DiffuseColor
-from pipeline.values.colors import shading_triple
+from pipeline.values.colors import WHITE, shading_triple
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField, StrictModel
-from pipeline.lighting.base import LightingModel
+from pipeline.lighting.base import LightingModel, ModelShader
 from pipeline.lighting.blinn_phong import BLINN_LOBE_GLSL, blinn_lobe
-from pipeline.lighting.specular import reference_specular, specular_color_glsl, specular_glsl, specular_uniforms
+from pipeline.lighting.specular import SPECULAR_GLSL, reference_specular, specular_color_glsl, specular_uniforms
 from pipeline.lighting.surface import LightSample, Surface, dot
-from pipeline.lighting.unlit import WHITE
 
 class ToneParams(StrictModel):
     """The cool-to-warm tone parameters, shared with gooch_metal."""
@@ -88,22 +87,20 @@ class Gooch(LightingModel):
     name = "gooch"
     Params = GoochParams
     lights = "key"
+    outlines = True
 
-    def glsl(self, params: GoochParams, ambient_on: bool) -> str:
+    def shader(self, params: GoochParams, color_space, ambient_on: bool) -> ModelShader:
         if params.specular == 0:
-            return TONE_GLSL + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_tone(s.Cd, dot(s.n, L.l)); }\n"
-        return (
-            TONE_GLSL + BLINN_LOBE_GLSL + specular_glsl()
-            + "vec3 sp_light(sp_Surface s, sp_LightSample L) {\n"
+            light = "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_tone(s.Cd, dot(s.n, L.l)); }\n"
+            return ModelShader(TONE_GLSL + light, tone_uniforms(params, color_space))
+        light = (
+            "vec3 sp_light(sp_Surface s, sp_LightSample L) {\n"
             + f"  return sp_tone(s.Cd, dot(s.n, L.l)) + L.E * ({specular_color_glsl(metal=False)}) * sp_specular(s, L);\n"
             + "}\n"
         )
-
-    def uniforms(self, params: GoochParams, color_space: str) -> dict:
-        values = tone_uniforms(params, color_space)
-        if params.specular > 0:
-            values |= specular_uniforms(params, color_space)
-        return values
+        return ModelShader(TONE_GLSL + BLINN_LOBE_GLSL + SPECULAR_GLSL + light,
+                           tone_uniforms(params, color_space) | specular_uniforms(params, color_space),
+                           reads=frozenset({"sp_pow"}))
 
     def reference_light(self, params, color_space, s: Surface, L: LightSample):
         tone = reference_tone(params, color_space, s.Cd, dot(s.n, L.l))

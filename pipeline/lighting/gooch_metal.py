@@ -20,12 +20,12 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
+from pipeline.values.colors import WHITE
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.fields import DirectionOrName
-from pipeline.lighting.base import LightingModel, TangentField
+from pipeline.lighting.base import LightingModel, ModelShader, TangentField
 from pipeline.lighting.gooch import TONE_GLSL, ToneParams, reference_tone, tone_uniforms
 from pipeline.lighting.surface import LightSample, Surface, dot, unit
-from pipeline.lighting.unlit import WHITE
 
 STRIPES = 20
 
@@ -75,26 +75,24 @@ class GoochMetal(LightingModel):
     name = "gooch_metal"
     Params = GoochMetalParams
     lights = "key"
+    outlines = True
 
     def needs(self, params) -> frozenset[str]:
         return frozenset({"color", "tangent"})
 
     def tangent(self, params: GoochMetalParams) -> TangentField:
         if params.axis == "curvature":
-            return TangentField("curvature_min")
-        return TangentField("vector", params.axis)
+            return TangentField("curvature_min", param="axis")
+        return TangentField("vector", params.axis, param="axis")
 
-    def glsl(self, params: GoochMetalParams, ambient_on: bool) -> str:
+    def shader(self, params: GoochMetalParams, color_space, ambient_on: bool) -> ModelShader:
+        stripes = {"sp_stripes": [float(c) for c in stripe_values(params.seed)]}
+        reads = frozenset({"sp_unit"})
         if params.cool_warm:
-            return (
-                BANDS_GLSL + TONE_GLSL
-                + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_tone(sp_band(s.n, L.l, s.t) * s.Cd, dot(s.n, L.l)); }\n"
-            )
-        return BANDS_GLSL + "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_band(s.n, L.l, s.t) * s.Cd; }\n"
-
-    def uniforms(self, params: GoochMetalParams, color_space: str) -> dict:
-        values = {"sp_stripes": [float(c) for c in stripe_values(params.seed)]}
-        return values | tone_uniforms(params, color_space) if params.cool_warm else values
+            light = "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_tone(sp_band(s.n, L.l, s.t) * s.Cd, dot(s.n, L.l)); }\n"
+            return ModelShader(BANDS_GLSL + TONE_GLSL + light, stripes | tone_uniforms(params, color_space), reads)
+        light = "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_band(s.n, L.l, s.t) * s.Cd; }\n"
+        return ModelShader(BANDS_GLSL + light, stripes, reads)
 
     def reference_light(self, params, color_space, s: Surface, L: LightSample):
         banded = reference_band(stripe_values(params.seed), s.n, L.l, s.t) * s.Cd

@@ -18,17 +18,17 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
+from pipeline.values.colors import WHITE
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.fields import MAX_MAGNITUDE, StrictModel
-from pipeline.lighting.base import LightingModel
+from pipeline.lighting.base import LightingModel, ModelShader
 from pipeline.lighting.surface import LightSample, Surface, dot
-from pipeline.lighting.unlit import WHITE
 
 #: GLSL of the ambient term; ``sp_ambient`` is the scene's ambient colour × intensity.
 AMBIENT_GLSL = "vec3 sp_base(sp_Surface s) { return sp_ka * s.Cd * sp_ambient; }\n"
 #: GLSL of the diffuse weight of one light, max(n·l, 0): no light from behind the surface.
 DIFFUSE_GLSL = "float sp_diffuse(sp_Surface s, sp_LightSample L) { return max(dot(s.n, L.l), 0.0); }\n"
-#: ``k_d · C_d``, the colour that the lights' summed diffuse weights scale (``light_terms``).
+#: ``k_d · C_d``, the colour that the lights' summed diffuse weights scale (``ModelShader.terms``).
 DIFFUSE_COLOR_GLSL = "sp_kd * s.Cd"
 #: What one light adds, ``E · k_d · C_d · max(n·l, 0)``, as the composer's light terms.
 LAMBERT_TERMS = ((DIFFUSE_COLOR_GLSL, "sp_diffuse"),)
@@ -45,12 +45,13 @@ def has_ambient(params, ambient_on: bool) -> bool:
     return ambient_on and params.ambient > 0
 
 
-def ambient_glsl(params, ambient_on: bool) -> str:
-    return AMBIENT_GLSL if has_ambient(params, ambient_on) else ""
-
-
-def diffuse_uniforms(params) -> dict:
-    return {"sp_ka": params.ambient, "sp_kd": params.diffuse}
+def diffuse_shader(params, ambient_on: bool) -> ModelShader:
+    """Lambert's unit: the ambient term (when the scene and ``k_a`` make it non-zero) and the
+    diffuse weight, which phong, blinn_phong and anisotropic extend."""
+    if not has_ambient(params, ambient_on):
+        return ModelShader(DIFFUSE_GLSL, {"sp_kd": params.diffuse}, terms=LAMBERT_TERMS)
+    return ModelShader(AMBIENT_GLSL + DIFFUSE_GLSL, {"sp_ka": params.ambient, "sp_kd": params.diffuse},
+                       reads=frozenset({"sp_ambient"}), base=True, terms=LAMBERT_TERMS)
 
 
 def reference_ambient(params, ambient: np.ndarray, s: Surface) -> np.ndarray:
@@ -65,17 +66,8 @@ class Lambert(LightingModel):
     name = "lambert"
     Params = LambertParams
 
-    def reads_ambient(self, params: LambertParams, ambient_on: bool) -> bool:
-        return has_ambient(params, ambient_on)
-
-    def light_terms(self, params: LambertParams) -> tuple[tuple[str, str], ...]:
-        return LAMBERT_TERMS
-
-    def glsl(self, params: LambertParams, ambient_on: bool) -> str:
-        return ambient_glsl(params, ambient_on) + DIFFUSE_GLSL
-
-    def uniforms(self, params: LambertParams, color_space: str) -> dict:
-        return diffuse_uniforms(params)
+    def shader(self, params: LambertParams, color_space, ambient_on: bool) -> ModelShader:
+        return diffuse_shader(params, ambient_on)
 
     def reference_base(self, params, color_space, ambient, s):
         return reference_ambient(params, ambient, s)

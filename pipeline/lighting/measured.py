@@ -24,7 +24,7 @@ from pydantic import Field, ValidationInfo, field_validator
 from pipeline.values.colors import shading_triple
 from pipeline.values.fields import StrictModel
 from pipeline.lighting import merl
-from pipeline.lighting.base import LightingModel, ShaderTexture
+from pipeline.lighting.base import LightingModel, ModelShader, ShaderTexture
 from pipeline.lighting.surface import LightSample, Surface, dot
 
 TABLE = "sp_brdf"
@@ -73,19 +73,13 @@ vec3 sp_light(sp_Surface s, sp_LightSample L) {{
 class Measured(LightingModel):
     name = "measured"
     Params = MeasuredParams
-    rgb_tables = True
 
     def needs(self, params) -> frozenset[str]:
         return frozenset()
 
-    def textures(self, params: MeasuredParams) -> tuple[ShaderTexture, ...]:
-        return (ShaderTexture(TABLE, merl.texture_rows(params.file)),)
-
-    def glsl(self, params: MeasuredParams, ambient_on: bool) -> str:
-        return LOOKUP_GLSL
-
-    def uniforms(self, params: MeasuredParams, color_space: str) -> dict:
-        return {}
+    def shader(self, params: MeasuredParams, color_space, ambient_on: bool) -> ModelShader:
+        return ModelShader(LOOKUP_GLSL, reads=frozenset({"sp_uplift"}),
+                           textures=(ShaderTexture(TABLE, merl.texture_rows(params.file)),))
 
     def reference_light(self, params, color_space, s: Surface, L: LightSample):
         nl, nv = dot(s.n, L.l), dot(s.n, s.v)

@@ -8,35 +8,25 @@ metal; ``metal: true`` is the shorthand for ``specular_color`` = ``color``.
 """
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Callable, ClassVar
 
 import numpy as np
 from pydantic import Field, model_validator
 
+from pipeline.values.colors import WHITE
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField
-from pipeline.lighting.base import LightingModel
-from pipeline.lighting.lambert import (
-    DIFFUSE_GLSL,
-    LAMBERT_TERMS,
-    LambertParams,
-    ambient_glsl,
-    diffuse_uniforms,
-    has_ambient,
-    reference_ambient,
-    reference_diffuse,
-)
+from pipeline.lighting.base import LightingModel, ModelShader
+from pipeline.lighting.lambert import LambertParams, diffuse_shader, reference_ambient, reference_diffuse
 from pipeline.lighting.surface import LightSample, Surface, dot
-from pipeline.lighting.unlit import WHITE
-from pipeline.shaders.snippets import SAFE_POW_GLSL
 
 Lobe = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 
 
-def specular_glsl() -> str:
-    """GLSL of ``float sp_specular(s, L)``, the highlight's weight ``max(c, 0)^p`` around
-    ``float sp_lobe(n, l, v)``, 0 where ``n·l <= 0``; the light's term is ``E · k_s · C_s``
-    (:func:`specular_color_glsl`) times it."""
-    return SAFE_POW_GLSL + """\
+#: GLSL of ``float sp_specular(s, L)``, the highlight's weight ``max(c, 0)^p`` around
+#: ``float sp_lobe(n, l, v)``, 0 where ``n·l <= 0``; the light's term is ``E · k_s · C_s``
+#: (:func:`specular_color_glsl`) times it. Reads the composer's ``sp_pow``.
+SPECULAR_GLSL = """\
 float sp_specular(sp_Surface s, sp_LightSample L) {
   return dot(s.n, L.l) > 0.0 ? sp_pow(sp_lobe(s.n, L.l, s.v), sp_shininess) : 0.0;
 }
@@ -94,25 +84,15 @@ class SpecularModel(LightingModel):
     #: The same lobe cosine in float64, ``(N, 1)``.
     lobe: ClassVar[Lobe]
 
-    def reads_ambient(self, params: SpecularParams, ambient_on: bool) -> bool:
-        return has_ambient(params, ambient_on)
-
-    def light_terms(self, params: SpecularParams) -> tuple[tuple[str, str], ...]:
+    def shader(self, params: SpecularParams, color_space, ambient_on: bool) -> ModelShader:
+        diffuse = diffuse_shader(params, ambient_on)
         if params.specular == 0:
-            return LAMBERT_TERMS
-        return LAMBERT_TERMS + ((specular_color_glsl(params.metal), "sp_specular"),)
-
-    def glsl(self, params: SpecularParams, ambient_on: bool) -> str:
-        code = ambient_glsl(params, ambient_on) + DIFFUSE_GLSL
-        if params.specular == 0:
-            return code
-        return code + self.LOBE_GLSL + specular_glsl()
-
-    def uniforms(self, params: SpecularParams, color_space: str) -> dict:
-        values = diffuse_uniforms(params)
-        if params.specular > 0:
-            values |= specular_uniforms(params, color_space)
-        return values
+            return diffuse
+        return replace(
+            diffuse, glsl=diffuse.glsl + self.LOBE_GLSL + SPECULAR_GLSL,
+            uniforms=diffuse.uniforms | specular_uniforms(params, color_space), reads=diffuse.reads | {"sp_pow"},
+            terms=diffuse.terms + ((specular_color_glsl(params.metal), "sp_specular"),),
+        )
 
     def reference_base(self, params, color_space, ambient, s):
         return reference_ambient(params, ambient, s)

@@ -9,13 +9,10 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pipeline.values.colors import parse_color
+from pipeline.values.colors import WHITE
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.fields import StrictModel
-from pipeline.lighting.base import LightingModel
-
-WHITE = parse_color("white")
-
+from pipeline.lighting.base import LightingModel, ModelShader
 
 class UnlitParams(StrictModel):
     model: Literal["unlit"]
@@ -27,14 +24,8 @@ class Unlit(LightingModel):
     Params = UnlitParams
     lights = "none"
 
-    def has_base(self, params: UnlitParams, ambient_on: bool) -> bool:
-        return True
-
-    def glsl(self, params: UnlitParams, ambient_on: bool) -> str:
-        return "vec3 sp_base(sp_Surface s) { return s.Cd; }\n"
-
-    def uniforms(self, params: UnlitParams, color_space: str) -> dict:
-        return {}
+    def shader(self, params: UnlitParams, color_space, ambient_on: bool) -> ModelShader:
+        return ModelShader("vec3 sp_base(sp_Surface s) { return s.Cd; }\n", base=True)
 
     def reference_base(self, params, color_space, ambient, s):
         return s.Cd.copy()

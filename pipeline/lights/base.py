@@ -15,9 +15,9 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field
 
+from pipeline.values.colors import WHITE
 from pipeline.values.fields import MAX_INTENSITY, ColorField, StrictModel
 from pipeline.lighting.surface import LightSample
-from pipeline.lighting.unlit import WHITE
 
 #: Distance below which a point light is treated as at this distance: keeps 1/r finite for a
 #: light lying on the surface (1/r² <= 1e16; see config.types.MAX_INTENSITY).
@@ -28,6 +28,8 @@ class Light(StrictModel):
     """Fields shared by every light type."""
 
     kind: ClassVar[str]
+    #: Names of the composer's GLSL helpers (:data:`pipeline.lighting.base.COMPOSER_NAMES`) that :meth:`glsl` reads.
+    reads: ClassVar[frozenset[str]] = frozenset()
     name: str | None = Field(None, description="used by light linking (objects[].lights)")
     color: ColorField = WHITE
     intensity: float = Field(
@@ -38,10 +40,6 @@ class Light(StrictModel):
     def radiance(self, color_space) -> tuple[float, float, float]:
         """``intensity · color`` in the shading colour space (or three spectral bands)."""
         return tuple(float(c) for c in self.intensity * light_color(self.color, color_space))
-
-    def glsl_helpers(self) -> str:
-        """GLSL functions this light type needs (include-guarded), emitted once before ``main``."""
-        return ""
 
     def in_world(self, camera_to_world: np.ndarray, point=None, direction=None) -> np.ndarray:
         """A position or unit direction of this light in world coordinates."""
@@ -61,7 +59,9 @@ class Light(StrictModel):
         return to_frame(view, point=point, direction=direction)
 
     def glsl(self, i: int) -> str:
-        """GLSL defining ``sp_LightSample sp_sample_<i>(vec3 p)``: this light, as light ``i``, at view point ``p``."""
+        """GLSL defining ``sp_LightSample sp_sample_<i>(vec3 p)``: this light, as light ``i``, at view
+        point ``p``; it reads the uniforms ``sp_L<i>_*`` that :meth:`static_uniforms` and
+        :meth:`view_uniforms` set, and nothing else of the composer's but :attr:`reads`."""
         raise NotImplementedError
 
     def static_uniforms(self, i: int, color_space: str) -> dict:

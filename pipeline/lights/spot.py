@@ -16,18 +16,15 @@ from pipeline.values.fields import MAX_MAGNITUDE, Direction
 from pipeline.lighting.surface import LightSample
 from pipeline.lights.base import vec3
 from pipeline.lights.point import PointLight
-from pipeline.shaders.snippets import SAFE_POW_GLSL
 
 
 class SpotLight(PointLight):
     kind = "spot"
+    reads = frozenset({"sp_pow"})
     type: Literal["spot"]
     direction: Direction
     cone_angle: float = Field(30.0, gt=0, le=180, allow_inf_nan=False, description="half-angle of the cone, degrees")
     exponent: float = Field(1.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="cos^exponent inside the cone")
-
-    def glsl_helpers(self) -> str:
-        return SAFE_POW_GLSL
 
     def glsl(self, i: int) -> str:
         return (

@@ -331,7 +331,7 @@ def _shade_in(scene: Scene, obj: SceneObject, s: Surface, cam: Camera, cs) -> np
     params = obj.config.material
     model = get_model(params.model)
     ambient = scene.ambient_rgb(cs)
-    result = model.reference_base(params, cs, ambient, s) if model.has_base(params, bool(np.any(ambient != 0))) else 0.0
+    result = model.reference_base(params, cs, ambient, s)  # zero where the model has no base
     camera_to_world = np.linalg.inv(cam.view_matrix())
     for light in handed_lights(model, obj.lights):
         result = result + model.reference_light(params, cs, s, light.sample(s.p, cs, camera_to_world))

@@ -7,12 +7,14 @@ light type's code (no spot test without a spot light, no falloff for ``none``), 
 code when the ambient light is black, the sRGB encoding only in linear mode, and only the
 varyings, vertex attributes and tables the interpolation and the model need.
 
-The composer owns the loop over lights: ``vec3 sp_shade(sp_Surface s)`` is the model's
-``sp_base(s)`` plus ``sp_light(s, sp_sample_i(s.p))`` for each light handed to it (every
-linked light, or the key light alone, as the model declares). A model whose light adds
-``E · Σ colour · weight`` (lambert, phong, blinn_phong: ``light_terms``) is summed as VTK sums
-its own lights: ``Σ E · weight`` per term, times the colour once. It is evaluated where the
-interpolation says (the seeds, "Shading interpolation"):
+The composer owns the loop over lights and every line around the model's and lights' own
+units (:class:`~pipeline.lighting.base.ModelShader`, the contract): ``vec3 sp_shade(sp_Surface
+s)`` is the model's ``sp_base(s)`` plus ``sp_light(s, sp_sample_i(s.p))`` for each light handed
+to it (every linked light, or the key light alone, as the model declares). A model whose light
+adds ``E · Σ colour · weight`` (lambert, phong, blinn_phong: ``terms``) is summed as VTK sums
+its own lights: ``Σ E · weight`` per term, times the colour once. The helpers of
+:data:`~pipeline.lighting.base.COMPOSER_NAMES` are emitted only when a unit reads them. The
+sum is evaluated where the interpolation says (the seeds, "Shading interpolation"):
 
 - ``phong``: per fragment, from interpolated normals and positions.
 - ``gouraud``: per vertex, in the vertex shader; the colours are interpolated.
@@ -42,11 +44,11 @@ import numpy as np
 
 from pipeline.values.colormap import ColorMap
 from pipeline.lighting import get_model
-from pipeline.lighting.base import ShaderTexture
+from pipeline.lighting.base import ModelShader, ShaderTexture
 from pipeline.lighting.surface import surface_struct_glsl
 from pipeline.lights import Light
 from pipeline.lights.base import light_color, to_frame, vec3
-from pipeline.shaders.snippets import SRGB_DECODE_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL, glsl_float
+from pipeline.shaders.snippets import SAFE_POW_GLSL, SRGB_DECODE_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL, glsl_float
 from pipeline.values.spectra import Bands
 
 
@@ -63,15 +65,20 @@ CENTROID = VertexAttribute("sp_centroidMC", "Centroid")
 #: The model's direction field per point, in model coordinates (filters.texture_tangents, filters.curvature).
 TANGENT = VertexAttribute("sp_tangentMC", "Tangent")
 
-# A zero normal from a broken mesh would normalise to NaN: take the view axis instead. A zero
-# direction field stays zero (the model that reads it picks a fallback). VTK's fragment
-# template has already normalised normalVCVSOutput (and flipped it on back faces; FACTS.md),
-# so it is only checked: NaN where it was zero fails the test.
-_UNIT_GLSL = """\
+# A zero normal from a broken mesh would normalise to NaN: take the view axis instead. VTK's
+# fragment template has already normalised normalVCVSOutput (and flipped it on back faces;
+# FACTS.md), so it is only checked: NaN where it was zero fails the test.
+NORMAL_GLSL = """\
 vec3 sp_unit_normal(vec3 n) { return dot(n, n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0); }
 vec3 sp_checked_normal(vec3 n) { return dot(n, n) > 0.0 ? n : vec3(0.0, 0.0, 1.0); }
-vec3 sp_unit(vec3 a) { return dot(a, a) > 0.0 ? normalize(a) : vec3(0.0); }
 """
+#: The composer's GLSL helpers (COMPOSER_NAMES) that are functions, in the order they are
+#: emitted. A zero direction field stays zero under sp_unit (the model that reads it picks a
+#: fallback). sp_uplift is emitted with the band code; sp_ambient is a uniform.
+_HELPERS = {
+    "sp_pow": SAFE_POW_GLSL,
+    "sp_unit": "vec3 sp_unit(vec3 a) { return dot(a, a) > 0.0 ? normalize(a) : vec3(0.0); }\n",
+}
 _QUALIFIER = {"perspective": "smooth", "screen": "noperspective"}
 
 
@@ -129,11 +136,11 @@ def handed_lights(model, lights: list[Light]) -> tuple[Light, ...]:
     return tuple(lights)
 
 
-def _shade_function(model, material, lights: tuple[Light, ...], ambient_on: bool) -> str:
-    """Light sample functions, the model's terms, and ``vec3 sp_shade(sp_Surface s)`` summing them."""
-    has_base = model.has_base(material, ambient_on)
+def _shade_function(unit: ModelShader, lights: tuple[Light, ...]) -> str:
+    """Light sample functions, the model's unit, and ``vec3 sp_shade(sp_Surface s)`` summing them."""
+    has_base = unit.base
     labels = [f"{light.kind}{f' {light.name!r}' if light.name else ''}, {light.frame} frame" for light in lights]
-    terms = model.light_terms(material) if lights else ()
+    terms = unit.terms if lights else ()
     body = ["vec3 sp_shade(sp_Surface s) {\n"]
     if terms:
         sums = [f"sp_sum{k}" for k in range(len(terms))]
@@ -147,9 +154,8 @@ def _shade_function(model, material, lights: tuple[Light, ...], ambient_on: bool
         body.append(f"  vec3 sp_color = {'sp_base(s)' if has_base else 'vec3(0.0)'};\n")
         body += [f"  sp_color += sp_light(s, sp_sample_{i}(s.p));  // {label}\n" for i, label in enumerate(labels)]
         body.append("  return sp_color;\n}\n")
-    helpers = "".join(dict.fromkeys(light.glsl_helpers() for light in lights))
     samples = "".join(light.glsl(i) for i, light in enumerate(lights))
-    return helpers + samples + model.glsl(material, ambient_on) + "".join(body)
+    return samples + unit.glsl + "".join(body)
 
 
 def _output(color_space: str) -> tuple[str, str, tuple[str, ...]]:
@@ -191,12 +197,14 @@ def compose(
     lights = handed_lights(model, lights)
     needs = model.needs(material)
     mapped = "color" in needs and (mapped_colors or isinstance(model.diffuse_color(material), ColorMap))
+    unit = model.shader(material, color_space, ambient_on)
+    reads = unit.reads.union(*(light.reads for light in lights)) | ({"sp_unit"} if "tangent" in needs else set())
 
     def values_in(space) -> dict:
-        values = dict(model.uniforms(material, space))
+        values = dict((unit if space is color_space else model.shader(material, space, ambient_on)).uniforms)
         if "color" in needs and not mapped:
             values["sp_Cd"] = vec3(model.diffuse_color(material).values(space))
-        if model.reads_ambient(material, ambient_on):
+        if "sp_ambient" in reads:
             values["sp_ambient"] = vec3(ambient.intensity * light_color(ambient.color, space))
         for i, light in enumerate(lights):
             values |= light.static_uniforms(i, space)
@@ -204,21 +212,23 @@ def compose(
 
     uniforms, bands_code = values_in(color_space), ""
     if spectral is not None:
-        uniforms, bands_code = _banded(spectral, [values_in(g) for g in spectral.groups], model.rgb_tables)
-    elif model.rgb_tables:
+        uniforms, bands_code = _banded(spectral, [values_in(g) for g in spectral.groups], "sp_uplift" in reads)
+    elif "sp_uplift" in reads:
         bands_code = "vec3 sp_uplift(vec3 c) { return c; }\n"
-    parts = _Parts(model, material, needs, lights, interpolation, interpolation_space, two_sided, object_matrix, viewer)
+    helpers = "".join(code for name, code in _HELPERS.items() if name in reads)
+    parts = _Parts(model, material, unit, needs, interpolation, interpolation_space, two_sided, object_matrix, viewer)
     color_stage = ("vertex" if model.lights != "none" and interpolation != "phong" else "fragment") if mapped else None
     if mapped:
         parts.map_colors(color_space, in_vertex_stage=color_stage == "vertex")
     out_dec, out_impl, extensions = _output(color_space)
     header = f"  // shadepipe: {model.name}, {len(lights)} light(s), {interpolation} ({interpolation_space}), {color_space}"
     header += f", {spectral.n} bands\n" if spectral is not None else "\n"
-    shade = surface_struct_glsl(needs) + _UNIT_GLSL + parts.decode + bands_code + _shade_function(model, material, lights, ambient_on)
+    normals = NORMAL_GLSL if model.lights != "none" else ""
+    shade = surface_struct_glsl(needs) + normals + helpers + parts.decode + bands_code + _shade_function(unit, lights)
     if spectral is not None:
         shade += _shade_bands(spectral, "color" in needs, mapped)
         parts.entry = "sp_shade_bands"
-    common = dict(uniforms=uniforms, lights=lights, textures=model.textures(material), tangent_vector=parts.tangent_vector,
+    common = dict(uniforms=uniforms, lights=lights, textures=unit.textures, tangent_vector=parts.tangent_vector,
                   mapped_colors=color_stage, fragment_extensions=extensions)
 
     if model.lights == "none":  # unlit: no normals, positions or varyings at all
@@ -279,10 +289,10 @@ def _shade_bands(bands: Bands, reads_color: bool, mapped: bool) -> str:
 class _Parts:
     """The stage code of one object: how its surface record is filled, per stage."""
 
-    def __init__(self, model, material, needs, lights, interpolation, space, two_sided, object_matrix, viewer):
+    def __init__(self, model, material, unit, needs, interpolation, space, two_sided, object_matrix, viewer):
         self.interpolation, self.space, self.two_sided, self.viewer = interpolation, space, two_sided, viewer
         self.qualifier = _QUALIFIER[space]
-        self.samplers = "".join(f"uniform sampler2D {t.name};\n" for t in model.textures(material))
+        self.samplers = "".join(f"uniform sampler2D {t.name};\n" for t in unit.textures)
         self.color_line = "  s.Cd = sp_Cd;\n" if "color" in needs else ""
         self.entry = "sp_shade"  # the function that shades the surface record
         self.decode = ""

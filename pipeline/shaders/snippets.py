@@ -1,4 +1,5 @@
-"""GLSL helpers shared by several shader units, each behind an include guard."""
+"""GLSL the composer emits around the models' and lights' units: the safe ``pow``, the exact
+sRGB encode and the decode of mapped colours, and GLSL float literals."""
 from __future__ import annotations
 
 import numpy as np
@@ -6,12 +7,8 @@ import numpy as np
 from pipeline.values.colors import encode_output, srgb_to_linear
 
 # GLSL leaves pow(0, p) undefined (NaN on some drivers): make 0^0 = 1 and 0^p = 0 as NumPy does.
-SAFE_POW_GLSL = """\
-#ifndef SP_POW
-#define SP_POW
-float sp_pow(float x, float p) { return x > 0.0 ? pow(x, p) : (p == 0.0 ? 1.0 : 0.0); }
-#endif
-"""
+SAFE_POW_GLSL = "float sp_pow(float x, float p) { return x > 0.0 ? pow(x, p) : (p == 0.0 ? 1.0 : 0.0); }\n"
+
 
 def srgb_code_steps() -> np.ndarray:
     """``(256,) float32``: entry j is the smallest float32 linear value whose exact 8-bit code

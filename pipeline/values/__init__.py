@@ -5,7 +5,7 @@ the vectors and strict base model every schema node is built from.
 - :mod:`~pipeline.values.spectra`: spectra and spectral bands (SPEC §3b).
 - :mod:`~pipeline.values.colormap`: colour by a data array through a colormap.
 - :mod:`~pipeline.values.fields`: ``StrictModel``, ``Vec3``, ``Direction``, ``ColorField`` and the magnitude limits.
-- :mod:`~pipeline.values.colour_science`: colour-science, imported on first use.
+- :mod:`~pipeline.values.lazy_colour`: colour-science, imported on first use.
 
 May import: pipeline.errors.
 """

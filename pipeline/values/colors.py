@@ -12,15 +12,15 @@ colour-science itself is imported only for what needs more than the curve (black
 """
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
-from types import ModuleType
 
 import numpy as np
 import pyvista as pv
 
 from pipeline.errors import short
+from pipeline.values import spectra
+from pipeline.values.lazy_colour import colour_science
 from pipeline.values.spectra import Spectrum
 
 #: Blackbody temperatures accepted, in kelvin (colour-science's CIE 1931 tables cover these well).
@@ -49,18 +49,6 @@ def linear_to_srgb(linear: np.ndarray) -> np.ndarray:
     """Encode linear RGB with the sRGB curve (float64, no clamping)."""
     l = np.asarray(linear, dtype=np.float64)
     return np.where(l <= ENCODE_THRESHOLD, l * 12.92, 1.055 * _spow(l, 1 / 2.4) - 0.055)
-
-
-def colour_science() -> ModuleType:
-    """colour-science, imported on first use (it costs ~0.5 s: SciPy, matplotlib).
-
-    Without SciPy it warns that SciPy features are unavailable; none used here needs them,
-    so that one warning is silenced.
-    """
-    with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", message='"SciPy" related API features are not available')
-        import colour
-    return colour
 
 
 @lru_cache(maxsize=64)
@@ -94,16 +82,12 @@ class Color:
 
     @classmethod
     def from_temperature(cls, kelvin: float) -> Color:
-        from pipeline.values.spectra import blackbody
-
-        return cls.from_linear(blackbody_linear(float(kelvin)), spectrum=blackbody(float(kelvin)))
+        return cls.from_linear(blackbody_linear(float(kelvin)), spectrum=spectra.blackbody(float(kelvin)))
 
     @classmethod
     def from_spectrum(cls, spectrum: Spectrum) -> Color:
         """An emission's sRGB colour at Y = 1, or a reflectance's under D65, carrying the spectrum."""
-        from pipeline.values.spectra import emission_srgb, reflectance_srgb
-
-        to_srgb = emission_srgb if spectrum.kind == "emission" else reflectance_srgb
+        to_srgb = spectra.emission_srgb if spectrum.kind == "emission" else spectra.reflectance_srgb
         return cls.from_linear(to_srgb(spectrum), spectrum=spectrum)
 
     @property
@@ -174,8 +158,6 @@ def _parse_mapping(value: dict) -> Color:
         if not lo <= arg <= hi:
             raise ValueError(f"temperature must be between {lo:g} and {hi:g} K, got {arg:g}")
         return replace(Color.from_temperature(arg), spec={"temperature": arg})
-    from pipeline.values import spectra
-
     if key == "reflectance":
         return replace(Color.from_spectrum(_reflectance(arg)), spec={"reflectance": arg})
     names = spectra.illuminant_names() if key == "illuminant" else spectra.colorchecker_names()
@@ -201,8 +183,6 @@ def _numbers(value, what: str) -> np.ndarray:
 
 def _reflectance(arg) -> Spectrum:
     """``{wavelengths: [nm...], values: [0..1 ...]}``: linear between samples, constant beyond."""
-    from pipeline.values import spectra
-
     if not isinstance(arg, dict) or set(arg) != {"wavelengths", "values"}:
         raise ValueError(f"reflectance takes {{wavelengths: [nm, ...], values: [0..1, ...]}}, got {short(arg)}")
     wavelengths, values = _numbers(arg["wavelengths"], "wavelengths"), _numbers(arg["values"], "values")
@@ -226,3 +206,6 @@ def encode_output(linear: np.ndarray, color_space: str) -> np.ndarray:
 
 #: ``render.background: transparent``: nothing behind the scene (an RGBA image, alpha 0 there).
 TRANSPARENT = Color(linear=(0.0, 0.0, 0.0), encoded=(0.0, 0.0, 0.0), spec="transparent")
+#: The default colours of materials, lights, backgrounds and edge lines, as a user writes them.
+WHITE = parse_color("white")
+BLACK = parse_color("black")

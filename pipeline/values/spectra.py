@@ -30,6 +30,8 @@ from typing import Literal
 
 import numpy as np
 
+from pipeline.values.lazy_colour import colour_science
+
 
 #: The 1 nm wavelengths every spectrum is sampled at (SPEC §3b: bands over 380–730 nm).
 WAVELENGTHS = np.arange(380, 731, dtype=np.float64)
@@ -37,13 +39,6 @@ WAVELENGTHS = np.arange(380, 731, dtype=np.float64)
 BAND_RANGE = (3, 96)
 OBSERVER = "CIE 1931 2 Degree Standard Observer"
 COLORCHECKER = "ColorChecker N Ohta"
-
-
-def colour_science():
-    """colour-science, imported on first use (:func:`pipeline.values.colors.colour_science`)."""
-    from pipeline.values.colors import colour_science as load
-
-    return load()
 
 
 @dataclass(frozen=True, eq=False)
