@@ -52,7 +52,7 @@ MUTATIONS = [
      "spectral: band edges 1 nm off"),
     ("pipeline/shaders/compose.py", 'code += f"  for (sp_g = 0; sp_g < {groups}; ++sp_g) {{\\n"',
      'code += f"  for (sp_g = 0; sp_g < {groups - 1}; ++sp_g) {{\\n"', "spectral: the band loop stops a group early (GPU)"),
-    ("pipeline/reference/raycast.py", "        return group.uplift(rgb)\n", "        return group.uplift(rgb[:, ::-1])\n",
+    ("pipeline/reference/shade.py", "        return group.uplift(rgb)\n", "        return group.uplift(rgb[:, ::-1])\n",
      "spectral: a colormap's colour uplifted with its channels swapped (reference)"),
     ("pipeline/reference/gbuffer.py", ".reshape(h, w)[::-1]", ".reshape(h, w)", "G-buffer rows read top-down (not flipped)"),
     ("pipeline/reference/gbuffer.py", "normals / np.where(length > 0, length, 1.0)", "0.98 * normals / np.where(length > 0, length, 1.0)",

@@ -37,7 +37,7 @@ def chart(config: dict, illuminant: str, bands: int | None) -> dict:
 
 def patch_centres(scene) -> list[tuple[int, int]]:
     """Pixel (row, column) of each patch's centre."""
-    from pipeline.reference.raycast import project_points
+    from pipeline.reference.rays import project_points
 
     cam = scene.camera()
     w, h = scene.size()

@@ -5,7 +5,7 @@ import numpy as np
 from scipy import ndimage
 
 import pipeline
-from pipeline.reference.raycast import project_points
+from pipeline.reference.rays import project_points
 
 RED = np.array([255, 0, 0])
 

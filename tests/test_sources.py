@@ -4,7 +4,7 @@ import pytest
 import pyvista as pv
 
 import pipeline
-from pipeline.reference.raycast import project_points
+from pipeline.reference.rays import project_points
 
 
 @pytest.mark.parametrize("suffix", [".ply", ".obj", ".stl", ".vtk", ".vtp", ".off"])

@@ -19,7 +19,10 @@ from pipeline.values.colormap import map_scalars, scalars
 from pipeline.lighting import get_model
 from pipeline.lighting.surface import Surface
 from pipeline.values.colors import encode_output
-from pipeline.reference.raycast import camera_rays, exact_tangents, shade, surface
+from pipeline.reference.rays import camera_rays
+from pipeline.reference.record import surface
+from pipeline.reference.shade import shade
+from pipeline.reference.tangents import exact_tangents
 from pipeline.scene.scene import Scene, SceneObject
 
 #: Ray-triangle pairs per block of the ray-triangle test: a dozen float64 arrays of this many

@@ -1,0 +1,50 @@
+"""The float64 surface record (:class:`pipeline.lighting.surface.Surface`) of an object at given
+points, filled as the shader fills it: normals, viewer directions, the direction field its
+model reads and the diffuse colour ``C_d``, from the material or from a colormap whose scalars
+are interpolated on the object's mesh.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from pipeline.values.colormap import map_scalars, scalars
+from pipeline.lighting import get_model
+from pipeline.lighting.surface import Surface, unit
+from pipeline.scene.scene import SceneObject
+
+
+def surface(obj: SceneObject, color_space: str, p: np.ndarray, n: np.ndarray, v: np.ndarray,
+            t: np.ndarray | None = None, scalars: np.ndarray | None = None) -> Surface:
+    """The surface record of ``obj`` at world points ``p``: normals ``n``, viewer directions ``v``,
+    the direction field ``t`` (when its model needs one) and ``C_d``, as the shader fills it.
+    A colormap's ``scalars`` at the points are interpolated on the object's mesh when not given."""
+    params = obj.config.material
+    model = get_model(params.model)
+    needs = model.needs(params)
+    cd = None
+    if obj.color_map is not None:
+        values = scalars_on_mesh(obj, p) if scalars is None else scalars
+        cd = map_scalars(obj.color_map, values, obj.scalar_range, color_space)
+    elif "color" in needs:
+        cd = np.broadcast_to(model.diffuse_color(params).values(color_space), p.shape).copy()
+    return Surface(n, p, v, Cd=cd, t=unit(t) if t is not None and "tangent" in needs else None)
+
+
+def scalars_on_mesh(obj: SceneObject, p: np.ndarray) -> np.ndarray:
+    """The colormap's scalar at points ``p`` near ``obj``'s surface: its point array interpolated
+    (barycentric) at the closest point of the closest triangle, or its cell array's value there."""
+    cmap = obj.color_map
+    mesh = obj.mesh
+    cells, closest = mesh.find_closest_cell(p, return_closest_point=True)
+    if cmap.array not in mesh.point_data:
+        return scalars(np.asarray(mesh.cell_data[cmap.array])[cells], cmap.component)
+    tri = mesh.regular_faces[cells]
+    corners = np.asarray(mesh.points, dtype=np.float64)[tri]
+    e1, e2, q = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0], closest - corners[:, 0]
+    d11, d12, d22 = (e1 * e1).sum(1), (e1 * e2).sum(1), (e2 * e2).sum(1)
+    q1, q2 = (q * e1).sum(1), (q * e2).sum(1)
+    det = np.where(d11 * d22 - d12 * d12 != 0, d11 * d22 - d12 * d12, 1.0)
+    b1, b2 = (d22 * q1 - d12 * q2) / det, (d11 * q2 - d12 * q1) / det
+    weights = np.stack([1 - b1 - b2, b1, b2], axis=1)
+    values = scalars(np.asarray(mesh.point_data[cmap.array]), cmap.component)[tri]
+    return (weights * values).sum(axis=1)

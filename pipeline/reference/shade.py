@@ -1,0 +1,50 @@
+"""Float64 shading of a surface record with an object's model: its base plus the light term of
+each light handed to it, exactly the composed shader's sum, in the scene's colour space or, in
+a spectral scene, band group by band group summed into linear sRGB.
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from pipeline.scene.camera import Camera
+from pipeline.lighting import get_model
+from pipeline.lighting.surface import Surface
+from pipeline.shaders.compose import handed_lights
+from pipeline.scene.scene import Scene, SceneObject
+
+
+def shade(scene: Scene, obj: SceneObject, s: Surface, cam: Camera) -> np.ndarray:
+    """Float64 shaded values of ``obj`` at the surface points ``s``: the model's base plus its
+    light term for each light handed to it, exactly the composed shader's sum. A spectral
+    scene is shaded band group by band group (``s.Cd`` in linear RGB is then each group's
+    uplift for a colormap, the material colour's bands otherwise) and summed into linear sRGB."""
+    bands = scene.bands
+    if bands is None:
+        return _shade_in(scene, obj, s, cam, scene.color_space)
+    total = np.zeros_like(s.n)
+    for group in bands.groups:
+        cd = None if s.Cd is None else _group_color(obj, s.Cd, group)
+        values = _shade_in(scene, obj, replace(s, Cd=cd), cam, group)
+        total += values @ group.to_srgb.T
+    return total
+
+
+def _group_color(obj: SceneObject, rgb: np.ndarray, group) -> np.ndarray:
+    if obj.color_map is not None:
+        return group.uplift(rgb)
+    params = obj.config.material
+    return np.broadcast_to(get_model(params.model).diffuse_color(params).values(group), rgb.shape).copy()
+
+
+def _shade_in(scene: Scene, obj: SceneObject, s: Surface, cam: Camera, cs) -> np.ndarray:
+    """:func:`shade` in one colour space or spectral band group ``cs``."""
+    params = obj.config.material
+    model = get_model(params.model)
+    ambient = scene.ambient_rgb(cs)
+    result = model.reference_base(params, cs, ambient, s) if model.has_base(params, bool(np.any(ambient != 0))) else 0.0
+    camera_to_world = np.linalg.inv(cam.view_matrix())
+    for light in handed_lights(model, obj.lights):
+        result = result + model.reference_light(params, cs, s, light.sample(s.p, cs, camera_to_world))
+    return np.broadcast_to(result, s.n.shape).copy()
