@@ -5,7 +5,7 @@ like; this one says what the seeds' Gouraud and flat shading of *this tessellati
 like: the model's NumPy reference evaluated at the mesh's vertices (Gouraud) or at each face's
 centroid with its right-handed normal (flat), then interpolated across each triangle with
 perspective-correct or screen-space barycentric weights. Rays are cast through the same pixel
-centres as :func:`pipeline.reference.camera_rays`.
+centres as :func:`pipeline.reference.rays.camera_rays`.
 """
 from __future__ import annotations
 
