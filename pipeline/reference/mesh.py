@@ -5,7 +5,7 @@ like; this one says what the seeds' Gouraud and flat shading of *this tessellati
 like: the model's NumPy reference evaluated at the mesh's vertices (Gouraud) or at each face's
 centroid with its right-handed normal (flat), then interpolated across each triangle with
 perspective-correct or screen-space barycentric weights. Rays are cast through the same pixel
-centres as :func:`pipeline.reference.camera_rays`.
+centres as :func:`pipeline.reference.rays.camera_rays`.
 """
 from __future__ import annotations
 
@@ -19,7 +19,10 @@ from pipeline.values.colormap import map_scalars, scalars
 from pipeline.lighting import get_model
 from pipeline.lighting.surface import Surface
 from pipeline.values.colors import encode_output
-from pipeline.reference.raycast import camera_rays, exact_tangents, shade, surface
+from pipeline.reference.rays import camera_rays
+from pipeline.reference.record import surface
+from pipeline.reference.shade import shade
+from pipeline.reference.tangents import exact_tangents
 from pipeline.scene.scene import Scene, SceneObject
 
 #: Ray-triangle pairs per block of the ray-triangle test: a dozen float64 arrays of this many
