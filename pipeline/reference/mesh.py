@@ -17,6 +17,7 @@ from filters import face_normals
 from pipeline.scene.camera import Camera
 from pipeline.values.colormap import map_scalars, scalars
 from pipeline.lighting import get_model
+from pipeline.lighting.facing import flipped, flips_back_faces
 from pipeline.lighting.surface import Surface
 from pipeline.values.colors import encode_output
 from pipeline.reference.rays import camera_rays
@@ -142,13 +143,13 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         values = scalars(np.asarray(obj.mesh.point_data[obj.color_map.array]), obj.color_map.component)
         values = values[triangles[:, 0]] if obj.config.interpolation == "flat" else values
     s = surface(obj, scene.color_space, p, n, v, tangent, values)
-    # a vertex shader has no notion of facing: the normal is taken as given, and negated for the back
+    # a vertex shader has no notion of facing: both sides are shaded where they differ, as on the GPU
     front = shade(scene, obj, s, cam)
-    back = shade(scene, obj, s.flipped(), cam) if two_sided else front
+    back = shade(scene, obj, s.flipped(), cam) if flips_back_faces(two_sided) else front
     out = np.zeros(r.face.shape + (3,))
     hit = r.face >= 0
     faces = r.face[hit]
-    use_back = ~r.front[hit] if two_sided else np.zeros(len(faces), dtype=bool)
+    use_back = flipped(~r.front[hit], two_sided)
     if obj.config.interpolation == "flat":
         values = np.where(use_back[:, None], back[faces], front[faces])
     else:

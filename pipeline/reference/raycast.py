@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pipeline.values.colors import encode_output
+from pipeline.lighting.facing import shaded_normals
 from pipeline.reference.gbuffer import render_gbuffer
 from pipeline.reference.intersect import PRIMITIVES, intersect
 from pipeline.reference.rays import camera_rays
@@ -92,9 +93,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None, viewer: 
             values = None if gb.scalars is None else gb.scalars.reshape(-1)[sel]
         points[sel] = p
         v = -dirs[sel] if viewer == "local" else np.broadcast_to(cam.view_matrix()[2, :3], p.shape).copy()
-        n = normals[sel]
-        if obj.config.two_sided:
-            n = np.where(np.einsum("ij,ij->i", n, v)[:, None] < 0, -n, n)
+        n = shaded_normals(normals[sel], np.einsum("ij,ij->i", normals[sel], v) < 0, obj.config.two_sided)
         if methods[k] == "exact" or "Tangent" not in obj.mesh.point_data:  # a constant vector field, or none
             tangents = exact_tangents(obj, p, n)
         shaded[sel] = shade(scene, obj, surface(obj, scene.color_space, p, n, v, tangents, values), cam)

@@ -45,6 +45,7 @@ import numpy as np
 from pipeline.values.colormap import ColorMap
 from pipeline.lighting import get_model
 from pipeline.lighting.base import ModelShader, ShaderTexture
+from pipeline.lighting.facing import flips_back_faces, fragment_normal_glsl
 from pipeline.lighting.surface import surface_struct_glsl
 from pipeline.lights import Light
 from pipeline.lights.base import light_color, to_frame, vec3
@@ -325,10 +326,8 @@ class _Parts:
 
     def _surface(self, n: str, p: str, v: str, t: str | None, unit: bool = False) -> str:
         code = f"  sp_Surface s;\n  s.n = {'sp_checked_normal' if unit else 'sp_unit_normal'}({n});\n"
-        if self.interpolation == "phong" and not self.two_sided:
-            # VTK has flipped normalVCVSOutput on back faces; one-sided shading undoes that flip
-            # (SPEC §4: only two_sided shades back faces with −n).
-            code += "  if (!gl_FrontFacing) s.n = -s.n;\n"
+        if self.interpolation == "phong":  # the fragment's normal, negated on back faces as VTK hands it over
+            code += fragment_normal_glsl("s.n", self.two_sided)
         code += f"  s.p = {p};\n  s.v = {v};\n" + self.color_line
         if t is not None:
             code += f"  s.t = sp_unit({t});\n"
@@ -354,7 +353,7 @@ class _Parts:
             vertex_dec += "noperspective out vec3 sp_nVC;\nnoperspective out vec3 sp_pVC;\n"
             vertex_impl += "  sp_nVC = normalVCVSOutput;\n  sp_pVC = vertexVCVSOutput.xyz;\n"
             inputs += "noperspective in vec3 sp_nVC;\nnoperspective in vec3 sp_pVC;\n"
-            n, p = "gl_FrontFacing ? sp_nVC : -sp_nVC", "sp_pVC"
+            n, p = "gl_FrontFacing ? sp_nVC : -sp_nVC", "sp_pVC"  # negated on back faces, as VTK's own
         else:
             n, p = "normalVCVSOutput", "vertexVC.xyz"
         if self.tangent_attribute:
@@ -374,7 +373,9 @@ class _Parts:
 
     def per_vertex(self, shade, header, out_dec, out_impl, common) -> ComposedShader:
         qualifier = "flat" if self.interpolation == "flat" else self.qualifier
-        varyings = ["sp_front"] + (["sp_back"] if self.two_sided else [])
+        # a vertex has no facing: the back's colour is computed too where back faces are shaded with −n
+        back = flips_back_faces(self.two_sided)
+        varyings = ["sp_front"] + (["sp_back"] if back else [])
         vertex_dec = self._attribute_decs() + "".join(f"{qualifier} out vec3 {name};\n" for name in varyings)
         vertex_dec += self.samplers + shade
         if self.interpolation == "flat":  # exploded faces: every corner carries its face's normal and centroid
@@ -386,10 +387,10 @@ class _Parts:
             + self._surface("normalVCVSOutput", p, self._view("sp_parallel"),
                             self._tangent_expression(True))
             + f"  sp_front = {self.entry}(s);\n"
-            + (f"  s.n = -s.n;\n  sp_back = {self.entry}(s);\n" if self.two_sided else "")
+            + (f"  s.n = -s.n;\n  sp_back = {self.entry}(s);\n" if back else "")
         )
         fragment_dec = "".join(f"{qualifier} in vec3 {name};\n" for name in varyings) + out_dec
-        pick = "gl_FrontFacing ? sp_front : sp_back" if self.two_sided else "sp_front"
+        pick = "gl_FrontFacing ? sp_front : sp_back" if back else "sp_front"
         fragment_impl = header + f"  vec3 sp_color = {pick};\n" + out_impl
         return ComposedShader(
             fragment_dec=fragment_dec, fragment_impl=fragment_impl, vertex_dec=vertex_dec, vertex_impl=vertex_impl,
