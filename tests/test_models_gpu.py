@@ -16,6 +16,7 @@ import pipeline
 from pipeline.lighting import merl
 from pipeline.reference import delta_e, render_reference
 from pipeline.reference.mesh import render_interpolated
+from pipeline.scene.camera import apply_camera
 from tests._brdfs import lambert_table, difference_angle_table
 from tests.conftest import interior
 
@@ -127,7 +128,7 @@ def test_apply_material_on_a_pyvista_actor_gives_the_scenes_pixels(case, tables)
     actor.prop.interpolation = "phong"
     material = spec["objects"][0]["material"]
     pipeline.apply_material(actor, material, renderer=pl, lights=spec["lights"], ambient=spec.get("ambient"))
-    scene._set_camera(pl, scene.camera())
+    apply_camera(pl, scene.camera())
     pl.ren_win.Render()
     got = pl.screenshot(return_img=True)
     pl.close()

@@ -27,6 +27,7 @@ from vtkmodules.vtkRenderingOpenGL2 import vtkCameraPass, vtkRenderPassCollectio
 import filters
 from pipeline.values.colormap import scalars
 from pipeline.lighting import get_model
+from pipeline.scene.camera import apply_camera
 from pipeline.scene.scene import Scene, SceneObject, build_mesh
 
 # vtkValuePass's array modes (VTK_SCALAR_MODE_USE_POINT_FIELD_DATA / _CELL_FIELD_DATA)
@@ -97,7 +98,7 @@ def render_gbuffer(scene: Scene, objects: list[SceneObject], size: tuple[int, in
         actor = vtkActor()
         actor.SetMapper(mapper)
         pl.renderer.AddActor(actor)
-        Scene._set_camera(pl, scene.camera((w, h)))  # the scene's own camera setter: the same view as its render
+        apply_camera(pl, scene.camera((w, h)))  # the scene's own camera setter: the same view as its render
         value = vtkValuePass()
         passes = vtkRenderPassCollection()
         passes.AddItem(value)

@@ -9,7 +9,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-
+import pyvista as pv
 from vtkmodules.vtkRenderingCore import vtkCamera
 
 from pipeline.config.schema import CameraConfig
@@ -95,6 +95,21 @@ def fit_camera(cfg: CameraConfig, bounds: np.ndarray, aspect: float) -> Camera:
         view_angle=view_angle,
         parallel_scale=parallel_scale,
     )
+
+
+def apply_camera(target: pv.Plotter | pv.Renderer, cam: Camera) -> None:
+    """Set a plotter's (or PyVista renderer's) active camera to ``cam``, clipping range reset;
+    PyVista then keeps it (``camera_set``) instead of fitting one at the first render."""
+    renderer = target.renderer if isinstance(target, pv.Plotter) else target
+    vcam = renderer.GetActiveCamera()
+    vcam.SetPosition(*cam.position)
+    vcam.SetFocalPoint(*cam.focal_point)
+    vcam.SetViewUp(*cam.view_up)
+    vcam.SetViewAngle(cam.view_angle)
+    vcam.SetParallelScale(cam.parallel_scale)
+    vcam.SetParallelProjection(cam.parallel)
+    renderer.camera_set = True
+    renderer.ResetCameraClippingRange()
 
 
 def _orbit(position: np.ndarray, focal: np.ndarray, up: np.ndarray, azimuth: float, elevation: float):

@@ -11,7 +11,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkRenderingCore import vtkPolyDataMapper, vtkWindowToImageFilter
 
 import filters
-from pipeline.scene.camera import Camera, fit_camera
+from pipeline.scene.camera import Camera, apply_camera, fit_camera
 from pipeline.values.colormap import ColorMap, array_problem, data_range
 from pipeline.values.colors import TRANSPARENT
 from pipeline.config import LoadedConfig, load_config
@@ -151,7 +151,7 @@ class Scene:
                 mapper.SetRelativeCoincidentTopologyPolygonOffsetParameters(*SURFACE_OFFSET)
             for edge_actor in edge_actors(obj.config, obj.mesh, pl.renderer.GetActiveCamera()):
                 pl.add_actor(edge_actor, reset_camera=False)
-        self._set_camera(pl, self.camera((w, h)))
+        apply_camera(pl, self.camera((w, h)))
         # Keep the whole scene between the clipping planes however the camera is moved later.
         pl.renderer.AddObserver("StartEvent", lambda ren, _event: ren.ResetCameraClippingRange())
         gl_errors()  # earlier flags are not this frame's
@@ -176,18 +176,6 @@ class Scene:
         fix = "lower render.samples (0 = off) or the size" if samples else "render a smaller size"
         reason = ", ".join(GL_ERROR_NAMES.get(c, hex(c)) for c in sorted(lost))
         raise PipelineError([self.loaded.problem(path, f"the GL cannot draw a frame of {what} ({reason}; {limits}): {fix}")])
-
-    @staticmethod
-    def _set_camera(pl: pv.Plotter, cam: Camera) -> None:
-        vcam = pl.renderer.GetActiveCamera()
-        vcam.SetPosition(*cam.position)
-        vcam.SetFocalPoint(*cam.focal_point)
-        vcam.SetViewUp(*cam.view_up)
-        vcam.SetViewAngle(cam.view_angle)
-        vcam.SetParallelScale(cam.parallel_scale)
-        vcam.SetParallelProjection(cam.parallel)
-        pl.renderer.camera_set = True
-        pl.renderer.ResetCameraClippingRange()
 
     def render(self, size: tuple[int, int] | None = None, into: pv.Plotter | None = None) -> np.ndarray:
         """Render off-screen; the ``(H, W, 3)`` uint8 image (``(H, W, 4)`` RGBA with a transparent
