@@ -17,8 +17,7 @@ from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError, Problem, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.render.vtk_lights import lights_layout, renderer_lights
-from pipeline.scene.scene import FilterError, MaterialInputError, with_tangent_field
-from pipeline.scene.scene import _run_filter as run_filter  # the file's filter step, errors named by entry
+from pipeline.scene.mesh import FilterError, MaterialInputError, run_filter, with_tangent_field
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import CENTROID, TANGENT, compose, handed_lights
 from pipeline.scene.sources import SourceError, is_volume, prepared_surface, surface_of

@@ -2,6 +2,7 @@
 
 - :mod:`~pipeline.scene.sources`: primitives and mesh files read into datasets.
 - :mod:`~pipeline.scene.transforms`: the object transform's matrix.
+- :mod:`~pipeline.scene.mesh`: from a dataset to the mesh a shader reads (files' objects and ``add_mesh``).
 - :mod:`~pipeline.scene.camera`: the camera, fitted to the scene, and set on a plotter.
 - :mod:`~pipeline.scene.edges`: silhouette and crease line actors.
 - :mod:`~pipeline.scene.scene`: :class:`Scene` and :func:`load`.

@@ -10,12 +10,11 @@ import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkRenderingCore import vtkPolyDataMapper, vtkWindowToImageFilter
 
-import filters
 from pipeline.scene.camera import Camera, apply_camera, fit_camera
-from pipeline.values.colormap import ColorMap, array_problem, data_range
+from pipeline.values.colormap import ColorMap
 from pipeline.values.colors import TRANSPARENT
 from pipeline.config import LoadedConfig, load_config
-from pipeline.config.schema import DATASET_FILTERS, MAX_PIXELS, ObjectConfig
+from pipeline.config.schema import MAX_PIXELS, ObjectConfig
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError, Problem, short
 from pipeline.render.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
@@ -26,7 +25,8 @@ from pipeline.render.vtk_lights import scene_vtk_lights
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import ComposedShader, compose
 from pipeline.values.spectra import Bands
-from pipeline.scene.sources import SourceError, check_coordinates, is_volume, load_source, prepared_surface, surface_of
+from pipeline.scene.mesh import FilterError, MaterialInputError, TransformError, color_map_of, shading_mesh
+from pipeline.scene.sources import SourceError, load_source
 from pipeline.scene.transforms import is_identity, object_matrix
 
 
@@ -49,12 +49,6 @@ class SceneObject:
     def color_map(self) -> ColorMap | None:
         """The material's colormap, when it colours the surface by an array."""
         return color_map_of(self.config.material)
-
-
-def color_map_of(material) -> ColorMap | None:
-    model = get_model(material.model)
-    color = model.diffuse_color(material) if "color" in model.needs(material) else None
-    return color if isinstance(color, ColorMap) else None
 
 
 class Scene:
@@ -250,97 +244,11 @@ def linked_lights(lights: list[Light], names: list[str] | None) -> list[Light]:
     return [by_name[name] for name in names]
 
 
-class MaterialInputError(ValueError):
-    """A material that the object's mesh cannot feed (e.g. a tangent from texture coordinates it lacks)."""
-
-    def __init__(self, field: str, message: str):
-        self.field = field
-        super().__init__(message)
-
-
-class TransformError(ValueError):
-    """An object's transform cannot be applied to its mesh."""
-
-
-class FilterError(ValueError):
-    """A filter of an object refused its input; knows which ``filters:`` entry it was."""
-
-    def __init__(self, index: int, name: str, message: str):
-        self.index, self.name = index, name
-        super().__init__(message)
-
-
 def build_mesh(obj: ObjectConfig, base_dir: Path) -> tuple[pv.PolyData, tuple[float, float] | None]:
-    """Source → transform (normals by the inverse transpose) → the object's filters → what shading needs.
-
-    Returns the mesh and, when the material colours by an array, that array's scalar range
-    (its ``range``, else its min/max before flat shading averages values per face).
-
-    Smooth (gouraud, phong) lit objects get vertex normals if their filters left none; flat
-    objects get exploded faces carrying face normals and centroids instead.
-
-    Filters run in world space, so ``clean``'s tolerance is in world units and creases are
-    judged on the shape the user sees.
-    """
-    recomputed = any(step.name == "normals" for step in obj.filters)  # it replaces the source's normals
-    data = load_source(obj.source, base_dir, normals=not recomputed)
-    steps = list(enumerate(obj.filters))
-    surface_source = isinstance(data, pv.PolyData)  # load_source prepared it already
-    while not isinstance(data, pv.PolyData):  # a grid or volume: its first filters make the surface
-        if steps and steps[0][1].name in DATASET_FILTERS:
-            data = _run_filter(*steps.pop(0), data)
-        elif is_volume(data):
-            raise SourceError(
-                f"an image volume ({' x '.join(map(str, data.dimensions))} samples) has no surface to shade: add a "
-                f"filter that makes one first, e.g. {{contour: {{array: NAME, values: [...]}}}} (its arrays: "
-                f"{', '.join(data.point_data.keys()) or 'none'})"
-            )
-        else:
-            data = surface_of(data)
-    mesh = data if surface_source else prepared_surface(data, normals=not recomputed)
-    if not is_identity(obj.transform):
-        try:
-            mesh = filters.transform(mesh, object_matrix(obj.transform))
-            check_coordinates(mesh)
-        except ValueError as exc:  # a singular matrix, or points carried out of range
-            raise TransformError(str(exc)) from None
-    for j, step in steps:
-        mesh = _run_filter(j, step, mesh)
-    mesh = with_tangent_field(mesh, obj.material)
-    cmap = color_map_of(obj.material)
-    scalar_range = None
-    if cmap is not None:
-        problem = array_problem(cmap, mesh)
-        if problem:
-            raise MaterialInputError("color.array", problem)
-        scalar_range = data_range(cmap, mesh)  # before flat's averaging narrows it
-        if cmap.array not in mesh.point_data and obj.interpolation == "gouraud":
-            raise MaterialInputError("color.array", f"{cmap.array!r} is a cell array (one colour per face): "
-                                     "use interpolation flat or phong, not gouraud")
-    if obj.interpolation == "flat":
-        mesh = filters.explode_faces(mesh)  # face normals only: no vertex normals needed
-        if cmap is not None and cmap.array not in mesh.point_data:  # a cell array: its face's value at each corner
-            mesh.point_data[cmap.array] = np.repeat(np.asarray(mesh.cell_data[cmap.array]), 3, axis=0)
-        return mesh, scalar_range
-    if get_model(obj.material.model).lights != "none" and "Normals" not in mesh.point_data:
-        mesh = filters.normals(mesh)
-    if "Normals" in mesh.point_data:
-        mesh.point_data.active_normals_name = "Normals"
-    return mesh, scalar_range
-
-
-def _run_filter(j: int, step, data: pv.DataSet) -> pv.DataSet:
-    """Filter ``j`` of an object on ``data``: a grid result becomes its surface (later filters and
-    shading want one); a refusal or an empty result is a :class:`FilterError` naming the entry."""
-    try:
-        out = getattr(filters, step.name)(data, **step.params.model_dump())
-        if isinstance(data, pv.PolyData) and not isinstance(out, pv.PolyData):
-            out = prepared_surface(surface_of(out))
-    except (ValueError, SourceError) as exc:  # the filter refusing its input
-        raise FilterError(j, step.name, str(exc)) from None
-    if out.n_cells == 0:
-        raise FilterError(j, step.name, f"{step.name} left no faces (all were degenerate, repeated or merged away)")
-    return out
+    """The object's source loaded and made the mesh its shader reads, in world space
+    (:func:`~pipeline.scene.mesh.shading_mesh`); with the colormap's scalar range, if any."""
+    matrix = None if is_identity(obj.transform) else object_matrix(obj.transform)
+    return shading_mesh(load_source(obj.source, base_dir), obj.filters, obj.material, obj.interpolation, matrix)
 
 
 def map_colors(mapper: vtkPolyDataMapper, cmap: ColorMap, mesh: pv.PolyData, scalar_range, interpolate_before_map: bool) -> None:
@@ -357,25 +265,3 @@ def map_colors(mapper: vtkPolyDataMapper, cmap: ColorMap, mesh: pv.PolyData, sca
     mapper.SetUseLookupTableScalarRange(True)
     mapper.SetColorModeToMapScalars()
     mapper.SetInterpolateScalarsBeforeMapping(interpolate_before_map)
-
-
-def with_tangent_field(mesh: pv.PolyData, material) -> pv.PolyData:
-    """``mesh`` with ``point_data["Tangent"]`` when the material's direction field comes from the
-    mesh (texture coordinates, or curvature: from a ``curvature`` filter step, else computed here)."""
-    model = get_model(material.model)
-    if "tangent" not in model.needs(material):
-        return mesh
-    field = model.tangent(material)
-    name = "axis" if material.model == "gooch_metal" else "tangent"
-    if field.kind == "vector":
-        return mesh
-    if field.kind in ("u", "v"):
-        try:
-            return filters.texture_tangents(mesh, field.kind)
-        except ValueError as exc:
-            raise MaterialInputError(name, f"{exc}; give a vector or curvature instead") from None
-    if field.kind not in mesh.point_data:
-        mesh = filters.curvature(mesh)
-    out = mesh.copy(deep=False)
-    out.point_data["Tangent"] = np.asarray(mesh.point_data[field.kind], dtype=np.float32)
-    return out

@@ -206,20 +206,20 @@ def surface_of(data: pv.DataSet) -> pv.PolyData:
     return data.extract_surface(pass_pointid=False, pass_cellid=False, algorithm="dataset_surface")
 
 
-def load_source(src, base_dir: Path, normals: bool = True) -> pv.DataSet:
-    """The data of an object's ``source``: a checked surface mesh, or a grid or volume for the
-    object's filters; raise :class:`SourceError` for bad input. ``normals=False`` drops the
-    normals a surface brings instead of making them unit length, for an object whose
-    ``normals`` filter computes its own."""
-    mesh = read_mesh(resolve_mesh_path(src, base_dir)) if isinstance(src, schema.MeshFile) else build_primitive(src)
-    if not isinstance(mesh, pv.PolyData):
-        if mesh.n_points == 0 or mesh.n_cells == 0:
-            raise SourceError("the dataset is empty (no cells)")
-        bad = int(np.count_nonzero(~np.isfinite(np.asarray(mesh.points)).all(axis=1)))
-        if bad:
-            raise SourceError(f"the dataset has {bad} point(s) with non-finite coordinates")
-        return mesh
-    return prepared_surface(mesh, normals)
+def load_source(src, base_dir: Path) -> pv.DataSet:
+    """The data of an object's ``source`` as read or built: a surface, grid or volume (checked
+    and made a surface by :func:`pipeline.scene.mesh.shading_mesh`); raise :class:`SourceError`
+    for a file that cannot be read."""
+    return read_mesh(resolve_mesh_path(src, base_dir)) if isinstance(src, schema.MeshFile) else build_primitive(src)
+
+
+def check_dataset(data: pv.DataSet) -> None:
+    """Refuse a grid or volume that filters cannot read: no cells, non-finite coordinates."""
+    if data.n_points == 0 or data.n_cells == 0:
+        raise SourceError("the dataset is empty (no cells)")
+    bad = int(np.count_nonzero(~np.isfinite(np.asarray(data.points)).all(axis=1)))
+    if bad:
+        raise SourceError(f"the dataset has {bad} point(s) with non-finite coordinates")
 
 
 def prepared_surface(mesh: pv.PolyData, normals: bool = True) -> pv.PolyData:

@@ -1,0 +1,154 @@
+"""From a dataset to the mesh a shader reads: its surface, the object's filters and transform,
+the material's direction field and colormap checks, then flat's exploded faces or smooth
+normals. One path for a pipeline file's objects and for :func:`pipeline.add_mesh`."""
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import pyvista as pv
+
+import filters
+from pipeline.config.schema import DATASET_FILTERS, FilterStep, Material
+from pipeline.lighting import get_model
+from pipeline.scene.sources import SourceError, check_coordinates, check_dataset, is_volume, prepared_surface, surface_of
+from pipeline.values.colormap import ColorMap, array_problem, data_range
+
+
+class MaterialInputError(ValueError):
+    """A material that the object's mesh cannot feed (e.g. a tangent from texture coordinates it lacks)."""
+
+    def __init__(self, field: str, message: str):
+        self.field = field
+        super().__init__(message)
+
+
+class TransformError(ValueError):
+    """An object's transform cannot be applied to its mesh."""
+
+
+class FilterError(ValueError):
+    """A filter of an object refused its input; knows which ``filters:`` entry it was."""
+
+    def __init__(self, index: int, name: str, message: str):
+        self.index, self.name = index, name
+        super().__init__(message)
+
+
+def shading_mesh(
+    data: pv.DataSet,
+    steps: Sequence[FilterStep],
+    material: Material,
+    interpolation: str,
+    matrix: np.ndarray | None = None,
+) -> tuple[pv.PolyData, tuple[float, float] | None]:
+    """``data`` (a surface, grid or volume, as read or built) → its surface → ``matrix`` (the
+    object-to-world transform, normals by its inverse transpose; None: none) → the filters → what
+    shading needs. ``data`` itself is left as it was.
+
+    Returns the mesh and, when the material colours by an array, that array's scalar range (its
+    ``range``, else its min/max before flat shading averages values per face).
+
+    A grid's or volume's first dataset filters (contour, threshold, extract_surface) make its
+    surface, else a grid's outer surface is taken. Normals the surface brings are made unit
+    length, or dropped when a ``normals`` filter replaces them. The other filters run after the
+    transform, so ``clean``'s tolerance is in world units and creases are judged on the shape
+    the user sees.
+    Smooth (gouraud, phong) lit objects get vertex normals if their filters left none; flat
+    objects get exploded faces carrying face normals and centroids instead.
+
+    Raises :class:`~pipeline.scene.sources.SourceError` (the data), :class:`TransformError`,
+    :class:`FilterError` and :class:`MaterialInputError`.
+    """
+    normals = not any(step.name == "normals" for step in steps)  # a normals filter replaces the source's
+    pending = list(enumerate(steps))
+    data = data.copy(deep=False)  # prepared_surface sets a surface's normals in place
+    if not isinstance(data, pv.PolyData):
+        check_dataset(data)
+    while not isinstance(data, pv.PolyData):  # a grid or volume: its first filters make the surface
+        if pending and pending[0][1].name in DATASET_FILTERS:
+            data = run_filter(*pending.pop(0), data)
+        elif is_volume(data):
+            raise SourceError(
+                f"an image volume ({' x '.join(map(str, data.dimensions))} samples) has no surface to shade: add a "
+                f"filter that makes one first, e.g. {{contour: {{array: NAME, values: [...]}}}} (its arrays: "
+                f"{', '.join(data.point_data.keys()) or 'none'})"
+            )
+        else:
+            data = surface_of(data)
+    mesh = prepared_surface(data, normals)
+    if matrix is not None:
+        try:
+            mesh = filters.transform(mesh, matrix)
+            check_coordinates(mesh)
+        except ValueError as exc:  # a singular matrix, or points carried out of range
+            raise TransformError(str(exc)) from None
+    for j, step in pending:
+        mesh = run_filter(j, step, mesh)
+    mesh = with_tangent_field(mesh, material)
+    cmap = color_map_of(material)
+    scalar_range = None
+    if cmap is not None:
+        problem = array_problem(cmap, mesh)
+        if problem:
+            raise MaterialInputError("color.array", problem)
+        scalar_range = data_range(cmap, mesh)  # before flat's averaging narrows it
+        if cmap.array not in mesh.point_data and interpolation == "gouraud":
+            raise MaterialInputError("color.array", f"{cmap.array!r} is a cell array (one colour per face): "
+                                     "use interpolation flat or phong, not gouraud")
+    if interpolation == "flat":
+        mesh = filters.explode_faces(mesh)  # face normals only: no vertex normals needed
+        if cmap is not None and cmap.array not in mesh.point_data:  # a cell array: its face's value at each corner
+            mesh.point_data[cmap.array] = np.repeat(np.asarray(mesh.cell_data[cmap.array]), 3, axis=0)
+        return mesh, scalar_range
+    if get_model(material.model).lights != "none" and "Normals" not in mesh.point_data:
+        mesh = filters.normals(mesh)
+    if "Normals" in mesh.point_data:
+        mesh.point_data.active_normals_name = "Normals"
+    return mesh, scalar_range
+
+
+def run_filter(j: int, step: FilterStep, data: pv.DataSet) -> pv.DataSet:
+    """Filter ``j`` (its index in the object's ``filters:``) run on ``data``.
+
+    A grid made from a surface becomes its surface again (later filters and shading want
+    one); a refusal or an empty result is a :class:`FilterError` naming the entry.
+    """
+    try:
+        out = getattr(filters, step.name)(data, **step.params.model_dump())
+        if isinstance(data, pv.PolyData) and not isinstance(out, pv.PolyData):
+            out = prepared_surface(surface_of(out))
+    except (ValueError, SourceError) as exc:  # the filter refusing its input
+        raise FilterError(j, step.name, str(exc)) from None
+    if out.n_cells == 0:
+        raise FilterError(j, step.name, f"{step.name} left no faces (all were degenerate, repeated or merged away)")
+    return out
+
+
+def color_map_of(material: Material) -> ColorMap | None:
+    """The material's colormap, when it colours the surface by an array."""
+    model = get_model(material.model)
+    color = model.diffuse_color(material) if "color" in model.needs(material) else None
+    return color if isinstance(color, ColorMap) else None
+
+
+def with_tangent_field(mesh: pv.PolyData, material: Material) -> pv.PolyData:
+    """``mesh`` with ``point_data["Tangent"]`` when the material's direction field comes from the
+    mesh (texture coordinates, or curvature: from a ``curvature`` filter step, else computed here)."""
+    model = get_model(material.model)
+    if "tangent" not in model.needs(material):
+        return mesh
+    field = model.tangent(material)
+    name = "axis" if material.model == "gooch_metal" else "tangent"
+    if field.kind == "vector":
+        return mesh
+    if field.kind in ("u", "v"):
+        try:
+            return filters.texture_tangents(mesh, field.kind)
+        except ValueError as exc:
+            raise MaterialInputError(name, f"{exc}; give a vector or curvature instead") from None
+    if field.kind not in mesh.point_data:
+        mesh = filters.curvature(mesh)
+    out = mesh.copy(deep=False)
+    out.point_data["Tangent"] = np.asarray(mesh.point_data[field.kind], dtype=np.float32)
+    return out
