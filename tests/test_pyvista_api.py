@@ -164,7 +164,7 @@ def test_add_mesh_contours_a_volume_as_a_pipeline_file_does():
     assert (np.sum(surface.point_data["Normals"] * surface.points, axis=1) > 0).all()  # outwards
     set_camera(pl)
     assert (shot(pl).max(axis=-1) > 40).mean() > 0.05
-    with pytest.raises(pipeline.PipelineError, match="add_mesh mesh: an image volume has no surface"):
+    with pytest.raises(pipeline.PipelineError, match=r"add_mesh mesh: an image volume \(40 x 40 x 40 samples\) has no surface"):
         pipeline.add_mesh(pl, grid, {"model": "lambert"})
     pl.close()
 

@@ -10,17 +10,15 @@ from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkRenderingCore import VTK_SURFACE, vtkActor, vtkLight, vtkMapper, vtkPolyDataMapper, vtkRenderer
 
-import filters as shadepipe_filters
 from pipeline.config import load_config
-from pipeline.config.schema import DATASET_FILTERS
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError, Problem, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.render.vtk_lights import lights_layout, renderer_lights
-from pipeline.scene.mesh import FilterError, MaterialInputError, run_filter, with_tangent_field
+from pipeline.scene.mesh import FilterError, MaterialInputError, shading_mesh, with_tangent_field
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import CENTROID, TANGENT, compose, handed_lights
-from pipeline.scene.sources import SourceError, is_volume, prepared_surface, surface_of
+from pipeline.scene.sources import SourceError
 
 _SOURCE = "apply_material"
 
@@ -193,17 +191,18 @@ def add_mesh(
     given = {"material": material, "filters": filters or []} | ({"edges": edges} if edges is not None else {})
     cfg = _config(given, [], None, color_space, source="add_mesh")
     obj = cfg.objects[0]
-    surface = _filtered_surface(pv.wrap(mesh), obj.filters)
-    lit = get_model(obj.material.model).lights != "none"
-    if interpolation == "flat":
-        surface = shadepipe_filters.explode_faces(surface)
-    elif lit and "Normals" not in surface.point_data:
-        surface = shadepipe_filters.normals(surface)
-    if "Normals" in surface.point_data:
-        surface.point_data.active_normals_name = "Normals"
+    try:
+        surface, _ = shading_mesh(pv.wrap(mesh), obj.filters, obj.material, interpolation)
+    except FilterError as exc:
+        raise _error(f"filters[{exc.index}].{exc.name}", str(exc), "add_mesh") from None
+    except SourceError as exc:
+        raise _error("mesh", str(exc), "add_mesh") from None
+    except MaterialInputError as exc:
+        raise _error(f"material.{exc.field}", str(exc), "add_mesh") from None
     if pv.wrap(mesh).active_scalars_name is None:  # arrays the filters added are not colours to map
         surface.point_data.active_scalars_name = None
         surface.cell_data.active_scalars_name = None
+    lit = get_model(obj.material.model).lights != "none"
     add_mesh_kwargs.setdefault("smooth_shading", lit)  # VTK hands normals to the vertex shader only then
     actor = plotter.add_mesh(surface, **add_mesh_kwargs)
     try:
@@ -218,29 +217,6 @@ def add_mesh(
     for line in lines:
         plotter.add_actor(line, reset_camera=False)
     return actor
-
-
-def _filtered_surface(data: pv.DataSet, steps) -> pv.PolyData:
-    """The filters on ``data`` as a pipeline file runs them: a grid's first dataset filters
-    (contour, threshold, extract_surface) make its surface, else its outer surface is taken."""
-    steps = list(enumerate(steps))
-    try:
-        while not isinstance(data, pv.PolyData):
-            if steps and steps[0][1].name in DATASET_FILTERS:
-                data = run_filter(*steps.pop(0), data)
-            elif is_volume(data):
-                raise _error("mesh", "an image volume has no surface to shade: add a filter that makes one first, "
-                             "e.g. {'contour': {'array': NAME, 'values': [...]}}", "add_mesh")
-            else:
-                data = surface_of(data)
-        data = prepared_surface(data)
-        for j, step in steps:
-            data = run_filter(j, step, data)
-    except FilterError as exc:
-        raise _error(f"filters[{exc.index}].{exc.name}", str(exc), "add_mesh") from None
-    except SourceError as exc:
-        raise _error("mesh", str(exc), "add_mesh") from None
-    return data
 
 
 def _config(obj: dict, lights, ambient, color_space: str, source: str = _SOURCE):
