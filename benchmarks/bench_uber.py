@@ -36,7 +36,7 @@ from _compare import machine  # noqa: E402
 from pipeline.lighting.surface import surface_struct_glsl  # noqa: E402
 from pipeline.shaders.compose import NORMAL_GLSL, ComposedShader  # noqa: E402
 from pipeline.shaders.snippets import SAFE_POW_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL  # noqa: E402
-from pipeline.scene.scene import window_pixels  # noqa: E402
+from pipeline.render.window import window_pixels  # noqa: E402
 
 MAX_LIGHTS = 8
 _KIND = {"directional": 0, "point": 1, "spot": 2}

@@ -11,9 +11,9 @@ import os as _os
 if not _os.environ.get("DISPLAY"):
     _os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
+from pipeline.batch.pool import render_many  # noqa: E402
 from pipeline.errors import PipelineError, Problem, ShaderCompileError  # noqa: E402
 from pipeline.plotting.material import add_mesh, apply_material, remove_material  # noqa: E402
-from pipeline.batch.pool import render_many  # noqa: E402
 from pipeline.scene.scene import Scene, load  # noqa: E402
 
 __all__ = [

@@ -43,7 +43,7 @@ def example_data():
     """Some examples read files their scripts write (not committed): a 35 MB BRDF table, data sets."""
     for made, script in (("brdfs/ward_steel.binary", "brdfs/tabulate_ward.py"), ("data/blobs.vti", "data/make_data.py")):
         if not (ROOT / "configs" / made).exists():
-            subprocess.run([sys.executable, str(ROOT / "configs" / script)], check=True, timeout=300)
+            subprocess.run([sys.executable, str(ROOT / "configs" / script)], check=True, timeout=300, env=cli_env())
 
 
 def interior(mask: np.ndarray, margin: int = 2) -> np.ndarray:

@@ -10,8 +10,8 @@ import termios
 import time
 
 import numpy as np
-import pyvista as pv
 import pytest
+import pyvista as pv
 
 import pipeline
 from pipeline.cli import main

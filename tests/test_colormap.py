@@ -5,9 +5,9 @@ import pyvista as pv
 
 import pipeline
 from pipeline import PipelineError
-from pipeline.values.colormap import ColorMap, map_scalars
 from pipeline.reference import delta_e, render_reference
 from pipeline.reference.mesh import render_interpolated
+from pipeline.values.colormap import ColorMap, map_scalars
 from tests.conftest import interior
 
 KEY = {"name": "key", "type": "directional", "direction": [-1, -1, -1]}

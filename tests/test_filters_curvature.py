@@ -3,7 +3,6 @@ import pytest
 import pyvista as pv
 
 import filters
-
 from tests._meshes import NUT, angle_error
 
 

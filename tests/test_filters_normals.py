@@ -9,7 +9,6 @@ from vtkmodules.vtkFiltersCore import vtkTriangleMeshPointNormals
 import filters
 from filters import _vtk
 from filters.normals import WEIGHTINGS, weighted_vertex_normals
-
 from tests._meshes import NUT, angle_error, random_sphere
 
 CUBE = filters.clean(pv.Cube())  # 8 shared corners, 12 triangles

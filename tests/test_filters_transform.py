@@ -4,7 +4,6 @@ import pyvista as pv
 
 import filters
 from filters import _vtk
-
 from tests._meshes import angle_error
 
 

@@ -8,11 +8,11 @@ import matplotlib
 import numpy as np
 import pytest
 
+from pipeline.analysis.lobe import hemisphere, lobe
 from pipeline.cli import main
 from pipeline.errors import PipelineError
-from pipeline.lighting import merl
-from pipeline.analysis.lobe import hemisphere, lobe
 from pipeline.files.png import PNG_SIGNATURE, read_png
+from pipeline.lighting import merl
 from tests._brdfs import lambert_table
 from tests.conftest import ROOT, run_cli
 

@@ -17,7 +17,7 @@ from pipeline.lighting import merl
 from pipeline.reference import delta_e, render_reference
 from pipeline.reference.mesh import render_interpolated
 from pipeline.scene.camera import apply_camera
-from tests._brdfs import lambert_table, difference_angle_table
+from tests._brdfs import difference_angle_table, lambert_table
 from tests.conftest import interior
 
 MEAN_BOUND, P99_BOUND = 0.05, 1.0

@@ -12,8 +12,8 @@ import pytest
 from scipy import ndimage
 
 import pipeline
-from tests.conftest import REFERENCE_MEAN, REFERENCE_P99
 from pipeline.reference import delta_e, render_reference
+from tests.conftest import REFERENCE_MEAN, REFERENCE_P99
 
 MODELS = ["lambert", "phong", "blinn_phong", "unlit"]
 PRIMITIVES = ["sphere", "cube", "plane"]

@@ -13,10 +13,10 @@ import pytest
 import yaml
 
 import pipeline
-from pipeline.values.colors import parse_color
 from pipeline.reference import delta_e, render_reference
 from pipeline.reference.mesh import render_interpolated
 from pipeline.reference.rays import project_points
+from pipeline.values.colors import parse_color
 from pipeline.values.spectra import Bands
 from tests._brdfs import lambert_table
 from tests.conftest import REFERENCE_MEAN, REFERENCE_P99, ROOT, interior, run_cli

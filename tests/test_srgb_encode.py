@@ -10,7 +10,6 @@ arithmetic, bit for bit.
 import numpy as np
 
 import pipeline
-from pipeline.values.colors import encode_output, linear_to_srgb, srgb_to_linear
 from pipeline.shaders.snippets import (
     SRGB_BUCKET_SHIFT,
     SRGB_BUCKETS,
@@ -18,6 +17,7 @@ from pipeline.shaders.snippets import (
     srgb_code_buckets,
     srgb_code_steps,
 )
+from pipeline.values.colors import encode_output, linear_to_srgb, srgb_to_linear
 
 
 def code(c: np.ndarray) -> np.ndarray:

@@ -23,7 +23,8 @@ from scipy import ndimage
 from vtkmodules.vtkRenderingCore import vtkActor2D
 
 from pipeline.config import LoadedConfig
-from pipeline.scene.scene import Scene, load, window_pixels
+from pipeline.render.window import window_pixels
+from pipeline.scene.scene import Scene, load
 
 #: Steady frames timed per variant (the median is reported).
 FRAMES = 10

@@ -16,9 +16,9 @@ import numpy as np
 from pydantic import BaseModel
 from scipy import ndimage
 
-from pipeline.values.colors import Color
 from pipeline.config import LoadedConfig
 from pipeline.scene.scene import load
+from pipeline.values.colors import Color
 
 #: Bands of the spectral render when the file shades in RGB.
 DEFAULT_BANDS = 31

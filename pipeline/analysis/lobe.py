@@ -21,12 +21,12 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from pipeline.values.colormap import ColorMap, map_scalars
 from pipeline.config import load_config
-from pipeline.values.fields import StrictModel
 from pipeline.errors import PipelineError, Problem, short
 from pipeline.lighting import MODELS, get_model
 from pipeline.lighting.surface import LightSample, Surface, unit
+from pipeline.values.colormap import ColorMap, map_scalars
+from pipeline.values.fields import StrictModel
 
 NORMAL = np.array([0.0, 0.0, 1.0])
 #: The tangent when the material's comes from a mesh: the plane of incidence's axis.

@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.errors import EXIT_INVALID, EXIT_OK, PipelineError, Problem
 from pipeline.analysis.lobe import assumptions, hemisphere, lobe, material_params, plane_direction, reflectance
+from pipeline.errors import EXIT_INVALID, EXIT_OK, PipelineError, Problem
 
 #: Decades below the peak that ``--log`` shows; smaller values (and zeros) sit at the centre.
 LOG_DECADES = 4
@@ -87,9 +87,9 @@ def lobe3d_image(material, incident_deg: float, size: tuple[int, int] = LOBE3D_S
     import pyvista as pv
 
     from pipeline.plotting.material import add_mesh
-    from pipeline.values.colors import linear_to_srgb
-    from pipeline.scene.scene import window_pixels
+    from pipeline.render.window import window_pixels
     from pipeline.shaders.binding import compile_errors_raised
+    from pipeline.values.colors import linear_to_srgb
 
     directions, faces, values = hemisphere(material, incident_deg)
     radius = values.max(axis=1, keepdims=True)

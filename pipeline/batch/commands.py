@@ -21,12 +21,11 @@ from tqdm import tqdm
 
 from pipeline.batch.contact_sheet import contact_sheet
 from pipeline.batch.dask_pool import DaskAddressError, check_address
-from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK, Problem
-from pipeline.files.png import read_png, write_bytes, write_png
 from pipeline.batch.pool import outcomes
 from pipeline.batch.render_worker import Outcome, Spec, Task
 from pipeline.batch.sweep import SweepError, parse_setting, variants
-
+from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK, Problem
+from pipeline.files.png import read_png, write_bytes, write_png
 
 
 class UsageError(ValueError):

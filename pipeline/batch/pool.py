@@ -14,8 +14,8 @@ from typing import Iterable, Iterator
 
 import numpy as np
 
-from pipeline.errors import PipelineError
 from pipeline.batch.render_worker import Outcome, RenderError, Spec, Task, run_task
+from pipeline.errors import PipelineError
 
 
 def outcomes(tasks: list[Task], jobs: int = 1, dask=None, isolated: bool = False) -> Iterator[tuple[int, Outcome]]:

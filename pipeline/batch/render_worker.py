@@ -17,10 +17,10 @@ from typing import Union
 import numpy as np
 import pyvista as pv
 
+from pipeline.batch.sweep import Variant
 from pipeline.errors import PipelineError, Problem
 from pipeline.files.png import png_bytes, write_bytes
 from pipeline.scene.scene import Scene, load
-from pipeline.batch.sweep import Variant
 
 #: What can be rendered: a pipeline file, a mapping, or a sweep's variant of a file.
 Spec = Union[str, Path, dict, Variant]

@@ -11,11 +11,11 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import Discriminator, Field, Strict, Tag, field_validator, model_validator
 from pydantic.json_schema import GenerateJsonSchema
 
-from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
-from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
 from pipeline.errors import short
 from pipeline.lighting import MODELS
 from pipeline.lights import LIGHT_TYPES, DirectionalLight
+from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
+from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
 from pipeline.values.spectra import BAND_RANGE
 
 #: Models whose objects draw silhouette and crease edges by default (technical illustration).

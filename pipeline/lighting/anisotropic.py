@@ -21,11 +21,11 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, field_validator
 
-from pipeline.values.fields import DirectionOrName
 from pipeline.lighting.base import LightingModel, ModelShader, TangentField
 from pipeline.lighting.lambert import AMBIENT_GLSL, has_ambient, reference_ambient
 from pipeline.lighting.specular import HighlightParams
 from pipeline.lighting.surface import LightSample, Surface, dot, unit
+from pipeline.values.fields import DirectionOrName
 
 #: A tangent whose part perpendicular to ``n`` is shorter than this is taken as parallel to ``n``.
 PARALLEL_TANGENT = 1e-4

@@ -36,8 +36,8 @@ from typing import ClassVar, Literal
 
 import numpy as np
 
-from pipeline.values.fields import StrictModel
 from pipeline.lighting.surface import LightSample, Surface
+from pipeline.values.fields import StrictModel
 
 UniformValue = float | int | tuple[float, float, float] | list[float]  # a list is a float array
 

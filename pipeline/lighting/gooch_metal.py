@@ -20,12 +20,12 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.values.colors import WHITE
-from pipeline.values.colormap import DiffuseColor
-from pipeline.values.fields import DirectionOrName
 from pipeline.lighting.base import LightingModel, ModelShader, TangentField
 from pipeline.lighting.gooch import TONE_GLSL, ToneParams, reference_tone, tone_uniforms
 from pipeline.lighting.surface import LightSample, Surface, dot, unit
+from pipeline.values.colormap import DiffuseColor
+from pipeline.values.colors import WHITE
+from pipeline.values.fields import DirectionOrName
 
 STRIPES = 20
 

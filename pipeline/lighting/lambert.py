@@ -18,11 +18,11 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.values.colors import WHITE
-from pipeline.values.colormap import DiffuseColor
-from pipeline.values.fields import MAX_MAGNITUDE, StrictModel
 from pipeline.lighting.base import LightingModel, ModelShader
 from pipeline.lighting.surface import LightSample, Surface, dot
+from pipeline.values.colormap import DiffuseColor
+from pipeline.values.colors import WHITE
+from pipeline.values.fields import MAX_MAGNITUDE, StrictModel
 
 #: GLSL of the ambient term; ``sp_ambient`` is the scene's ambient colour × intensity.
 AMBIENT_GLSL = "vec3 sp_base(sp_Surface s) { return sp_ka * s.Cd * sp_ambient; }\n"

@@ -21,11 +21,11 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, ValidationInfo, field_validator
 
-from pipeline.values.colors import shading_triple
-from pipeline.values.fields import StrictModel
 from pipeline.lighting import merl
 from pipeline.lighting.base import LightingModel, ModelShader, ShaderTexture
 from pipeline.lighting.surface import LightSample, Surface, dot
+from pipeline.values.colors import shading_triple
+from pipeline.values.fields import StrictModel
 
 TABLE = "sp_brdf"
 

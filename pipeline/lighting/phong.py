@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pipeline.lighting.surface import dot
 from pipeline.lighting.specular import SpecularModel, SpecularParams
+from pipeline.lighting.surface import dot
 
 
 class PhongParams(SpecularParams):

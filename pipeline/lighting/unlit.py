@@ -9,10 +9,11 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pipeline.values.colors import WHITE
-from pipeline.values.colormap import DiffuseColor
-from pipeline.values.fields import StrictModel
 from pipeline.lighting.base import LightingModel, ModelShader
+from pipeline.values.colormap import DiffuseColor
+from pipeline.values.colors import WHITE
+from pipeline.values.fields import StrictModel
+
 
 class UnlitParams(StrictModel):
     model: Literal["unlit"]

@@ -15,9 +15,9 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field
 
+from pipeline.lighting.surface import LightSample
 from pipeline.values.colors import WHITE
 from pipeline.values.fields import MAX_INTENSITY, ColorField, StrictModel
-from pipeline.lighting.surface import LightSample
 
 #: Distance below which a point light is treated as at this distance: keeps 1/r finite for a
 #: light lying on the surface (1/r² <= 1e16; see config.types.MAX_INTENSITY).

@@ -5,9 +5,9 @@ from typing import Literal
 
 import numpy as np
 
-from pipeline.values.fields import Direction
 from pipeline.lighting.surface import LightSample
 from pipeline.lights.base import Light, vec3
+from pipeline.values.fields import Direction
 
 
 class DirectionalLight(Light):

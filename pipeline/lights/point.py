@@ -11,9 +11,9 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.values.fields import Vec3
 from pipeline.lighting.surface import LightSample
 from pipeline.lights.base import MIN_LIGHT_DISTANCE, Light, vec3
+from pipeline.values.fields import Vec3
 
 Falloff = Literal["none", "inverse", "inverse_square"]
 _FALLOFF_GLSL = {"none": "", "inverse": " / r", "inverse_square": " / (r * r)"}

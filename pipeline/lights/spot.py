@@ -12,10 +12,10 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.values.fields import MAX_MAGNITUDE, Direction
 from pipeline.lighting.surface import LightSample
 from pipeline.lights.base import vec3
 from pipeline.lights.point import PointLight
+from pipeline.values.fields import MAX_MAGNITUDE, Direction
 
 
 class SpotLight(PointLight):

@@ -11,14 +11,14 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkRenderingCore import VTK_SURFACE, vtkActor, vtkLight, vtkMapper, vtkPolyDataMapper, vtkRenderer
 
 from pipeline.config import load_config
-from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError, Problem, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.render.vtk_lights import lights_layout, renderer_lights
+from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.scene.mesh import FilterError, MaterialInputError, shading_mesh, with_tangent_field
+from pipeline.scene.sources import SourceError
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import CENTROID, TANGENT, compose, handed_lights
-from pipeline.scene.sources import SourceError
 
 _SOURCE = "apply_material"
 

@@ -25,10 +25,10 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 from vtkmodules.vtkRenderingOpenGL2 import vtkCameraPass, vtkRenderPassCollection, vtkSequencePass, vtkValuePass
 
 import filters
-from pipeline.values.colormap import scalars
 from pipeline.lighting import get_model
 from pipeline.scene.camera import apply_camera
 from pipeline.scene.scene import Scene, SceneObject, build_mesh
+from pipeline.values.colormap import scalars
 
 # vtkValuePass's array modes (VTK_SCALAR_MODE_USE_POINT_FIELD_DATA / _CELL_FIELD_DATA)
 _POINT_FIELD, _CELL_FIELD = 3, 4

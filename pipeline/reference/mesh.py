@@ -14,17 +14,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from filters import face_normals
-from pipeline.scene.camera import Camera
-from pipeline.values.colormap import map_scalars, scalars
 from pipeline.lighting import get_model
 from pipeline.lighting.facing import flipped, flips_back_faces
 from pipeline.lighting.surface import Surface
-from pipeline.values.colors import encode_output
 from pipeline.reference.rays import camera_rays
 from pipeline.reference.record import surface
 from pipeline.reference.shade import shade
 from pipeline.reference.tangents import exact_tangents
+from pipeline.scene.camera import Camera
 from pipeline.scene.scene import Scene, SceneObject
+from pipeline.values.colormap import map_scalars, scalars
+from pipeline.values.colors import encode_output
 
 #: Ray-triangle pairs per block of the ray-triangle test: a dozen float64 arrays of this many
 #: 3-vectors are alive at once (~300 MB), whatever the mesh's size.

@@ -14,7 +14,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.values.colors import encode_output
 from pipeline.lighting.facing import shaded_normals
 from pipeline.reference.gbuffer import render_gbuffer
 from pipeline.reference.intersect import PRIMITIVES, intersect
@@ -23,6 +22,7 @@ from pipeline.reference.record import surface
 from pipeline.reference.shade import shade
 from pipeline.reference.tangents import exact_tangents
 from pipeline.scene.scene import Scene, SceneObject
+from pipeline.values.colors import encode_output
 
 #: Filters after which a primitive's mesh is no longer that primitive's surface (moved or cut).
 SHAPE_FILTERS = ("contour", "threshold", "smooth")

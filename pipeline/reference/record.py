@@ -7,10 +7,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.values.colormap import map_scalars, scalars
 from pipeline.lighting import get_model
 from pipeline.lighting.surface import Surface, unit
 from pipeline.scene.scene import SceneObject
+from pipeline.values.colormap import map_scalars, scalars
 
 
 def surface(obj: SceneObject, color_space: str, p: np.ndarray, n: np.ndarray, v: np.ndarray,

@@ -8,11 +8,11 @@ from dataclasses import replace
 
 import numpy as np
 
-from pipeline.scene.camera import Camera
 from pipeline.lighting import get_model
 from pipeline.lighting.surface import Surface
-from pipeline.shaders.compose import handed_lights
+from pipeline.scene.camera import Camera
 from pipeline.scene.scene import Scene, SceneObject
+from pipeline.shaders.compose import handed_lights
 
 
 def shade(scene: Scene, obj: SceneObject, s: Surface, cam: Camera) -> np.ndarray:

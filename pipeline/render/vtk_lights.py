@@ -26,9 +26,9 @@ import numpy as np
 from pydantic import ValidationError
 from vtkmodules.vtkRenderingCore import vtkLight, vtkRenderer
 
-from pipeline.values.colors import Color, parse_color
 from pipeline.errors import PipelineError, Problem
 from pipeline.lights import LIGHT_TYPES, Light
+from pipeline.values.colors import Color, parse_color
 
 _FALLOFFS = ("none", "inverse", "inverse_square")  # by the index of VTK's one non-zero attenuation term
 #: VTK draws a positional light with a cone angle below this as a spot light, else as a point light.

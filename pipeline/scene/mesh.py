@@ -139,14 +139,13 @@ def with_tangent_field(mesh: pv.PolyData, material: Material) -> pv.PolyData:
     if "tangent" not in model.needs(material):
         return mesh
     field = model.tangent(material)
-    name = "axis" if material.model == "gooch_metal" else "tangent"
     if field.kind == "vector":
         return mesh
     if field.kind in ("u", "v"):
         try:
             return filters.texture_tangents(mesh, field.kind)
         except ValueError as exc:
-            raise MaterialInputError(name, f"{exc}; give a vector or curvature instead") from None
+            raise MaterialInputError(field.param, f"{exc}; give a vector or curvature instead") from None
     if field.kind not in mesh.point_data:
         mesh = filters.curvature(mesh)
     out = mesh.copy(deep=False)

@@ -7,27 +7,27 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkRenderingCore import vtkPolyDataMapper, vtkWindowToImageFilter
+from vtkmodules.vtkRenderingCore import vtkPolyDataMapper
 
-from pipeline.scene.camera import Camera, apply_camera, fit_camera
-from pipeline.values.colormap import ColorMap
-from pipeline.values.colors import TRANSPARENT
 from pipeline.config import LoadedConfig, load_config
 from pipeline.config.schema import MAX_PIXELS, ObjectConfig
-from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.errors import PipelineError, Problem, short
-from pipeline.render.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
 from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.lights.base import light_color
+from pipeline.render.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
 from pipeline.render.vtk_lights import scene_vtk_lights
-from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
-from pipeline.shaders.compose import ComposedShader, compose
-from pipeline.values.spectra import Bands
+from pipeline.render.window import window_pixels
+from pipeline.scene.camera import Camera, apply_camera, fit_camera
+from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.scene.mesh import FilterError, MaterialInputError, TransformError, color_map_of, shading_mesh
 from pipeline.scene.sources import SourceError, load_source
 from pipeline.scene.transforms import is_identity, object_matrix
+from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
+from pipeline.shaders.compose import ComposedShader, compose
+from pipeline.values.colormap import ColorMap
+from pipeline.values.colors import TRANSPARENT
+from pipeline.values.spectra import Bands
 
 
 @dataclass
@@ -181,25 +181,6 @@ class Scene:
         finally:
             if into is None:
                 pl.close()
-
-
-def window_pixels(ren_win, alpha: bool = False) -> np.ndarray:
-    """The ``(H, W, 3)`` uint8 image a render window last drew (row 0 at the top; ``(H, W, 4)``
-    with ``alpha``), read as ``Plotter.screenshot`` reads it (front buffer) but without drawing
-    the frame again."""
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(ren_win)
-    grab.ShouldRerenderOff()
-    grab.ReadFrontBufferOn()
-    if alpha:
-        grab.SetInputBufferTypeToRGBA()
-    else:
-        grab.SetInputBufferTypeToRGB()
-    grab.Update()
-    image = grab.GetOutput()
-    w, h, _ = image.GetDimensions()
-    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4 if alpha else 3)
-    return np.ascontiguousarray(pixels[::-1])
 
 
 def load(spec: str | Path | dict | LoadedConfig) -> Scene:

@@ -11,10 +11,10 @@ import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from pipeline.config import schema
-from pipeline.values.fields import MAX_COORDINATE
 from pipeline.errors import short
 from pipeline.files.checks import FileCheckError, FileMissing, check_mesh_file
 from pipeline.render.vtk_messages import captured_vtk_messages, message_text
+from pipeline.values.fields import MAX_COORDINATE
 
 #: Mesh and dataset file extensions read, by VTK's readers (.off through pymeshlab).
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".vtk", ".vtp", ".vtu", ".vts", ".vtr", ".vti", ".vtm", ".off")

@@ -15,8 +15,8 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import vtkShader, vtkTextureObject
 
 from pipeline.errors import ShaderCompileError
-from pipeline.shaders.compose import ComposedShader
 from pipeline.render.vtk_messages import captured_vtk_messages, message_text
+from pipeline.shaders.compose import ComposedShader
 
 
 def set_uniforms(uniforms, values: dict) -> None:

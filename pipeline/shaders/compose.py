@@ -42,7 +42,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pipeline.values.colormap import ColorMap
 from pipeline.lighting import get_model
 from pipeline.lighting.base import ModelShader, ShaderTexture
 from pipeline.lighting.facing import flips_back_faces, fragment_normal_glsl
@@ -50,6 +49,7 @@ from pipeline.lighting.surface import surface_struct_glsl
 from pipeline.lights import Light
 from pipeline.lights.base import light_color, to_frame, vec3
 from pipeline.shaders.snippets import SAFE_POW_GLSL, SRGB_DECODE_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL, glsl_float
+from pipeline.values.colormap import ColorMap
 from pipeline.values.spectra import Bands
 
 

@@ -6,9 +6,8 @@ from typing import Annotated
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, PlainSerializer, PlainValidator, WithJsonSchema
 
-from pipeline.values.colors import Color, parse_color
 from pipeline.errors import short
-
+from pipeline.values.colors import Color, parse_color
 
 #: Largest material coefficient, exponent or ambient intensity, and largest |light intensity|
 #: (lights far away in a big scene need large ones). The shaders compute in float32 (max

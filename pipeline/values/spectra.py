@@ -32,7 +32,6 @@ import numpy as np
 
 from pipeline.values.lazy_colour import colour_science
 
-
 #: The 1 nm wavelengths every spectrum is sampled at (SPEC §3b: bands over 380–730 nm).
 WAVELENGTHS = np.arange(380, 731, dtype=np.float64)
 #: Band counts accepted by ``render.spectral.bands``.
