@@ -106,13 +106,24 @@ def _direction(v: tuple[float, float, float]) -> tuple[float, float, float]:
 
 _VEC3_JSON_SCHEMA = {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3}
 
+
+def _as_list(v) -> list:
+    """A vector serialised (schema defaults, dumps) as the list a user writes. Pydantic 2.14 hands
+    JSON-schema defaults to the serialiser already as lists: a tuple-typed serialiser would warn."""
+    return list(v)
+
+
+_VEC3_SERIALIZER = PlainSerializer(_as_list, return_type=list)
+
 #: Three finite numbers within ±MAX_COORDINATE (positions, offsets, angles).
 Vec3 = Annotated[
-    tuple[float, float, float], PlainValidator(_finite_vec3), AfterValidator(_coordinates), WithJsonSchema(_VEC3_JSON_SCHEMA)
+    tuple[float, float, float], PlainValidator(_finite_vec3), AfterValidator(_coordinates), _VEC3_SERIALIZER,
+    WithJsonSchema(_VEC3_JSON_SCHEMA),
 ]
 #: Three finite numbers, not all zero (a direction); stored with its largest component ±1.
 Direction = Annotated[
-    tuple[float, float, float], PlainValidator(_finite_vec3), AfterValidator(_direction), WithJsonSchema(_VEC3_JSON_SCHEMA)
+    tuple[float, float, float], PlainValidator(_finite_vec3), AfterValidator(_direction), _VEC3_SERIALIZER,
+    WithJsonSchema(_VEC3_JSON_SCHEMA),
 ]
 
 
