@@ -8,7 +8,6 @@ a light grey sheet, its pipeline file's name beneath it.
 from __future__ import annotations
 
 import argparse
-import subprocess
 import sys
 from pathlib import Path
 
@@ -56,8 +55,6 @@ def main() -> None:
     parser.add_argument("--columns", type=int, default=4)
     parser.add_argument("--tile", type=int, default=240, help="tile width in pixels")
     args = parser.parse_args()
-    if not (ROOT / "configs" / "brdfs" / "ward_steel.binary").exists():  # measured_vs_analytic's table
-        subprocess.run([sys.executable, str(ROOT / "configs" / "brdfs" / "tabulate_ward.py")], check=True)
     configs = sorted((ROOT / "configs").glob("*.yaml"))
     sheet = contact_sheet(configs, args.columns, args.tile)
     sheet.save(args.output, optimize=True)

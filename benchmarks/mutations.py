@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -67,23 +66,12 @@ TESTS = ["tests/test_hand_values.py", "tests/test_lighting_reference.py", "tests
          "tests/test_reference_gbuffer.py", "tests/test_srgb_encode.py"]
 
 
-#: Example data the tests would otherwise generate in each copy (minutes; not committed).
-GENERATED = ("configs/brdfs/*.binary", "configs/data/*.vt?")
-
-
-def _copy_example_data(tree: Path) -> None:
-    for pattern in GENERATED:
-        for made in ROOT.glob(pattern):
-            shutil.copy2(made, tree / made.relative_to(ROOT))
-
-
 def run(mutation, tests: list[str]) -> tuple[bool, str]:
     path, old, new, _ = mutation
     with tempfile.TemporaryDirectory() as tmp:
         tree = Path(tmp) / "tree"
         subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "-q", str(tree)], check=True)
         try:
-            _copy_example_data(tree)
             target = tree / path
             text = target.read_text()
             if old not in text:

@@ -38,14 +38,6 @@ def run_cli(*args: str, cwd: Path | None = None, text: bool = True, **kwargs) ->
     )
 
 
-@pytest.fixture(scope="session", autouse=True)
-def example_data():
-    """Some examples read files their scripts write (not committed): a 35 MB BRDF table, data sets."""
-    for made, script in (("brdfs/ward_steel.binary", "brdfs/tabulate_ward.py"), ("data/blobs.vti", "data/make_data.py")):
-        if not (ROOT / "configs" / made).exists():
-            subprocess.run([sys.executable, str(ROOT / "configs" / script)], check=True, timeout=300, env=cli_env())
-
-
 def interior(mask: np.ndarray, margin: int = 2) -> np.ndarray:
     """Pixels at least ``margin`` pixels inside ``mask`` (silhouettes excluded)."""
     return ndimage.binary_erosion(mask, iterations=margin)

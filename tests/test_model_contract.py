@@ -33,7 +33,7 @@ VARIANTS = {
     "gooch": [{}, {"specular": 0.5}],
     "gooch_metal": [{}, {"cool_warm": True}, {"axis": "curvature"}],
     "anisotropic": [{}, {"specular": 0}, {"metal": True}, {"tangent": "u"}],
-    "measured": [{}],
+    "measured": [{}, {"tabulate": {"model": "lambert"}}],
     "unlit": [{}],
 }
 
@@ -46,7 +46,7 @@ def table_file(tmp_path_factory):
 
 
 def material(name: str, overrides: dict, table_file) -> object:
-    spec = {"model": name, **overrides} | ({"file": str(table_file)} if name == "measured" else {})
+    spec = {"model": name, **overrides} | ({"file": str(table_file)} if name == "measured" and not overrides else {})
     return load_config({"objects": [{"source": {"primitive": "sphere"}, "material": spec}]}).config.objects[0].material
 
 

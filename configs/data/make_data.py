@@ -1,4 +1,5 @@
-"""Write the example data sets beside this script (generated, not committed):
+"""How the example data sets beside this script were made (they are committed, so the examples
+render from a fresh clone; run this to make them again):
 
 - ``hills.vtp``: PyVista's random hills, with their height as point array ``height``;
 - ``beam.vtu``: a hexahedral cantilever beam (PyVista's ``hexbeam``) with point array
@@ -7,7 +8,7 @@
 - ``blobs.vti``: a 64³ image volume of ``field``, a smooth sum of three Gaussian blobs, whose
   isosurface ``configs/isosurface.yaml`` pulls out.
 
-Run: ``python configs/data/make_data.py`` (the tests run it when the files are missing).
+Run: ``python configs/data/make_data.py``.
 """
 from pathlib import Path
 

@@ -5,11 +5,15 @@
 renders as lambert with colour ``C``. No ambient term. On the GPU the table is a float
 texture (180 × 8100 texels, GL_RGB32F, read with ``texelFetch``: bit-exact float32 entries).
 
-Parameters
+Parameters (exactly one of the two)
 ----------
 file : path
     The MERL binary file, relative to the pipeline file. A missing or truncated file, or
     one with other dimensions, is an input error naming it.
+tabulate : material
+    An analytic material (lambert, phong, blinn_phong, or anisotropic with equal roughnesses)
+    tabulated in the MERL format instead (:mod:`pipeline.lighting.tabulate`): no file needed,
+    and rendered beside the material itself it shows what the binning costs.
 """
 from __future__ import annotations
 
@@ -19,11 +23,12 @@ from pathlib import Path
 from typing import Literal
 
 import numpy as np
-from pydantic import Field, ValidationInfo, field_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from pipeline.lighting import merl
 from pipeline.lighting.base import LightingModel, ModelShader, ShaderTexture
 from pipeline.lighting.surface import LightSample, Surface, dot
+from pipeline.lighting.tabulate import TabulatedMaterial, tabulated
 from pipeline.values.colors import shading_triple
 from pipeline.values.fields import StrictModel
 
@@ -32,18 +37,31 @@ TABLE = "sp_brdf"
 
 class MeasuredParams(StrictModel):
     model: Literal["measured"]
-    file: str = Field(description="MERL binary BRDF file, relative to the pipeline file")
+    file: str | None = Field(None, description="MERL binary BRDF file, relative to the pipeline file")
+    tabulate: TabulatedMaterial | None = Field(
+        None, description="instead of a file: an analytic material (lambert, phong, blinn_phong, isotropic anisotropic) "
+        "tabulated in the MERL format"
+    )
 
     @field_validator("file")
     @classmethod
-    def _readable(cls, value: str, info: ValidationInfo) -> str:
+    def _readable(cls, value: str | None, info: ValidationInfo) -> str | None:
+        if value is None:
+            return None
         base = (info.context or {}).get("base_dir") or Path.cwd()
         path = Path(os.path.abspath(Path(base) / value))  # not resolve(): a symlink loop raises there
         merl.read(path)  # MerlError (a ValueError) names the file and what is wrong with it
         return str(path)
 
+    @model_validator(mode="after")
+    def _one_table(self):
+        if (self.file is None) == (self.tabulate is None):
+            raise ValueError("give the table as file: PATH (a MERL binary file) or as tabulate: {model: ..., ...}, one of the two")
+        return self
+
     def table(self) -> np.ndarray:
-        return merl.read(self.file)
+        """The ``(90, 90, 180, 3)`` table, linear RGB."""
+        return merl.read(self.file) if self.file is not None else tabulated(self.tabulate)
 
 
 LOOKUP_GLSL = f"""\
@@ -79,7 +97,7 @@ class Measured(LightingModel):
 
     def shader(self, params: MeasuredParams, color_space, ambient_on: bool) -> ModelShader:
         return ModelShader(LOOKUP_GLSL, reads=frozenset({"sp_uplift"}),
-                           textures=(ShaderTexture(TABLE, merl.texture_rows(params.file)),))
+                           textures=(ShaderTexture(TABLE, merl.texture_rows(params.table())),))
 
     def reference_light(self, params, color_space, s: Surface, L: LightSample):
         nl, nv = dot(s.n, L.l), dot(s.n, s.v)

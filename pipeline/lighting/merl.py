@@ -66,17 +66,20 @@ def _read_cached(path: str, size: int, mtime_ns: int) -> np.ndarray:
     return table
 
 
-def texture_rows(path: str | os.PathLike) -> np.ndarray:
-    """The table as the shader reads it: ``(8100, 180, 3)`` float32, row ``90·θ_h + θ_d``."""
-    stat = _stat(Path(path))
-    return _rows_cached(str(path), stat.st_size, stat.st_mtime_ns)
+#: The last few tables' texture rows, by the table's identity (the table is kept, so its id is not reused).
+_ROWS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
 
-@lru_cache(maxsize=4)
-def _rows_cached(path: str, size: int, mtime_ns: int) -> np.ndarray:
-    rows = _read_cached(path, size, mtime_ns).reshape(THETA_H * THETA_D, PHI_D, 3).astype(np.float32)
-    rows.setflags(write=False)
-    return rows
+def texture_rows(table: np.ndarray) -> np.ndarray:
+    """A table as the shader reads it: ``(8100, 180, 3)`` float32, row ``90·θ_h + θ_d`` (kept for
+    the last four tables: a table is converted once, however often its shader is composed)."""
+    if id(table) not in _ROWS:
+        rows = np.ascontiguousarray(table.reshape(THETA_H * THETA_D, PHI_D, 3), dtype=np.float32)
+        rows.setflags(write=False)
+        _ROWS[id(table)] = (table, rows)
+        while len(_ROWS) > 4:
+            del _ROWS[next(iter(_ROWS))]
+    return _ROWS[id(table)][1]
 
 
 def write(path: str | os.PathLike, table: np.ndarray) -> None:
