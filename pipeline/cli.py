@@ -76,7 +76,7 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("file")
     c.add_argument("--interpolations", type=_names, help="e.g. flat,gouraud,phong (default: as the file says)")
     c.add_argument("--resolutions", type=_counts, help="primitive resolutions to sweep, e.g. 8,16,32")
-    c.add_argument("-o", "--output", default=".", help="folder for error maps, report.json and trade.png (default: .)")
+    c.add_argument("-o", "--output", default=".", help="folder for error maps, report.json and trade.png (created if missing; default: .)")
     b = sub.add_parser("batch", help="render many pipeline files to DIR/<stem>.png, with a summary")
     b.add_argument("files", nargs="+", metavar="FILE")
     _many_options(b)
@@ -190,22 +190,22 @@ def _compare(args) -> int:
     from pipeline.config import load_config
 
     loaded = load_config(args.file)
+    compare.variants_asked(loaded, args.interpolations, args.resolutions)  # an argument error before any work
     folder = Path(args.output)
-    if not folder.is_dir():
-        print(f"-o {args.output}: the output folder does not exist", file=sys.stderr)
+    if folder.exists() and not folder.is_dir():
+        print(f"-o {args.output}: exists and is not a folder", file=sys.stderr)
         return EXIT_INVALID
-    variants = []
-    for interpolation in args.interpolations or [None]:
-        for resolution in args.resolutions or [None]:
-            variant, de_map = compare.compare_variant(loaded, interpolation, resolution)
-            variants.append(variant)
-            name = variant.name.replace(" ", "_")
-            compare.error_map_png(folder / f"error_{name}.png", de_map, f"{Path(args.file).name}: {variant.name}")
-    print(compare.table(variants))
-    (folder / "report.json").write_text(compare.report_json(variants))
+    run = compare.compare_all(loaded, args.interpolations, args.resolutions)
+    folder.mkdir(parents=True, exist_ok=True)
+    top = compare.error_scale(run.error_maps)
+    for variant, de_map in zip(run.variants, run.error_maps):
+        name = variant.name.replace(" ", "_")
+        compare.error_map_png(folder / f"error_{name}.png", de_map, f"{Path(args.file).name}: {variant.name}", top)
+    print(compare.table(run))
+    (folder / "report.json").write_text(compare.report_json(run))
     written = ["report.json", "error_*.png"]
-    if len(variants) > 1:
-        compare.trade_plot_png(folder / "trade.png", variants)
+    if len(run.variants) > 1:
+        compare.trade_plot_png(folder / "trade.png", run.variants)
         written.append("trade.png")
     if compare_spectral.has_spectra(loaded):
         difference, de_map = compare_spectral.rgb_against_spectral(loaded)

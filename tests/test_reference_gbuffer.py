@@ -175,7 +175,7 @@ def test_mesh_only_scene_through_the_cli(tmp_path, ball):
     (tmp_path / "mesh.yaml").write_text(f"render: {{size: [120, 90]}}\nobjects:\n  - name: ball\n    source: {{file: {ball}}}\n")
     result = run_cli("compare", tmp_path / "mesh.yaml", "-o", tmp_path)
     assert result.returncode == 0, result.stderr
-    [variant] = json.loads((tmp_path / "report.json").read_text())
+    [variant] = json.loads((tmp_path / "report.json").read_text())["variants"]
     [obj] = variant["objects"]
     assert obj["label"] == "ball" and obj["reference"] == "gbuffer" and obj["pixels"] > 1000
     assert "tessellation's error is not part of the figure" in obj["reference_note"]

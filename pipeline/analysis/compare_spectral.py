@@ -16,6 +16,7 @@ import numpy as np
 from pydantic import BaseModel
 from scipy import ndimage
 
+from pipeline.analysis.compare import measure, timings
 from pipeline.config import LoadedConfig
 from pipeline.scene.scene import load
 from pipeline.values.colors import Color
@@ -68,14 +69,15 @@ def with_bands(loaded: LoadedConfig, bands: int | None) -> LoadedConfig:
 
 def rgb_against_spectral(loaded: LoadedConfig) -> tuple[SpectralDifference, np.ndarray]:
     """The report and its per-pixel ΔE00 map (NaN off the objects)."""
-    from pipeline.analysis.compare import measure
     from pipeline.reference import delta_e
 
     spectral = loaded.config.render.spectral
     bands = spectral.bands if spectral is not None else DEFAULT_BANDS
     rgb_scene, spectral_scene = load(with_bands(loaded, None)), load(with_bands(loaded, bands))
-    rgb, rgb_ms, _, overlay = measure(rgb_scene)
-    spec, spec_ms, _, _ = measure(spectral_scene)
+    rgb, overlay = measure(rgb_scene)
+    spec, _ = measure(spectral_scene)
+    (rgb_timing, spectral_timing), _ = timings([rgb_scene, spectral_scene])
+    rgb_ms, spec_ms = rgb_timing.frame_ms, spectral_timing.frame_ms
     de = delta_e(rgb[..., :3], spec[..., :3])
     owner = _object_index(rgb_scene)
     de_map = np.full(de.shape, np.nan)

@@ -58,3 +58,12 @@ def gl_limits(ren_win) -> dict[str, int]:
         state.vtkglGetIntegerv(enum, value)
         limits[name] = int(value[0])
     return limits
+
+
+def gl_renderer(ren_win) -> str:
+    """The driver's renderer string (``llvmpipe (LLVM 15.0.6, 256 bits)``, or a GPU's name), from
+    a window that has rendered; "unknown" where VTK does not report one."""
+    for line in ren_win.ReportCapabilities().splitlines():
+        if line.startswith("OpenGL renderer string:"):
+            return line.split(":", 1)[1].strip()
+    return "unknown"
