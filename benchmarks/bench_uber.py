@@ -34,7 +34,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pipeline  # noqa: E402  (selects the off-screen window first)
 from _compare import machine  # noqa: E402
 from pipeline.lighting.surface import surface_struct_glsl  # noqa: E402
-from pipeline.shaders.compose import NORMAL_GLSL, ComposedShader  # noqa: E402
+from pipeline.shaders.compose import NORMAL_GLSL  # noqa: E402
+from pipeline.shaders.composed import ComposedShader  # noqa: E402
 from pipeline.shaders.snippets import SAFE_POW_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL  # noqa: E402
 from pipeline.render.window import window_pixels  # noqa: E402
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 import reprlib
 from dataclasses import dataclass
 
+import numpy as np
+
 #: The command line's exit statuses: 0 ok, 1 internal error, 2 invalid input (one line per
 #: problem: file, field path, what was expected), 130 interrupted.
 EXIT_OK, EXIT_INTERNAL, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
@@ -11,7 +13,18 @@ EXIT_OK, EXIT_INTERNAL, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 #: Longest quoted value in a message: a value as long as the file must not make the message so.
 MAX_QUOTED = 80
 
-_repr = reprlib.Repr()
+class _Repr(reprlib.Repr):
+    """reprlib with NumPy values written as the Python values they hold (``1.0``, not ``np.float64(1.0)``)."""
+
+    def repr1(self, x, level):
+        if isinstance(x, np.generic):
+            x = x.item()
+        elif isinstance(x, np.ndarray):
+            x = x.tolist() if x.size <= 64 else x
+        return super().repr1(x, level)
+
+
+_repr = _Repr()
 _repr.maxlevel, _repr.maxdict, _repr.maxlist, _repr.maxtuple = 3, 4, 6, 6
 _repr.maxstring = _repr.maxother = MAX_QUOTED
 

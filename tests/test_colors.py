@@ -2,7 +2,12 @@
 import numpy as np
 import pytest
 
-from pipeline.values.colors import encode_output, linear_to_srgb, parse_color, srgb_to_linear
+from pipeline.values.colors import (
+    encode_output,
+    linear_to_srgb,
+    parse_color,
+    srgb_to_linear,
+)
 
 
 def iec_decode(c):

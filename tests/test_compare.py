@@ -6,7 +6,6 @@ import pytest
 import pyvista as pv
 
 from pipeline.analysis import compare
-
 from tests.conftest import run_cli
 
 SCENE = """\

@@ -119,8 +119,9 @@ SCENES = [(n, o) for n, vs in VARIANTS.items() for o in vs[:2]]
 @pytest.mark.parametrize("name,overrides", SCENES)
 @pytest.mark.parametrize("interpolation", ["phong", "gouraud", "flat"])
 @pytest.mark.parametrize("color_space", ["linear", "display", "spectral"])
+@pytest.mark.parametrize("edges", [False, True], ids=["", "show_edges"])
 def test_every_name_a_composed_shader_reads_is_declared_in_it_or_set_as_a_uniform(name, overrides, interpolation,
-                                                                                  color_space, table_file):
+                                                                                  color_space, edges, table_file):
     model = MODELS[name]
     if interpolation not in model.interpolations:
         pytest.skip(f"{name} allows {model.interpolations}")
@@ -128,7 +129,7 @@ def test_every_name_a_composed_shader_reads_is_declared_in_it_or_set_as_a_unifor
     cfg = load_config({"lights": LIGHTS, "objects": [{"source": {"primitive": "sphere"}}]}).config
     spectral = Bands(9) if color_space == "spectral" else None
     shader = compose(params, list(cfg.lights), cfg.ambient, two_sided=True, interpolation=interpolation,
-                     color_space="linear" if spectral else color_space, spectral=spectral)
+                     color_space="linear" if spectral else color_space, spectral=spectral, edges=edges)
     text = shader.source
     set_here = set(shader.uniforms) | set(shader.view_uniforms(np.eye(4), parallel=False)) | {t.name for t in shader.textures}
     used = names(text)

@@ -6,8 +6,15 @@ import pipeline
 from pipeline.files.png import read_png
 from pipeline.reference import delta_e, render_reference
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
-from pipeline.shaders.compose import ComposedShader
-from tests.conftest import CONFIGS, REFERENCE_MEAN, REFERENCE_P99, ROOT, interior, run_cli
+from pipeline.shaders.composed import ComposedShader
+from tests.conftest import (
+    CONFIGS,
+    REFERENCE_MEAN,
+    REFERENCE_P99,
+    ROOT,
+    interior,
+    run_cli,
+)
 
 
 @pytest.mark.parametrize("config", CONFIGS, ids=lambda p: p.stem)

@@ -165,7 +165,10 @@ def timings(scenes: list[Scene], rounds: int = ROUNDS, frames: int = FRAMES) -> 
 
 def errors(scene: Scene) -> tuple[list[ObjectError], np.ndarray]:
     """Per object, ΔE00 of the GPU image against the float64 reference, and the per-pixel map (NaN off the objects)."""
-    from pipeline.reference import delta_e, render_reference  # the float64 renderer: only for comparisons
+    from pipeline.reference import (  # the float64 renderer: only for comparisons
+        delta_e,
+        render_reference,
+    )
 
     image, overlay = measure(scene)
     ref = render_reference(scene, viewer="local")  # an infinite viewer's error shows against the local truth

@@ -18,7 +18,14 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.analysis.lobe import assumptions, hemisphere, lobe, material_params, plane_direction, reflectance
+from pipeline.analysis.lobe import (
+    assumptions,
+    hemisphere,
+    lobe,
+    material_params,
+    plane_direction,
+    reflectance,
+)
 from pipeline.errors import EXIT_INVALID, EXIT_OK, PipelineError, Problem
 
 #: Decades below the peak that ``--log`` shows; smaller values (and zeros) sit at the centre.

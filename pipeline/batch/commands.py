@@ -24,7 +24,13 @@ from pipeline.batch.dask_pool import DaskAddressError, check_address
 from pipeline.batch.pool import outcomes
 from pipeline.batch.render_worker import Outcome, Spec, Task
 from pipeline.batch.sweep import SweepError, parse_setting, variants
-from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK, Problem
+from pipeline.errors import (
+    EXIT_INTERNAL,
+    EXIT_INTERRUPTED,
+    EXIT_INVALID,
+    EXIT_OK,
+    Problem,
+)
 from pipeline.files.png import read_png, write_bytes, write_png
 
 

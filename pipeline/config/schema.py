@@ -15,7 +15,13 @@ from pipeline.errors import short
 from pipeline.lighting import MODELS
 from pipeline.lights import LIGHT_TYPES, DirectionalLight
 from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
-from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, StrictModel, Vec3
+from pipeline.values.fields import (
+    MAX_MAGNITUDE,
+    ColorField,
+    Direction,
+    StrictModel,
+    Vec3,
+)
 from pipeline.values.spectra import BAND_RANGE
 
 #: Models whose objects draw silhouette and crease edges by default (technical illustration).
@@ -337,7 +343,8 @@ class PipelineConfig(StrictModel):
 
 
 def light_link_problems(data: dict) -> list[tuple[tuple, str]]:
-    """Light names used twice and object ``lights:`` entries naming no light, as (path, message).
+    """Light names used twice, object ``lights:`` entries naming no light, and lights an object
+    links twice, as (path, message).
 
     Works on the raw mapping, so these are reported even when other fields are invalid.
     """
@@ -351,9 +358,12 @@ def light_link_problems(data: dict) -> list[tuple[tuple, str]]:
     objects = data.get("objects")
     for i, obj in enumerate(objects if isinstance(objects, list) else []):
         links = obj.get("lights") if isinstance(obj, dict) else None
-        for j, name in enumerate(links if isinstance(links, list) else []):
+        links = links if isinstance(links, list) else []
+        for j, name in enumerate(links):
             if isinstance(name, str) and name not in named:
                 problems.append((("objects", i, "lights", j), f"unknown light {short(name)}; lights named in this file: {known}"))
+            elif isinstance(name, str) and name in links[:j]:
+                problems.append((("objects", i, "lights", j), f"light {short(name)} is linked twice (it would light the object twice)"))
     return problems
 
 

@@ -27,7 +27,12 @@ from pydantic import Field
 
 from pipeline.lighting.base import LightingModel, ModelShader
 from pipeline.lighting.blinn_phong import BLINN_LOBE_GLSL, blinn_lobe
-from pipeline.lighting.specular import SPECULAR_GLSL, reference_specular, specular_color_glsl, specular_uniforms
+from pipeline.lighting.specular import (
+    SPECULAR_GLSL,
+    reference_specular,
+    specular_color_glsl,
+    specular_uniforms,
+)
 from pipeline.lighting.surface import LightSample, Surface, dot
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import WHITE, shading_triple

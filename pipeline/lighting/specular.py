@@ -15,7 +15,12 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from pipeline.lighting.base import LightingModel, ModelShader
-from pipeline.lighting.lambert import LambertParams, diffuse_shader, reference_ambient, reference_diffuse
+from pipeline.lighting.lambert import (
+    LambertParams,
+    diffuse_shader,
+    reference_ambient,
+    reference_diffuse,
+)
 from pipeline.lighting.surface import LightSample, Surface, dot
 from pipeline.values.colors import WHITE
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField

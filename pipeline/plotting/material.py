@@ -2,25 +2,45 @@
 :func:`remove_material` and the one-call :func:`add_mesh`."""
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkRenderingCore import VTK_SURFACE, vtkActor, vtkLight, vtkMapper, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import (
+    VTK_SCALAR_MODE_DEFAULT,
+    VTK_SCALAR_MODE_USE_CELL_DATA,
+    VTK_SCALAR_MODE_USE_CELL_FIELD_DATA,
+    VTK_SURFACE,
+    vtkActor,
+    vtkLight,
+    vtkMapper,
+    vtkPolyDataMapper,
+    vtkRenderer,
+)
 
 from pipeline.config import load_config
 from pipeline.errors import PipelineError, Problem, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.render.vtk_lights import lights_layout, renderer_lights
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
-from pipeline.scene.mesh import FilterError, MaterialInputError, shading_mesh, with_tangent_field
+from pipeline.scene.mesh import (
+    FilterError,
+    MaterialInputError,
+    shading_mesh,
+    with_tangent_field,
+)
 from pipeline.scene.sources import SourceError
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
-from pipeline.shaders.compose import CENTROID, TANGENT, compose, handed_lights
+from pipeline.shaders.compose import compose, handed_lights
+from pipeline.shaders.composed import CENTROID, TANGENT
+from pipeline.values.colors import BLACK
 
 _SOURCE = "apply_material"
+#: What a key-light model's actor is drawn with while the renderer has no light on.
+DARK = get_model("unlit").Params(model="unlit", color=BLACK)
 
 
 @dataclass
@@ -32,6 +52,8 @@ class _Applied:
     mapper: vtkMapper | None = None  # the actor's own mapper, when it was swapped
     tangent_source: vtkPolyData | None = None  # the mesh a Tangent array was added to
     added_lights: list[vtkLight] = field(default_factory=list)  # zero-intensity lights that keep normals flowing
+    added_actors: list[vtkActor] = field(default_factory=list)  # edge lines add_mesh drew for the actor
+    shown: bool = False  # the renderer has drawn the actor (a later render without it removes the material)
     interpolated_scalars: bool = False  # the mapper interpolated scalars before mapping (Gouraud turned it off)
 
 
@@ -64,7 +86,15 @@ def apply_material(
     :func:`add_mesh` does). A second call replaces the first. When the actor is in an off-screen
     (or already shown) ``renderer``, the window renders once here, so a shader that fails to
     compile raises :class:`~pipeline.errors.ShaderCompileError` here and leaves the actor as it
-    was. Invalid values raise :class:`~pipeline.errors.PipelineError` naming the field.
+    was. Invalid values raise :class:`~pipeline.errors.PipelineError` naming the field (Gouraud
+    shading of an actor coloured by a cell array is one: it has no colour per vertex).
+
+    PyVista's ``show_edges`` stays drawn, in its ``edge_color``, and follows the property when
+    it is switched later. Removing the actor from the renderer removes the material at the next
+    render, with what shadepipe added for it (edge lines of :func:`add_mesh`, a zero-intensity
+    light). A model that shades from a key light (gooch, gooch_metal) with every light of the
+    renderer switched off is drawn black, as VTK draws a scene without lights, with a
+    ``RuntimeWarning``, until a light is on again.
     """
     _check_draws_surfaces(actor)
     remove_material(actor)
@@ -80,11 +110,17 @@ def apply_material(
     scene_lights = renderer_lights(renderer) if own_lights else list(cfg.lights)
 
     shows_scalars = bool(actor.GetMapper().GetScalarVisibility()) and _has_scalars(actor.GetMapper())
+    cell_array = _cell_scalars(actor.GetMapper()) if shows_scalars else None
+    shows_edges = lambda: bool(actor.GetProperty().GetEdgeVisibility())  # noqa: E731  (PyVista's show_edges)
+    if cell_array is not None and interpolation == "gouraud":
+        message = (f"gouraud colours and lights at the vertices, and the actor's scalars {cell_array!r} are a cell array "
+                   "(one colour per face): use interpolation 'phong' or 'flat', or point scalars")
+        raise _error("interpolation", message)
 
     def shader_for(lights_now):
         try:
             return compose(obj.material, lights_now, cfg.ambient, two_sided, color_space, interpolation,
-                           mapped_colors=shows_scalars)
+                           mapped_colors=shows_scalars, edges=shows_edges())
         except ValueError as exc:  # e.g. a key-light model and no light
             raise _error("lights", str(exc) + (" (the renderer has no light on)" if own_lights else "")) from None
 
@@ -123,10 +159,25 @@ def apply_material(
         handed = handed_lights(model, now) if now or model.lights != "key" else ()
         if lights_layout(handed) == lights_layout(binding.shader.lights):
             binding.set_lights(handed, color_space)
-        else:  # another number or kind of light: a new shader
+        elif handed or model.lights != "key":  # another number or kind of light: a new shader
             binding.install(shader_for(now))
+        else:  # a key-light model, every light switched off: dark, as VTK draws a scene without lights
+            binding.install(compose(DARK, [], cfg.ambient, two_sided, color_space, interpolation, edges=shows_edges()))
+            warnings.warn(f"apply_material: {model.name} shades from a key light, and the renderer has no light on: "
+                          "the actor is drawn black until one is", RuntimeWarning, stacklevel=1)
 
-    binding.attach(renderer, follow_lights if own_lights else None)
+    def on_render(ren: vtkRenderer) -> None:
+        if not ren.HasViewProp(actor):  # removed from the renderer (Plotter.remove_actor): so is the material
+            if applied.shown:
+                remove_material(actor)
+            return
+        applied.shown = True
+        if binding.shader.edges != shows_edges():  # show_edges switched: VTK's edge uniforms come or go
+            binding.install(shader_for(renderer_lights(ren) if own_lights else list(cfg.lights)))
+        if own_lights:
+            follow_lights(ren)
+
+    binding.attach(renderer, on_render)
     window = renderer.GetRenderWindow()
     if renderer.HasViewProp(actor) and window is not None and (window.GetOffScreenRendering() or window.GetMapped()):
         try:
@@ -157,6 +208,8 @@ def remove_material(actor: vtkActor) -> None:
         actor.GetMapper().SetInterpolateScalarsBeforeMapping(True)
     for light in applied.added_lights:
         applied.renderer.RemoveLight(light)
+    for line in applied.added_actors:
+        applied.renderer.RemoveActor(line)
     del actor._shadepipe
 
 
@@ -208,6 +261,9 @@ def add_mesh(
     try:
         apply_material(actor, material, lights=lights, ambient=ambient, renderer=plotter, color_space=color_space,
                        two_sided=two_sided, interpolation=interpolation)
+    except PipelineError as exc:  # named by add_mesh's own arguments
+        plotter.remove_actor(actor, render=False)
+        raise PipelineError([replace(p, source="add_mesh") for p in exc.problems]) from None
     except Exception:
         plotter.remove_actor(actor, render=False)
         raise
@@ -216,6 +272,7 @@ def add_mesh(
         actor.GetMapper().SetRelativeCoincidentTopologyPolygonOffsetParameters(*SURFACE_OFFSET)
     for line in lines:
         plotter.add_actor(line, reset_camera=False)
+    actor._shadepipe.added_actors += lines  # remove_material, and removing the actor, remove them too
     return actor
 
 
@@ -245,6 +302,19 @@ def _has_scalars(mapper) -> bool:
     if mapper.GetArrayName():
         return True
     return data.GetPointData().GetScalars() is not None or data.GetCellData().GetScalars() is not None
+
+
+def _cell_scalars(mapper) -> str | None:
+    """The name of the cell array a mapper colours by, or None when it colours by point data
+    (VTK's default mode takes point scalars first, then cell scalars)."""
+    data = mapper.GetInput()
+    mode = mapper.GetScalarMode()
+    if mode in (VTK_SCALAR_MODE_USE_CELL_DATA, VTK_SCALAR_MODE_USE_CELL_FIELD_DATA):
+        array = data.GetCellData().GetScalars() if mode == VTK_SCALAR_MODE_USE_CELL_DATA else None
+        return array.GetName() if array is not None else mapper.GetArrayName() or "cell scalars"
+    if mode == VTK_SCALAR_MODE_DEFAULT and data.GetPointData().GetScalars() is None and data.GetCellData().GetScalars() is not None:
+        return data.GetCellData().GetScalars().GetName() or "cell scalars"
+    return None
 
 
 def _mesh_of(actor: vtkActor):

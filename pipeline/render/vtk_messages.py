@@ -5,7 +5,12 @@ from contextlib import contextmanager
 from typing import Iterator
 
 from vtkmodules.util.misc import calldata_type
-from vtkmodules.vtkCommonCore import VTK_STRING, vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+from vtkmodules.vtkCommonCore import (
+    VTK_STRING,
+    vtkLogger,
+    vtkOutputWindow,
+    vtkStringOutputWindow,
+)
 
 
 @contextmanager

@@ -10,7 +10,12 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 from vtkmodules.vtkFiltersHybrid import vtkPolyDataSilhouette
-from vtkmodules.vtkRenderingCore import vtkActor, vtkCamera, vtkMapper, vtkPolyDataMapper
+from vtkmodules.vtkRenderingCore import (
+    vtkActor,
+    vtkCamera,
+    vtkMapper,
+    vtkPolyDataMapper,
+)
 
 from pipeline.config.schema import EdgesConfig, NormalsParams, ObjectConfig
 

@@ -11,7 +11,14 @@ import pyvista as pv
 import filters
 from pipeline.config.schema import DATASET_FILTERS, FilterStep, Material
 from pipeline.lighting import get_model
-from pipeline.scene.sources import SourceError, check_coordinates, check_dataset, is_volume, prepared_surface, surface_of
+from pipeline.scene.sources import (
+    SourceError,
+    check_coordinates,
+    check_dataset,
+    is_volume,
+    prepared_surface,
+    surface_of,
+)
 from pipeline.values.colormap import ColorMap, array_problem, data_range
 
 

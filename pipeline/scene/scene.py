@@ -20,11 +20,18 @@ from pipeline.render.vtk_lights import scene_vtk_lights
 from pipeline.render.window import window_pixels
 from pipeline.scene.camera import Camera, apply_camera, fit_camera
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
-from pipeline.scene.mesh import FilterError, MaterialInputError, TransformError, color_map_of, shading_mesh
+from pipeline.scene.mesh import (
+    FilterError,
+    MaterialInputError,
+    TransformError,
+    color_map_of,
+    shading_mesh,
+)
 from pipeline.scene.sources import SourceError, load_source
 from pipeline.scene.transforms import is_identity, object_matrix
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
-from pipeline.shaders.compose import ComposedShader, compose
+from pipeline.shaders.compose import compose
+from pipeline.shaders.composed import ComposedShader
 from pipeline.values.colormap import ColorMap
 from pipeline.values.colors import TRANSPARENT
 from pipeline.values.spectra import Bands

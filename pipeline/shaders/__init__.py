@@ -2,5 +2,12 @@
 it joins them), its shared snippets, and the binding that installs a composed shader on a
 VTK actor.
 
+- :mod:`~pipeline.shaders.compose`: ``compose``, the loop over lights and the output.
+- :mod:`~pipeline.shaders.stages`: how each interpolation fills the surface record, per stage.
+- :mod:`~pipeline.shaders.bands`: the band groups of a spectral render.
+- :mod:`~pipeline.shaders.composed`: ``ComposedShader``, what the binding installs.
+- :mod:`~pipeline.shaders.snippets`: the safe ``pow``, the exact sRGB encode, GLSL literals.
+- :mod:`~pipeline.shaders.binding`: replacements, uniforms, attributes and tables on an actor.
+
 May import: pipeline.errors, pipeline.values, pipeline.lighting, pipeline.lights, pipeline.render.
 """

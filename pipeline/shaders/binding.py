@@ -16,7 +16,7 @@ from vtkmodules.vtkRenderingOpenGL2 import vtkShader, vtkTextureObject
 
 from pipeline.errors import ShaderCompileError
 from pipeline.render.vtk_messages import captured_vtk_messages, message_text
-from pipeline.shaders.compose import ComposedShader
+from pipeline.shaders.composed import ComposedShader
 
 
 def set_uniforms(uniforms, values: dict) -> None:
@@ -35,12 +35,14 @@ def set_uniforms(uniforms, values: dict) -> None:
 #: The key under which PyVista (0.48+) tracks shadepipe's replacements, so that PyVista's own
 #: shader features (camera distortion, point sprites, MIP) keep theirs.
 FEATURE = "shadepipe"
-_STAGES = {vtkShader.Vertex: "vertex", vtkShader.Fragment: "fragment"}
+_STAGES = {vtkShader.Vertex: "vertex", vtkShader.Fragment: "fragment", vtkShader.Geometry: "geometry"}
 #: Where the parts of a ComposedShader go (stage, tag, whether the tag is kept), in the order
-#: vertex_dec, vertex_impl, fragment_dec, fragment_impl.
+#: vertex_dec, vertex_impl, geometry_dec, geometry_impl, fragment_dec, fragment_impl.
 _PLACES = (
     (vtkShader.Vertex, "//VTK::Light::Dec", True),
     (vtkShader.Vertex, "//VTK::CustomEnd::Impl", True),
+    (vtkShader.Geometry, "//VTK::Light::Dec", True),
+    (vtkShader.Geometry, "//VTK::Light::Impl", True),
     (vtkShader.Fragment, "//VTK::Light::Dec", True),
     (vtkShader.Fragment, "//VTK::Light::Impl", False),
 )
@@ -73,7 +75,8 @@ class ShaderBinding:
         # replace-first: ours runs before VTK's own substitutions. Dec tags and CustomEnd keep
         # their tag (VTK's text then lands in front of ours); Light::Impl loses it, so VTK's
         # lighting code is never inserted.
-        texts = (shader.vertex_dec, shader.vertex_impl, shader.fragment_dec, shader.fragment_impl)
+        texts = (shader.vertex_dec, shader.vertex_impl, shader.geometry_dec, shader.geometry_impl, shader.fragment_dec,
+                 shader.fragment_impl)
         for (stage, tag, keep), text in zip((_EXTENSIONS,) + _PLACES, (shader.fragment_system_dec,) + texts):
             if text or not keep:
                 self._add_replacement(stage, tag, (tag + "\n" if keep else "") + text)

@@ -82,11 +82,15 @@ vec3 sp_encode_srgb(vec3 c) {{
 """
 )
 
-# IEC 61966-2-1 sRGB decoding of mapped colours (VTK hands them over encoded, as its colormaps store them).
+# IEC 61966-2-1 sRGB decoding of mapped colours and edge colours (VTK hands them over encoded,
+# as its colormaps and properties store them); guarded, as both may need it in one stage.
 SRGB_DECODE_GLSL = """\
+#ifndef SP_DECODE_SRGB
+#define SP_DECODE_SRGB
 vec3 sp_decode_srgb(vec3 c) {
   vec3 lo = c / 12.92;
   vec3 hi = pow((c + 0.055) / 1.055, vec3(2.4));
   return mix(hi, lo, vec3(lessThanEqual(c, vec3(0.04045))));
 }
+#endif
 """

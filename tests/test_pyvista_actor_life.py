@@ -1,0 +1,103 @@
+"""What a PyVista user meets around ``add_mesh`` / ``apply_material``: errors named by argument
+instead of GLSL logs, PyVista properties that survive a material, actors that take what
+shadepipe added with them, and lights switched off without a traceback."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import pyvista as pv
+from pyvista import examples
+
+import pipeline
+from tests.conftest import interior
+
+
+def red_pixels(image: np.ndarray) -> int:
+    return int(((image[..., 0] > 200) & (image[..., 1] < 60) & (image[..., 2] < 60)).sum())
+
+
+@pytest.fixture
+def plotter():
+    pl = pv.Plotter(off_screen=True, window_size=(240, 240))
+    yield pl
+    pl.close()
+
+
+def test_gouraud_with_cell_scalars_is_an_error_naming_the_argument(plotter):
+    """hexbeam's active scalars are a cell array: per-vertex shading has no colour per vertex."""
+    with pytest.raises(pipeline.PipelineError) as err:
+        pipeline.add_mesh(plotter, examples.load_hexbeam(), {"model": "phong"}, interpolation="gouraud")
+    assert str(err.value).startswith("add_mesh interpolation: gouraud colours and lights at the vertices, and the actor's "
+                                     "scalars 'sample_cell_scalars' are a cell array")
+    assert plotter.renderer.GetActors().GetNumberOfItems() == 0
+    actor = plotter.add_mesh(examples.load_hexbeam(), smooth_shading=True)
+    with pytest.raises(pipeline.PipelineError, match=r"^apply_material interpolation: gouraud .* cell array"):
+        pipeline.apply_material(actor, {"model": "phong"}, renderer=plotter, interpolation="gouraud")
+
+
+@pytest.mark.parametrize("interpolation", ["phong", "flat"])
+def test_cell_scalars_shade_per_pixel_and_per_face(plotter, interpolation, capfd):
+    pipeline.add_mesh(plotter, examples.load_hexbeam(), {"model": "phong"}, interpolation=interpolation)
+    image = plotter.screenshot()
+    assert len(np.unique(image.reshape(-1, 3), axis=0)) > 20  # the cells' colours, shaded
+    assert capfd.readouterr().err == ""
+
+
+@pytest.mark.parametrize("interpolation", ["phong", "gouraud", "flat"])
+@pytest.mark.parametrize("color_space", ["linear", "display"])
+def test_show_edges_is_drawn_under_a_material_and_follows_the_property(plotter, interpolation, color_space):
+    """Measured at 240 px: 2,000–4,600 pure red pixels with edges, 0 without, in every interpolation
+    (VTK's geometry shader for edges carries the per-vertex colours through)."""
+    actor = pipeline.add_mesh(plotter, pv.Sphere(), {"model": "phong", "color": "white"}, interpolation=interpolation,
+                              color_space=color_space, show_edges=True, edge_color="red")
+    assert red_pixels(plotter.screenshot()) > 1000
+    actor.prop.show_edges = False
+    plotter.ren_win.Render()
+    image = plotter.screenshot()
+    assert red_pixels(image) == 0 and (image.min(axis=2) > 150).sum() > 10_000  # lit white, no black frame
+    actor.prop.show_edges = True
+    plotter.ren_win.Render()
+    assert red_pixels(plotter.screenshot()) > 1000
+
+
+def test_removing_the_actor_removes_the_lines_drawn_for_it(plotter):
+    """gooch draws silhouettes and creases as line actors of their own: Plotter.remove_actor on
+    the surface takes them too, at the next render."""
+    actor = pipeline.add_mesh(plotter, pv.Cube(), {"model": "gooch", "color": "tan"})
+    assert plotter.renderer.GetActors().GetNumberOfItems() == 3
+    plotter.remove_actor(actor)
+    image = plotter.screenshot()
+    assert plotter.renderer.GetActors().GetNumberOfItems() == 0
+    assert (image == image[0, 0]).all()
+
+
+def test_a_key_light_model_with_every_light_switched_off_is_drawn_black_without_a_traceback(plotter, capfd):
+    actor = plotter.add_mesh(pv.Sphere(), smooth_shading=True)
+    pipeline.apply_material(actor, {"model": "gooch", "color": "tan"}, renderer=plotter)
+    lit = plotter.screenshot()
+    for light in plotter.renderer.lights:
+        light.switch_off()
+    with pytest.warns(RuntimeWarning, match="gooch shades from a key light, and the renderer has no light on"):
+        plotter.ren_win.Render()
+    dark = plotter.screenshot()
+    sphere = interior(np.any(lit != lit[0, 0], axis=2))  # silhouettes are blended with the background
+    assert sphere.sum() > 5000 and dark[sphere].max() == 0
+    assert "Traceback" not in capfd.readouterr().err
+    plotter.renderer.lights[0].switch_on()
+    plotter.ren_win.Render()
+    assert plotter.screenshot()[sphere].mean() > 40
+
+
+def test_a_light_linked_twice_is_an_error():
+    spec = {"lights": [{"name": "key", "type": "directional", "direction": [0, 0, -1]}],
+            "objects": [{"source": {"primitive": "sphere"}, "lights": ["key", "key"]}]}
+    with pytest.raises(pipeline.PipelineError) as err:
+        pipeline.load(spec)
+    assert str(err.value) == "<dict> objects[0].lights[1]: light 'key' is linked twice (it would light the object twice)"
+
+
+def test_numpy_values_are_quoted_as_the_numbers_they_are():
+    spec = {"objects": [{"source": {"primitive": "sphere"}, "material": {"model": "phong", "color": [np.float64(2.0), 0, 0]}}]}
+    with pytest.raises(pipeline.PipelineError) as err:
+        pipeline.load(spec)
+    assert "got [2.0, 0, 0]" in str(err.value) and "np." not in str(err.value)
