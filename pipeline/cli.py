@@ -60,7 +60,8 @@ def _step(text: str) -> float:
     return value
 
 
-def _parser() -> argparse.ArgumentParser:
+def parser() -> argparse.ArgumentParser:
+    """The command line: one subcommand per verb (docs/cli.md is written from its help)."""
     p = argparse.ArgumentParser(prog="shadepipe", description="Render pipeline files with classic local illumination.")
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("render", help="render a pipeline file to a PNG, off-screen")
@@ -238,7 +239,7 @@ def _lobe(args) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     """Run one command; its exit status. ``argv`` None means the process's own arguments."""
-    args = _parser().parse_args(argv)
+    args = parser().parse_args(argv)
     import pipeline  # sets up the off-screen window before VTK loads
 
     try:

@@ -1,7 +1,10 @@
 """measured: a MERL measured BRDF, looked up per light (Matusik et al. 2003; SPEC §4).
 
 ``R = Σ E_i · π·f(l_i, v) · max(n·l_i, 0)``, ``f`` the table entry of the directions' bins
-(:mod:`pipeline.lighting.merl`); 0 where ``n·l <= 0`` or ``n·v <= 0``. A table of ``C/π``
+(:mod:`pipeline.lighting.merl`, as MERL's BRDFRead.cpp): with the half vector ``h``, ``θ_h``
+its angle to ``n``, and ``θ_d``, ``φ_d`` the angles of ``l`` in ``h``'s frame, entry
+``φ_d + 180·θ_d + 16200·θ_h`` of bins ``⌊90·sqrt(θ_h/(π/2))⌋``, ``⌊90·θ_d/(π/2)⌋`` and
+``⌊180·(φ_d mod π)/π⌋``; 0 where ``n·l <= 0`` or ``n·v <= 0``. A table of ``C/π``
 renders as lambert with colour ``C``. No ambient term. On the GPU the table is a float
 texture (180 × 8100 texels, GL_RGB32F, read with ``texelFetch``: bit-exact float32 entries).
 
