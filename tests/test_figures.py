@@ -88,4 +88,4 @@ def test_infinite_viewer_uses_one_view_direction_and_compare_shows_its_error(tmp
     (tmp_path / "scene.yaml").write_text(__import__("yaml").safe_dump(spec("infinite")))
     assert run_cli("compare", tmp_path / "scene.yaml", "-o", tmp_path).returncode == 0
     report = __import__("json").loads((tmp_path / "report.json").read_text())
-    assert report[0]["objects"][0]["mean"] > 0.3
+    assert report["variants"][0]["objects"][0]["mean"] > 0.3
