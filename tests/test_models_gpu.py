@@ -127,7 +127,8 @@ def test_apply_material_on_a_pyvista_actor_gives_the_scenes_pixels(case, tables)
     actor = pl.add_mesh(mesh)
     actor.prop.interpolation = "phong"
     material = spec["objects"][0]["material"]
-    pipeline.apply_material(actor, material, renderer=pl, lights=spec["lights"], ambient=spec.get("ambient"))
+    pipeline.apply_material(actor, material, renderer=pl, lights=spec["lights"], ambient=spec.get("ambient"),
+                            edges=NO_EDGES)  # as the file (gooch outlines by default)
     apply_camera(pl, scene.camera())
     pl.ren_win.Render()
     got = pl.screenshot(return_img=True)

@@ -12,8 +12,9 @@ import pipeline
 
 SIZE = (160, 120)
 CAMERA = {"position": [0, 0.5, 6], "focal_point": [0, 0, 0], "view_up": [0, 1, 0], "view_angle": 30}
-LIGHTS = [{"type": "directional", "direction": [-1, -1, -1]},
-          {"type": "point", "position": [-2, 1, 2], "color": "lightyellow", "falloff": "inverse", "intensity": 2}]
+LIGHTS = [{"name": "key", "type": "directional", "direction": [-1, -1, -1]},
+          {"name": "fill", "type": "point", "position": [-2, 1, 2], "color": "lightyellow", "falloff": "inverse",
+           "intensity": 2}]
 NO_EDGES = {"silhouette": False, "crease": False}
 OBJECTS = [  # three models side by side
     {"source": {"primitive": "sphere", "radius": 0.8, "resolution": 48}, "transform": {"translate": [-1.8, 0, 0]},
@@ -94,11 +95,12 @@ def test_add_mesh_is_lit_by_the_plotters_lights_by_default():
 def test_a_scenes_plotter_takes_a_users_second_mesh_text_and_scalar_bar():
     """The user's add_mesh reads the scene's lights from its plotter (Scene.plotter adds them as
     VTK lights), so the two-object picture equals the two-object file; text and a scalar bar
-    added on top change only their own corners."""
-    first, second = OBJECTS[1], OBJECTS[0]
+    added on top change only their own corners. Among a plotter's lights a gooch object's key
+    is the brightest (SPEC §4), here the fill: the file says so by linking it first."""
+    first, second = OBJECTS[1], dict(OBJECTS[0], lights=["fill", "key"])
     both = scene([first, second]).render().astype(int)
     pl = scene([first]).plotter()
-    pipeline.add_mesh(pl, untransformed_source(second), second["material"], edges=second["edges"])
+    pipeline.add_mesh(pl, untransformed_source(OBJECTS[0]), second["material"], edges=second["edges"])
     got = shot(pl)
     assert np.abs(got - both).max() <= 1
     bar_mesh = pv.Plane(center=(0, -5, 0), i_size=0.1, j_size=0.1)  # off screen: only its scalar bar shows

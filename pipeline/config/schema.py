@@ -321,6 +321,9 @@ class ObjectConfig(StrictModel):
 
 #: The light a scene gets when it names no ``lights`` at all: a headlight, as in VTK.
 HEADLIGHT = DirectionalLight(type="directional", name="headlight", direction=(0.0, 0.0, -1.0), frame="camera")
+#: The key light gooch and gooch_metal objects get instead when a file names no ``lights``: Gooch
+#: et al. 1998's, perpendicular to the gaze, "up and to the right", moving with the camera.
+PAPER_KEY_LIGHT = DirectionalLight(type="directional", name="paper_key", direction=(-1.0, -1.0, 0.0), frame="camera")
 
 
 class PipelineConfig(StrictModel):
@@ -337,7 +340,8 @@ class PipelineConfig(StrictModel):
     ambient: AmbientConfig = AmbientConfig()
     lights: list[LightConfig] = Field(
         default_factory=lambda: [HEADLIGHT],
-        description="omitted: one camera-frame headlight; [] for none",
+        description="omitted: one camera-frame headlight (gooch and gooch_metal objects: the paper's key light, "
+        "directional, camera frame, direction [-1, -1, 0]); [] for none",
     )
     objects: list[ObjectConfig] = Field(min_length=1)
 

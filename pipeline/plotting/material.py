@@ -9,22 +9,20 @@ import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkRenderingCore import (
-    VTK_SCALAR_MODE_DEFAULT,
-    VTK_SCALAR_MODE_USE_CELL_DATA,
-    VTK_SCALAR_MODE_USE_CELL_FIELD_DATA,
-    VTK_SURFACE,
-    vtkActor,
-    vtkLight,
-    vtkMapper,
-    vtkPolyDataMapper,
-    vtkRenderer,
-)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkMapper, vtkRenderer
 
 from pipeline.config import load_config
 from pipeline.errors import PipelineError, Problem, ShaderCompileError
 from pipeline.lighting import get_model
-from pipeline.render.vtk_lights import lights_layout, renderer_lights
+from pipeline.plotting.actors import (
+    cell_scalars,
+    check_draws_surfaces,
+    ensure_normals_passed,
+    has_scalars,
+    mesh_of,
+    use_poly_data_mapper,
+)
+from pipeline.render.vtk_lights import brightest_first, lights_layout, renderer_lights
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.scene.mesh import (
     FilterError,
@@ -32,6 +30,7 @@ from pipeline.scene.mesh import (
     shading_mesh,
     with_tangent_field,
 )
+from pipeline.scene.scene import object_lights
 from pipeline.scene.sources import SourceError
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import compose, handed_lights
@@ -41,6 +40,7 @@ from pipeline.values.colors import BLACK
 _SOURCE = "apply_material"
 #: What a key-light model's actor is drawn with while the renderer has no light on.
 DARK = get_model("unlit").Params(model="unlit", color=BLACK)
+NO_EDGES = {"silhouette": False, "crease": False}
 
 
 @dataclass
@@ -67,6 +67,7 @@ def apply_material(
     color_space: str = "linear",
     two_sided: bool = False,
     interpolation: str = "phong",
+    edges: dict | None = None,
 ) -> ShaderBinding:
     """Shade ``actor`` with a shadepipe ``material`` (a pipeline file's ``material:`` mapping).
 
@@ -75,8 +76,11 @@ def apply_material(
 
     Without ``lights``, the actor is lit by ``renderer``'s own lights (``pyvista.Light`` /
     ``vtkLight``; see :mod:`pipeline.render.vtk_lights` for how they map), re-read at every
-    render, so lights the user moves, recolours or switches still count; without ``renderer``
-    either, by one camera-frame headlight. ``lights`` and ``ambient`` are written as in a
+    render, so lights the user moves, recolours or switches still count; a model that shades from
+    a key light (gooch, gooch_metal) takes the brightest switched-on one (intensity × luminance;
+    of equal ones the first). Without ``renderer`` either, as a pipeline file without ``lights``:
+    one camera-frame headlight, or for gooch and gooch_metal the paper's key light (directional,
+    camera frame, direction ``[-1, -1, 0]``). ``lights`` and ``ambient`` are written as in a
     pipeline file; world-frame lights need ``renderer`` (a ``vtkRenderer`` or
     ``pyvista.Plotter``), whose camera moves them into view space every frame.
 
@@ -89,6 +93,10 @@ def apply_material(
     was. Invalid values raise :class:`~pipeline.errors.PipelineError` naming the field (Gouraud
     shading of an actor coloured by a cell array is one: it has no colour per vertex).
 
+    ``edges`` is a pipeline file's ``edges:`` mapping: gooch and gooch_metal draw silhouettes and
+    creases unless it says otherwise, as line actors added to ``renderer`` (from the actor's mesh
+    in its own coordinates: give the actor no transform of its own).
+
     PyVista's ``show_edges`` stays drawn, in its ``edge_color``, and follows the property when
     it is switched later. Removing the actor from the renderer removes the material at the next
     render, with what shadepipe added for it (edge lines of :func:`add_mesh`, a zero-intensity
@@ -96,21 +104,25 @@ def apply_material(
     renderer switched off is drawn black, as VTK draws a scene without lights, with a
     ``RuntimeWarning``, until a light is on again.
     """
-    _check_draws_surfaces(actor)
+    check_draws_surfaces(actor)
     remove_material(actor)
     if interpolation not in ("phong", "gouraud", "flat"):
         raise _error("interpolation", f"expected 'phong', 'gouraud' or 'flat', got {interpolation!r}")
-    cfg = _config({"material": material, "two_sided": two_sided}, lights, ambient, color_space)
+    given = {"material": material, "two_sided": two_sided} | ({"edges": edges} if edges is not None else {})
+    cfg = _config(given, lights, ambient, color_space)
     if isinstance(renderer, pv.Plotter):
         renderer = renderer.renderer
     if renderer is None and any(light.frame == "world" for light in cfg.lights):
         raise _error("lights", "world-frame lights need renderer= (the plotter or vtkRenderer that shows the actor)")
     obj = cfg.objects[0]
+    model = get_model(obj.material.model)
     own_lights = lights is None and renderer is not None
-    scene_lights = renderer_lights(renderer) if own_lights else list(cfg.lights)
+    own = lambda ren: brightest_first(renderer_lights(ren)) if model.lights == "key" else renderer_lights(ren)  # noqa: E731
+    given_lights = object_lights(cfg, obj)  # the lights= given, or a file's default (the paper's key light for gooch)
+    scene_lights = own(renderer) if own_lights else given_lights
 
-    shows_scalars = bool(actor.GetMapper().GetScalarVisibility()) and _has_scalars(actor.GetMapper())
-    cell_array = _cell_scalars(actor.GetMapper()) if shows_scalars else None
+    shows_scalars = bool(actor.GetMapper().GetScalarVisibility()) and has_scalars(actor.GetMapper())
+    cell_array = cell_scalars(actor.GetMapper()) if shows_scalars else None
     shows_edges = lambda: bool(actor.GetProperty().GetEdgeVisibility())  # noqa: E731  (PyVista's show_edges)
     if cell_array is not None and interpolation == "gouraud":
         message = (f"gouraud colours and lights at the vertices, and the actor's scalars {cell_array!r} are a cell array "
@@ -127,11 +139,11 @@ def apply_material(
     shader = shader_for(scene_lights)
     if shader.textures and renderer is None:
         raise _error("renderer", f"{obj.material.model} needs renderer= to upload its table")
-    if interpolation == "flat" and not _mesh_of(actor).GetPointData().HasArray(CENTROID.array):
+    if interpolation == "flat" and not mesh_of(actor).GetPointData().HasArray(CENTROID.array):
         message = "flat shading needs exploded faces: filters.explode_faces(mesh), or pipeline.add_mesh(..., interpolation='flat')"
         raise _error("interpolation", message)
     tangent_source = _add_tangent_field(actor, obj.material) if TANGENT in shader.attributes else None
-    own_mapper = _use_poly_data_mapper(actor) if shader.attributes or shader.textures else None
+    own_mapper = use_poly_data_mapper(actor) if shader.attributes or shader.textures else None
     try:
         binding = ShaderBinding(actor, shader)
     except ValueError as exc:  # PyVista: another feature already replaces one of shadepipe's tags
@@ -149,13 +161,12 @@ def apply_material(
     actor._shadepipe = applied  # what remove_material undoes
     if renderer is None:
         return binding
-    applied.added_lights += _ensure_normals_passed(renderer)
-
-    model = get_model(obj.material.model)
+    applied.added_lights += ensure_normals_passed(renderer)
+    add_edge_lines(applied, obj, mesh_of(actor), renderer)
 
     def follow_lights(ren: vtkRenderer) -> None:
-        applied.added_lights += _ensure_normals_passed(ren)
-        now = renderer_lights(ren)
+        applied.added_lights += ensure_normals_passed(ren)
+        now = own(ren)
         handed = handed_lights(model, now) if now or model.lights != "key" else ()
         if lights_layout(handed) == lights_layout(binding.shader.lights):
             binding.set_lights(handed, color_space)
@@ -173,7 +184,7 @@ def apply_material(
             return
         applied.shown = True
         if binding.shader.edges != shows_edges():  # show_edges switched: VTK's edge uniforms come or go
-            binding.install(shader_for(renderer_lights(ren) if own_lights else list(cfg.lights)))
+            binding.install(shader_for(own(ren) if own_lights else given_lights))
         if own_lights:
             follow_lights(ren)
 
@@ -260,20 +271,26 @@ def add_mesh(
     actor = plotter.add_mesh(surface, **add_mesh_kwargs)
     try:
         apply_material(actor, material, lights=lights, ambient=ambient, renderer=plotter, color_space=color_space,
-                       two_sided=two_sided, interpolation=interpolation)
+                       two_sided=two_sided, interpolation=interpolation, edges=NO_EDGES)  # drawn below, from ``surface``
     except PipelineError as exc:  # named by add_mesh's own arguments
         plotter.remove_actor(actor, render=False)
         raise PipelineError([replace(p, source="add_mesh") for p in exc.problems]) from None
     except Exception:
         plotter.remove_actor(actor, render=False)
         raise
-    lines = edge_actors(obj, surface, plotter.renderer.GetActiveCamera())
-    if lines:  # push the surface back by its depth slope, so lines lying on it win the depth test
-        actor.GetMapper().SetRelativeCoincidentTopologyPolygonOffsetParameters(*SURFACE_OFFSET)
-    for line in lines:
-        plotter.add_actor(line, reset_camera=False)
-    actor._shadepipe.added_actors += lines  # remove_material, and removing the actor, remove them too
+    add_edge_lines(actor._shadepipe, obj, surface, plotter.renderer)  # from the filtered mesh, at its crease angle
     return actor
+
+
+def add_edge_lines(applied: _Applied, obj, mesh, renderer: vtkRenderer) -> None:
+    """Draw ``obj.edges`` (silhouettes, creases) of ``mesh`` as line actors in ``renderer``;
+    :func:`remove_material`, and removing the actor, remove them too."""
+    lines = edge_actors(obj, pv.wrap(mesh), renderer.GetActiveCamera())
+    if lines:  # push the surface back by its depth slope, so lines lying on it win the depth test
+        applied.binding.actor.GetMapper().SetRelativeCoincidentTopologyPolygonOffsetParameters(*SURFACE_OFFSET)
+    for line in lines:
+        renderer.AddActor(line)
+    applied.added_actors += lines
 
 
 def _config(obj: dict, lights, ambient, color_space: str, source: str = _SOURCE):
@@ -293,40 +310,16 @@ def _error(path: str, message: str, source: str = _SOURCE) -> PipelineError:
     return PipelineError([Problem(source, path, message)])
 
 
-def _has_scalars(mapper) -> bool:
-    """Whether the mapper colours its input by an array (PyVista's ``add_mesh(scalars=...)``)."""
-    mapper.Update()
-    data = mapper.GetInput()
-    if data is None:
-        return False
-    if mapper.GetArrayName():
-        return True
-    return data.GetPointData().GetScalars() is not None or data.GetCellData().GetScalars() is not None
 
 
-def _cell_scalars(mapper) -> str | None:
-    """The name of the cell array a mapper colours by, or None when it colours by point data
-    (VTK's default mode takes point scalars first, then cell scalars)."""
-    data = mapper.GetInput()
-    mode = mapper.GetScalarMode()
-    if mode in (VTK_SCALAR_MODE_USE_CELL_DATA, VTK_SCALAR_MODE_USE_CELL_FIELD_DATA):
-        array = data.GetCellData().GetScalars() if mode == VTK_SCALAR_MODE_USE_CELL_DATA else None
-        return array.GetName() if array is not None else mapper.GetArrayName() or "cell scalars"
-    if mode == VTK_SCALAR_MODE_DEFAULT and data.GetPointData().GetScalars() is None and data.GetCellData().GetScalars() is not None:
-        return data.GetCellData().GetScalars().GetName() or "cell scalars"
-    return None
 
 
-def _mesh_of(actor: vtkActor):
-    mapper = actor.GetMapper()
-    mapper.Update()  # PyVista's mappers may read through a producer that has not run yet
-    return mapper.GetInput()
 
 
 def _add_tangent_field(actor: vtkActor, material) -> vtkPolyData:
     """Compute the material's direction field as the ``Tangent`` point array of the actor's own
     mesh; returns that mesh."""
-    source = _mesh_of(actor)
+    source = mesh_of(actor)
     mesh = pv.wrap(source)  # a shallow copy: arrays added to it do not reach ``source``
     if not isinstance(mesh, pv.PolyData):
         raise _error("material", "a tangent field from the mesh needs a PolyData actor")
@@ -340,55 +333,10 @@ def _add_tangent_field(actor: vtkActor, material) -> vtkPolyData:
     return source
 
 
-def _use_poly_data_mapper(actor: vtkActor) -> vtkMapper | None:
-    """Vertex attributes and shader events need the ``vtkPolyDataMapper`` that draws: PyVista's
-    ``vtkDataSetMapper`` makes one only at its first render (FACTS.md), so it is swapped for a
-    ``vtkPolyDataMapper`` with the same settings and input. Returns the swapped-out mapper."""
-    mapper = actor.GetMapper()
-    if isinstance(mapper, vtkPolyDataMapper):
-        return None
-    mesh = _mesh_of(actor)
-    if not isinstance(mesh, vtkPolyData):
-        raise _error("actor", "this material needs an actor showing a PolyData mesh")
-    poly_mapper = vtkPolyDataMapper()
-    poly_mapper.ShallowCopy(mapper)
-    poly_mapper.SetInputData(mesh)
-    actor.SetMapper(poly_mapper)
-    return mapper
 
 
-def _check_draws_surfaces(actor: vtkActor) -> None:
-    """Refuse an actor that draws lines or points: shader replacements go into every
-    primitive's program (FACTS.md), and the lighting code needs the normals only faces have,
-    so VTK would print its whole failed line shader and draw the lines unshaded."""
-    if actor.GetProperty().GetRepresentation() != VTK_SURFACE:
-        message = "shades surfaces only; this actor is drawn as wireframe or points (style='surface' is needed)"
-        raise PipelineError([Problem("apply_material", "actor", message)])
-    mapper = actor.GetMapper()
-    if mapper is not None and mapper.GetInputAlgorithm() is not None:
-        mapper.GetInputAlgorithm().Update()  # PyVista's mapper input is empty until its pipeline runs
-    data = mapper.GetInput() if mapper is not None else None
-    if isinstance(data, vtkPolyData):
-        lines, verts = data.GetNumberOfLines(), data.GetNumberOfVerts()
-        if lines or verts or not (data.GetNumberOfPolys() or data.GetNumberOfStrips()):
-            message = (f"shades faces only; this actor's mesh has {data.GetNumberOfPolys() + data.GetNumberOfStrips()} "
-                       f"faces, {lines} lines and {verts} vertices; give it a mesh of faces only")
-            raise PipelineError([Problem("apply_material", "actor", message)])
-    elif data is not None and data.GetNumberOfCells() and data.GetMaxSpatialDimension() < 2:
-        raise PipelineError([Problem("apply_material", "actor", "shades faces only; this actor's dataset has only lines or points")])
 
 
-def _ensure_normals_passed(renderer: vtkRenderer) -> list[vtkLight]:
-    """VTK hands normals to the shaders only when the renderer has a light on: add a
-    zero-intensity headlight when none is; returns the lights added."""
-    lights = renderer.GetLights()
-    if any(lights.GetItemAsObject(i).GetSwitch() for i in range(lights.GetNumberOfItems())):
-        return []
-    light = vtkLight()
-    light.SetLightTypeToHeadlight()
-    light.SetIntensity(0.0)
-    renderer.AddLight(light)
-    return [light]
 
 
 def _rename(problem: Problem, source: str) -> Problem:

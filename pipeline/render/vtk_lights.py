@@ -58,6 +58,21 @@ def renderer_lights(renderer: vtkRenderer) -> list[Light]:
     return lights
 
 
+#: Rec. 709 luminance weights of linear RGB: how bright a light's colour is.
+LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
+
+
+def brightest_first(lights: list[Light]) -> list[Light]:
+    """``lights`` with the brightest (intensity × luminance of its linear colour) moved to the
+    front, the others in order; of equally bright lights, the first. A key-light model's key
+    among a renderer's lights (PyVista's light kit puts its 0.25 headlight first; SPEC §4)."""
+    if not lights:
+        return lights
+    power = [light.intensity * float(LUMINANCE @ np.asarray(light.color.linear, dtype=np.float64)) for light in lights]
+    k = int(np.argmax(power))  # the first of equal maxima
+    return [lights[k], *lights[:k], *lights[k + 1:]]
+
+
 def lights_layout(lights: list[Light]) -> tuple:
     """What the composed GLSL depends on (kinds and falloffs); lights with the same layout
     differ only in uniform values, so a change of layout alone needs a new shader."""

@@ -10,7 +10,12 @@ import pyvista as pv
 from vtkmodules.vtkRenderingCore import vtkPolyDataMapper
 
 from pipeline.config import LoadedConfig, load_config
-from pipeline.config.schema import MAX_PIXELS, ObjectConfig
+from pipeline.config.schema import (
+    MAX_PIXELS,
+    PAPER_KEY_LIGHT,
+    ObjectConfig,
+    PipelineConfig,
+)
 from pipeline.errors import PipelineError, Problem, short
 from pipeline.lighting import get_model
 from pipeline.lights import Light
@@ -211,7 +216,7 @@ def load(spec: str | Path | dict | LoadedConfig) -> Scene:
         except MaterialInputError as exc:
             problems.append(loaded.problem(("objects", i, "material", exc.field), str(exc)))
             continue
-        linked = linked_lights(cfg.lights, obj_cfg.lights)
+        linked = object_lights(cfg, obj_cfg)
         if get_model(obj_cfg.material.model).lights == "key" and not linked:
             where = ("objects", i, "lights") if obj_cfg.lights is not None else ("objects", i, "material", "model")
             message = f"{obj_cfg.material.model} shades from a key light (the first linked light), and no light reaches this object"
@@ -221,6 +226,15 @@ def load(spec: str | Path | dict | LoadedConfig) -> Scene:
     if problems:
         raise PipelineError(problems)
     return Scene(loaded, objects)
+
+
+def object_lights(cfg: PipelineConfig, obj: ObjectConfig) -> list[Light]:
+    """The lights that reach ``obj`` (:func:`linked_lights`), key light first; in a file that
+    names no ``lights``, a gooch or gooch_metal object that links none gets the paper's key
+    light (SPEC §4: perpendicular to the gaze, from up and to the right) instead of the headlight."""
+    if "lights" not in cfg.model_fields_set and obj.lights is None and get_model(obj.material.model).lights == "key":
+        return [PAPER_KEY_LIGHT]
+    return linked_lights(cfg.lights, obj.lights)
 
 
 def linked_lights(lights: list[Light], names: list[str] | None) -> list[Light]:

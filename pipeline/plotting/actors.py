@@ -1,0 +1,94 @@
+"""What :mod:`pipeline.plotting.material` asks of a PyVista/VTK actor and its renderer: which
+colours it maps, the mesh it draws, the mapper that draws it, and the light VTK needs on."""
+from __future__ import annotations
+
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkRenderingCore import (
+    VTK_SCALAR_MODE_DEFAULT,
+    VTK_SCALAR_MODE_USE_CELL_DATA,
+    VTK_SCALAR_MODE_USE_CELL_FIELD_DATA,
+    VTK_SURFACE,
+    vtkActor,
+    vtkLight,
+    vtkMapper,
+    vtkPolyDataMapper,
+    vtkRenderer,
+)
+
+from pipeline.errors import PipelineError, Problem
+
+
+def has_scalars(mapper) -> bool:
+    """Whether the mapper colours its input by an array (PyVista's ``add_mesh(scalars=...)``)."""
+    mapper.Update()
+    data = mapper.GetInput()
+    if data is None:
+        return False
+    if mapper.GetArrayName():
+        return True
+    return data.GetPointData().GetScalars() is not None or data.GetCellData().GetScalars() is not None
+
+def cell_scalars(mapper) -> str | None:
+    """The name of the cell array a mapper colours by, or None when it colours by point data
+    (VTK's default mode takes point scalars first, then cell scalars)."""
+    data = mapper.GetInput()
+    mode = mapper.GetScalarMode()
+    if mode in (VTK_SCALAR_MODE_USE_CELL_DATA, VTK_SCALAR_MODE_USE_CELL_FIELD_DATA):
+        array = data.GetCellData().GetScalars() if mode == VTK_SCALAR_MODE_USE_CELL_DATA else None
+        return array.GetName() if array is not None else mapper.GetArrayName() or "cell scalars"
+    if mode == VTK_SCALAR_MODE_DEFAULT and data.GetPointData().GetScalars() is None and data.GetCellData().GetScalars() is not None:
+        return data.GetCellData().GetScalars().GetName() or "cell scalars"
+    return None
+
+def mesh_of(actor: vtkActor):
+    mapper = actor.GetMapper()
+    mapper.Update()  # PyVista's mappers may read through a producer that has not run yet
+    return mapper.GetInput()
+
+def use_poly_data_mapper(actor: vtkActor) -> vtkMapper | None:
+    """Vertex attributes and shader events need the ``vtkPolyDataMapper`` that draws: PyVista's
+    ``vtkDataSetMapper`` makes one only at its first render (FACTS.md), so it is swapped for a
+    ``vtkPolyDataMapper`` with the same settings and input. Returns the swapped-out mapper."""
+    mapper = actor.GetMapper()
+    if isinstance(mapper, vtkPolyDataMapper):
+        return None
+    mesh = mesh_of(actor)
+    if not isinstance(mesh, vtkPolyData):
+        raise PipelineError([Problem("apply_material", "actor", "this material needs an actor showing a PolyData mesh")])
+    poly_mapper = vtkPolyDataMapper()
+    poly_mapper.ShallowCopy(mapper)
+    poly_mapper.SetInputData(mesh)
+    actor.SetMapper(poly_mapper)
+    return mapper
+
+def check_draws_surfaces(actor: vtkActor) -> None:
+    """Refuse an actor that draws lines or points: shader replacements go into every
+    primitive's program (FACTS.md), and the lighting code needs the normals only faces have,
+    so VTK would print its whole failed line shader and draw the lines unshaded."""
+    if actor.GetProperty().GetRepresentation() != VTK_SURFACE:
+        message = "shades surfaces only; this actor is drawn as wireframe or points (style='surface' is needed)"
+        raise PipelineError([Problem("apply_material", "actor", message)])
+    mapper = actor.GetMapper()
+    if mapper is not None and mapper.GetInputAlgorithm() is not None:
+        mapper.GetInputAlgorithm().Update()  # PyVista's mapper input is empty until its pipeline runs
+    data = mapper.GetInput() if mapper is not None else None
+    if isinstance(data, vtkPolyData):
+        lines, verts = data.GetNumberOfLines(), data.GetNumberOfVerts()
+        if lines or verts or not (data.GetNumberOfPolys() or data.GetNumberOfStrips()):
+            message = (f"shades faces only; this actor's mesh has {data.GetNumberOfPolys() + data.GetNumberOfStrips()} "
+                       f"faces, {lines} lines and {verts} vertices; give it a mesh of faces only")
+            raise PipelineError([Problem("apply_material", "actor", message)])
+    elif data is not None and data.GetNumberOfCells() and data.GetMaxSpatialDimension() < 2:
+        raise PipelineError([Problem("apply_material", "actor", "shades faces only; this actor's dataset has only lines or points")])
+
+def ensure_normals_passed(renderer: vtkRenderer) -> list[vtkLight]:
+    """VTK hands normals to the shaders only when the renderer has a light on: add a
+    zero-intensity headlight when none is; returns the lights added."""
+    lights = renderer.GetLights()
+    if any(lights.GetItemAsObject(i).GetSwitch() for i in range(lights.GetNumberOfItems())):
+        return []
+    light = vtkLight()
+    light.SetLightTypeToHeadlight()
+    light.SetIntensity(0.0)
+    renderer.AddLight(light)
+    return [light]

@@ -1,0 +1,109 @@
+"""Gooch et al. 1998 as the paper draws it (SPEC §4, issue 21): the paper's key light when a
+file names none, the brightest of a plotter's lights as key, outlines by default in the API,
+tones blended on display values, and metal bands that fade where φ is ill-defined."""
+import numpy as np
+import pytest
+import pyvista as pv
+
+import pipeline
+from pipeline.config.schema import PAPER_KEY_LIGHT
+
+SIZE = (160, 160)
+SPHERE = {"primitive": "sphere", "radius": 1, "resolution": 96}
+NO_EDGES = {"silhouette": False, "crease": False}
+PAPER = {"type": "directional", "direction": [-1, -1, 0], "frame": "camera"}
+
+
+def spec(material, lights=None, edges=NO_EDGES, source=SPHERE, **render):
+    out = {"render": {"size": list(SIZE), "background": "black", **render}, "camera": {"position": [0, 0, 4.5]},
+           "objects": [{"source": source, "material": material, "edges": edges}]}
+    return out if lights is None else out | {"lights": lights}
+
+
+def cool_share(img: np.ndarray) -> float:
+    """Share of the object's pixels (not black) where blue beats red: the cool side."""
+    lit = img.max(axis=2) > 0
+    return float(((img[..., 2].astype(int) > img[..., 0]) & lit).sum() / lit.sum())
+
+
+# -- 1. the key light --------------------------------------------------------------------------
+
+@pytest.mark.parametrize("model", ["gooch", "gooch_metal"])
+def test_a_file_without_lights_gives_gooch_objects_the_papers_light(model):
+    """No ``lights:`` key: the paper's light (camera frame, [-1, -1, 0]), pixel for pixel; the
+    lower left of a sphere is cool. Measured: 0 levels between the two; cool share 0.32 (the
+    headlight: 0), bound 0.2."""
+    material = {"model": model, "color": "tan"}
+    default = pipeline.load(spec(material)).render()
+    assert np.array_equal(default, pipeline.load(spec(material, [PAPER])).render())
+    assert pipeline.load(spec(material)).objects[0].lights == [PAPER_KEY_LIGHT]
+    if model == "gooch":
+        assert cool_share(default) > 0.2
+        assert default[120, 40, 2] > default[120, 40, 0] and default[40, 120, 0] > default[40, 120, 2]
+
+
+def test_other_models_keep_the_headlight_and_named_lights_win():
+    lambert = pipeline.load(spec({"model": "lambert"}))
+    assert [light.name for light in lambert.objects[0].lights] == ["headlight"]
+    head = {"type": "directional", "direction": [0, 0, -1], "frame": "camera"}
+    named = pipeline.load(spec({"model": "gooch", "color": "tan"}, [head])).render()
+    assert cool_share(named) < 0.05  # a file that names its lights keeps them (the headlight: all warm)
+
+
+def light_kit_plotter() -> pv.Plotter:
+    pl = pv.Plotter(off_screen=True, window_size=SIZE, lighting="light kit")
+    pl.ren_win.SetMultiSamples(0)
+    pl.set_background("black")
+    pl.camera_position = [(0, 0, 4.5), (0, 0, 0), (0, 1, 0)]
+    return pl
+
+
+def test_apply_material_takes_the_brightest_plotter_light_as_key():
+    """PyVista's light kit puts its 0.25 headlight first; the key (0.75) is the brightest and
+    gives the gooch sphere the same pixels as that light alone (measured: 0 levels; cool pixels
+    3.5 %, from above and a little to the side; the headlight as key gave 0 %)."""
+    from pipeline.render.vtk_lights import renderer_lights
+
+    pl = light_kit_plotter()
+    actor = pl.add_mesh(pv.Sphere(radius=1, theta_resolution=96, phi_resolution=96), smooth_shading=True)
+    pipeline.apply_material(actor, {"model": "gooch", "color": "tan"}, renderer=pl, edges=NO_EDGES)
+    pl.ren_win.Render()
+    kit = pl.screenshot(return_img=True)
+    lights = renderer_lights(pl.renderer)
+    assert lights[0].intensity == 0.25  # the headlight first
+    key = max(lights, key=lambda light: light.intensity)
+    alone = key.model_dump(exclude={"name"})
+    pipeline.apply_material(actor, {"model": "gooch", "color": "tan"}, renderer=pl, lights=[alone], edges=NO_EDGES)
+    pl.ren_win.Render()
+    only_key = pl.screenshot(return_img=True)
+    pl.close()
+    assert np.abs(kit.astype(int) - only_key.astype(int)).max() <= 1
+    assert cool_share(kit) > 0.02
+
+
+def test_equally_bright_lights_take_the_first_and_every_light_off_is_dark():
+    from pipeline.render.vtk_lights import brightest_first
+
+    lights = pipeline.load(spec({"model": "lambert"}, [
+        {"name": "a", "type": "directional", "direction": [1, 0, 0]},
+        {"name": "b", "type": "directional", "direction": [0, 1, 0], "intensity": 2},
+        {"name": "c", "type": "directional", "direction": [0, 0, 1], "intensity": 2}])).config.lights
+    assert [light.name for light in brightest_first(list(lights))] == ["b", "a", "c"]
+    assert brightest_first([]) == []
+
+
+@pytest.mark.parametrize("model,outlined", [("gooch", True), ("gooch_metal", True), ("phong", False)])
+def test_apply_material_draws_outlines_for_gooch_unless_edges_says_not(model, outlined):
+    pl = light_kit_plotter()
+    actor = pl.add_mesh(pv.Sphere(radius=1), smooth_shading=True)
+    pipeline.apply_material(actor, {"model": model}, renderer=pl)
+    assert len(actor._shadepipe.added_actors) == (2 if outlined else 0)
+    pl.ren_win.Render()
+    with_lines = pl.screenshot(return_img=True)
+    pipeline.apply_material(actor, {"model": model}, renderer=pl, edges=NO_EDGES)
+    assert actor._shadepipe.added_actors == [] and pl.renderer.GetActors().GetNumberOfItems() == 1
+    pl.ren_win.Render()
+    without = pl.screenshot(return_img=True)
+    pl.close()
+    black_ring = (with_lines.max(axis=2) == 0) & (without.max(axis=2) > 0)
+    assert (black_ring.sum() > 100) == outlined  # the silhouette's black pixels over the surface
