@@ -107,3 +107,44 @@ def test_apply_material_draws_outlines_for_gooch_unless_edges_says_not(model, ou
     pl.close()
     black_ring = (with_lines.max(axis=2) == 0) & (without.max(axis=2) > 0)
     assert (black_ring.sum() > 100) == outlined  # the silhouette's black pixels over the surface
+
+
+# -- 2. the tones ------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", ["indianred", "darkviolet", "tan"])
+def test_display_tones_blend_the_encoded_colour_by_hand(name):
+    """At the sphere's centre the paper's light is perpendicular (t = 1/2): T = (y, y, b)/2 +
+    (α + β)/2 · C_d = 0.2 + 0.4·C_d, on encoded values in tone_space display (written as they
+    are, since the render encodes what was decoded), on linear values in tone_space linear.
+    Measured: 0 levels off (indianred [133, 88, 88] against [178, 135, 135] linear)."""
+    from pipeline.values.colors import linear_to_srgb, srgb_to_linear
+
+    encoded = np.array(pv.Color(name).float_rgb)
+    display = pipeline.load(spec({"model": "gooch", "color": name})).render()[80, 80].astype(int)
+    linear = pipeline.load(spec({"model": "gooch", "color": name, "tone_space": "linear"})).render()[80, 80].astype(int)
+    assert np.abs(display - np.round(255 * (0.2 + 0.4 * encoded))).max() <= 1
+    by_hand_linear = linear_to_srgb(0.2 + 0.4 * srgb_to_linear(encoded))
+    assert np.abs(linear - np.round(255 * by_hand_linear)).max() <= 1
+
+
+@pytest.mark.parametrize("name", ["indianred", "darkviolet", "seagreen", "gold"])
+def test_display_tones_keep_the_colour_name_where_linear_ones_wash_out(name):
+    """Fig. 9's claim, measured as the median HSV saturation of the sphere's pixels: display
+    tones over linear ones 1.39 (indianred), 1.97 (darkviolet), 1.56 (seagreen), 1.71 (gold);
+    bound 1.25."""
+    import matplotlib.colors as mc
+
+    def saturation(tone_space):
+        img = pipeline.load(spec({"model": "gooch", "color": name, "tone_space": tone_space})).render()
+        return np.median(mc.rgb_to_hsv(img[img.max(axis=2) > 0] / 255.0)[:, 1])
+
+    assert saturation("display") >= 1.25 * saturation("linear")
+
+
+@pytest.mark.parametrize("material", [{"model": "gooch", "color": "indianred", "specular": 0.5},
+                                      {"model": "gooch_metal", "color": "gold", "cool_warm": True}])
+def test_tone_space_is_moot_in_a_display_render(material):
+    """In color_space: display the shading values are the encoded ones: both tone spaces agree exactly."""
+    display = pipeline.load(spec(material, color_space="display")).render()
+    linear = pipeline.load(spec(dict(material, tone_space="linear"), color_space="display")).render()
+    assert np.array_equal(display, linear)

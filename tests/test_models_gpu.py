@@ -2,10 +2,11 @@
 
 Phong interpolation of finely tessellated primitives against the exact ray-cast (sphere,
 cylinder, plane), CIEDE2000 over interior pixels (a 2-pixel silhouette band excluded).
-Measured on this machine (llvmpipe, 200×160): mean 0.000–0.014, p99 0.00–0.57, max ≤ 1.6 —
-8-bit rounding of float32 against float64. Bounds: mean ≤ 0.05 and p99 ≤ 1.0, about 3.5× and
-1.75× the worst case; a 2 % error in k_d, C_d or a tone coefficient moves the mean by
-0.2–0.7 and fails. Gouraud and flat are checked against the per-vertex / per-face mesh
+Measured on this machine (llvmpipe, 200×160): mean 0.000–0.021, p99 0.00–0.74, max ≤ 1.6 —
+8-bit rounding of float32 against float64 (gooch's display tones, 2026-12-17: mean 0.003–0.021,
+p99 0.16–0.74, the banded cylinder the worst). Bounds: mean ≤ 0.05 and p99 ≤ 1.0, about 2.4×
+and 1.35× the worst case; a 2 % error in k_d, C_d or a tone coefficient moves the mean by
+0.2–0.7 and fails (a 1 % error in the tones' sRGB decode fails every gooch case). Gouraud and flat are checked against the per-vertex / per-face mesh
 reference, and apply_material on a PyVista actor against the same scene's pixels.
 """
 import numpy as np
@@ -37,6 +38,10 @@ CASES = {
     "gooch_metal_curvature": (CYLINDER, {"model": "gooch_metal", "color": "gold", "axis": "curvature", "cool_warm": True},
                               [KEY], {}),
     "gooch_metal_sphere": (SPHERE, {"model": "gooch_metal", "color": "silver", "axis": [1, 1, 0]}, [KEY], {}),
+    "gooch_linear_tones": (SPHERE, {"model": "gooch", "color": "darkviolet", "specular": 0.4, "tone_space": "linear"},
+                           [KEY], {}),
+    "gooch_metal_linear_tones": (CYLINDER, {"model": "gooch_metal", "color": "gold", "cool_warm": True,
+                                            "tone_space": "linear"}, [KEY], {}),
     "ward_sphere": (SPHERE, {"model": "anisotropic", "color": "steelblue", "specular": 0.5, "ambient": 1.0}, [KEY, FILL],
                     {"ambient": {"intensity": 0.15}}),
     "ward_cylinder": (CYLINDER, {"model": "anisotropic", "color": "silver", "metal": True, "specular": 0.6,

@@ -9,8 +9,11 @@ facing the light is white); stripe k is centred at ``φ = 2πk/20``, linear in b
 periodic. ``R = s(φ)·C_d``; ``cool_warm: true`` gives gooch's tones with ``s(φ)·C_d`` in
 place of ``C_d``. Where ``l`` or ``n`` is parallel to the axis, ``φ = 0``.
 
+With ``tone_space: display`` (the default) the banding and the tones happen on sRGB-encoded
+values, as gooch's do: ``R = decode(s(φ)·encode(C_d))`` (stripe values are display amounts).
+
 Parameters: color (C_d, white), seed (0), axis ([0, 1, 0] or ``curvature``), cool_warm
-(false), and gooch's blue, yellow, alpha, beta for the tones.
+(false), and gooch's blue, yellow, alpha, beta and tone_space for the tones.
 """
 from __future__ import annotations
 
@@ -21,7 +24,16 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.lighting.base import LightingModel, ModelShader, TangentField
-from pipeline.lighting.gooch import TONE_GLSL, ToneParams, reference_tone, tone_uniforms
+from pipeline.lighting.gooch import (
+    TONE_GLSL,
+    ToneParams,
+    from_tone_space,
+    reference_tone,
+    to_tone_space,
+    tone_space_code,
+    tone_space_uniforms,
+    tone_uniforms,
+)
 from pipeline.lighting.surface import LightSample, Surface, dot, unit
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import WHITE
@@ -87,13 +99,18 @@ class GoochMetal(LightingModel):
 
     def shader(self, params: GoochMetalParams, color_space, ambient_on: bool) -> ModelShader:
         stripes = {"sp_stripes": [float(c) for c in stripe_values(params.seed)]}
+        stripes |= tone_space_uniforms(params, color_space)
         reads = frozenset({"sp_unit"})
+        space, into, out_of = tone_space_code(params)
+        banded = f"sp_band(s.n, L.l, s.t) * {into}s.Cd)"
         if params.cool_warm:
-            light = "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_tone(sp_band(s.n, L.l, s.t) * s.Cd, dot(s.n, L.l)); }\n"
-            return ModelShader(BANDS_GLSL + TONE_GLSL + light, stripes | tone_uniforms(params, color_space), reads)
-        light = "vec3 sp_light(sp_Surface s, sp_LightSample L) { return sp_band(s.n, L.l, s.t) * s.Cd; }\n"
-        return ModelShader(BANDS_GLSL + light, stripes, reads)
+            light = f"vec3 sp_light(sp_Surface s, sp_LightSample L) {{ return {out_of}sp_tone({banded}, dot(s.n, L.l))); }}\n"
+            return ModelShader(BANDS_GLSL + TONE_GLSL + space + light, stripes | tone_uniforms(params, color_space), reads)
+        light = f"vec3 sp_light(sp_Surface s, sp_LightSample L) {{ return {out_of}{banded}); }}\n"
+        return ModelShader(BANDS_GLSL + space + light, stripes, reads)
 
     def reference_light(self, params, color_space, s: Surface, L: LightSample):
-        banded = reference_band(stripe_values(params.seed), s.n, L.l, s.t) * s.Cd
-        return reference_tone(params, color_space, banded, dot(s.n, L.l)) if params.cool_warm else banded
+        banded = reference_band(stripe_values(params.seed), s.n, L.l, s.t) * to_tone_space(params, color_space, s.Cd)
+        if params.cool_warm:
+            banded = reference_tone(params, color_space, banded, dot(s.n, L.l))
+        return from_tone_space(params, color_space, banded)
