@@ -148,3 +148,32 @@ def test_tone_space_is_moot_in_a_display_render(material):
     display = pipeline.load(spec(material, color_space="display")).render()
     linear = pipeline.load(spec(dict(material, tone_space="linear"), color_space="display")).render()
     assert np.array_equal(display, linear)
+
+
+# -- 3. metal without noise ----------------------------------------------------------------------
+
+@pytest.mark.parametrize("interpolation", ["phong", "gouraud", "flat"])
+@pytest.mark.parametrize("rotate", [[90, 0, 0], [60, 25, 0]], ids=["facing", "oblique"])
+@pytest.mark.parametrize("cool_warm", [False, True])
+def test_a_gooch_metal_cylinders_cap_facing_the_camera_is_one_tone(interpolation, rotate, cool_warm):
+    """The cap's normal lies along the axis, where φ has no direction: it shows the mean stripe
+    (SPEC §4), one tone. The cap's pixels are those whose ray-cast point lies in the cap's
+    plane (object frame y = 0.5). Measured: spread 0 levels in every case; before the fade,
+    167–220 levels (salt and pepper) flat facing and Phong oblique. Bound 1."""
+    from scipy import ndimage
+
+    from pipeline.reference import render_reference
+
+    cylinder = {"primitive": "cylinder", "radius": 1, "height": 1, "direction": [0, 1, 0], "resolution": 96}
+    material = {"model": "gooch_metal", "color": "lightsteelblue", "axis": [0, 1, 0], "cool_warm": cool_warm}
+    scene = spec(material, source=cylinder)
+    scene["objects"][0] |= {"interpolation": interpolation, "transform": {"rotate": rotate}}
+    scene = pipeline.load(scene)
+    img = scene.render().astype(int)
+    ref = render_reference(scene)
+    to_object = np.linalg.inv(scene.objects[0].matrix)
+    y = (ref.points @ to_object[:3, :3].T + to_object[:3, 3])[..., 1]
+    cap = ndimage.binary_erosion((ref.object_index >= 0) & (np.abs(y - 0.5) < 1e-6), iterations=2)
+    assert cap.sum() > 10000
+    spread = img[cap].max(axis=0) - img[cap].min(axis=0)
+    assert spread.max() <= 1, spread

@@ -38,6 +38,7 @@ CASES = {
     "gooch_metal_curvature": (CYLINDER, {"model": "gooch_metal", "color": "gold", "axis": "curvature", "cool_warm": True},
                               [KEY], {}),
     "gooch_metal_sphere": (SPHERE, {"model": "gooch_metal", "color": "silver", "axis": [1, 1, 0]}, [KEY], {}),
+    "gooch_metal_pole": (SPHERE, {"model": "gooch_metal", "color": "silver", "axis": [0, 0.6, 0.8], "seed": 2}, [KEY], {}),
     "gooch_linear_tones": (SPHERE, {"model": "gooch", "color": "darkviolet", "specular": 0.4, "tone_space": "linear"},
                            [KEY], {}),
     "gooch_metal_linear_tones": (CYLINDER, {"model": "gooch_metal", "color": "gold", "cool_warm": True,

@@ -6,8 +6,11 @@ light direction and the normal with their ``a`` part removed, normalised,
 ``φ = atan2(dot(cross(l⊥, n⊥), a), dot(l⊥, n⊥))``. Twenty stripe values
 ``s = numpy.random.default_rng(seed).uniform(0, 0.5, 20)``, then ``s[0] = 1`` (the stripe
 facing the light is white); stripe k is centred at ``φ = 2πk/20``, linear in between,
-periodic. ``R = s(φ)·C_d``; ``cool_warm: true`` gives gooch's tones with ``s(φ)·C_d`` in
-place of ``C_d``. Where ``l`` or ``n`` is parallel to the axis, ``φ = 0``.
+periodic. Where φ is ill-defined the band fades to the mean stripe ``s̄``:
+``w = smoothstep(0.1, 0.3, ‖n − a(n·a)‖)`` (faces whose normal is along the axis, such as a
+cylinder's caps, show ``s̄``, never per-pixel noise), ``S = w·s(φ) + (1 − w)·s̄``.
+``R = S·C_d``; ``cool_warm: true`` gives gooch's tones with ``S·C_d`` in place of ``C_d``.
+Where ``l`` is parallel to the axis, ``φ = 0``.
 
 With ``tone_space: display`` (the default) the banding and the tones happen on sRGB-encoded
 values, as gooch's do: ``R = decode(s(φ)·encode(C_d))`` (stripe values are display amounts).
@@ -40,6 +43,8 @@ from pipeline.values.colors import WHITE
 from pipeline.values.fields import DirectionOrName
 
 STRIPES = 20
+#: ``‖n − a(n·a)‖`` below FADE[0] shows the mean stripe, above FADE[1] the band (smoothstep between).
+FADE = (0.1, 0.3)
 
 
 class GoochMetalParams(ToneParams):
@@ -68,19 +73,30 @@ float sp_band(vec3 n, vec3 l, vec3 a) {{
   float phi = (x == 0.0 && y == 0.0) ? 0.0 : atan(y, x);  // atan(0, 0) is undefined in GLSL
   float k = mod(phi * {STRIPES / (2 * math.pi)!r}, {STRIPES}.0);
   int i = int(floor(k)) % {STRIPES};
-  return mix(sp_stripes[i], sp_stripes[(i + 1) % {STRIPES}], k - floor(k));
+  float banded = mix(sp_stripes[i], sp_stripes[(i + 1) % {STRIPES}], k - floor(k));
+  // φ is ill-defined where n lies along the axis (a cylinder's caps): fade to the mean stripe
+  float w = smoothstep({FADE[0]!r}, {FADE[1]!r}, length(n - a * dot(n, a)));
+  return w * banded + (1.0 - w) * sp_stripe_mean;
 }}
 """
 
 
+def smoothstep(e0: float, e1: float, x: np.ndarray) -> np.ndarray:
+    """GLSL's ``smoothstep``: 0 below ``e0``, 1 above ``e1``, ``t²(3 − 2t)`` between."""
+    t = np.clip((x - e0) / (e1 - e0), 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
 def reference_band(stripes: np.ndarray, n: np.ndarray, l: np.ndarray, a: np.ndarray) -> np.ndarray:
-    """``s(φ)`` per row, ``(N, 1)``."""
+    """``S = w·s(φ) + (1 − w)·s̄`` per row, ``(N, 1)``; ``w`` fades where n lies along ``a``."""
     l_perp = unit(l - a * dot(l, a))
     n_perp = unit(n - a * dot(n, a))
     phi = np.arctan2(dot(np.cross(l_perp, n_perp), a), dot(l_perp, n_perp))  # arctan2(0, 0) = 0
     k = np.mod(phi * STRIPES / (2 * np.pi), STRIPES)
     i = np.floor(k).astype(int) % STRIPES
-    return (1 - (k - np.floor(k))) * stripes[i] + (k - np.floor(k)) * stripes[(i + 1) % STRIPES]
+    banded = (1 - (k - np.floor(k))) * stripes[i] + (k - np.floor(k)) * stripes[(i + 1) % STRIPES]
+    w = smoothstep(*FADE, np.linalg.norm(n - a * dot(n, a), axis=1, keepdims=True))
+    return w * banded + (1 - w) * stripes.mean()
 
 
 class GoochMetal(LightingModel):
@@ -98,7 +114,8 @@ class GoochMetal(LightingModel):
         return TangentField("vector", params.axis, param="axis")
 
     def shader(self, params: GoochMetalParams, color_space, ambient_on: bool) -> ModelShader:
-        stripes = {"sp_stripes": [float(c) for c in stripe_values(params.seed)]}
+        values = stripe_values(params.seed)
+        stripes = {"sp_stripes": [float(c) for c in values], "sp_stripe_mean": float(values.mean())}
         stripes |= tone_space_uniforms(params, color_space)
         reads = frozenset({"sp_unit"})
         space, into, out_of = tone_space_code(params)
