@@ -162,8 +162,11 @@ def test_gooch_and_unlit_are_flat():
     gooch = lobe({"model": "gooch", "color": COLOR}, incident, THETA)
     t = (1 + np.cos(np.radians(incident))) / 2
     c = decode(COLOR)
-    expected = t * (np.array([0.4, 0.4, 0.0]) + 0.6 * c) + (1 - t) * (np.array([0.0, 0.0, 0.4]) + 0.2 * c)
+    tone = lambda c: t * (np.array([0.4, 0.4, 0.0]) + 0.6 * c) + (1 - t) * (np.array([0.0, 0.0, 0.4]) + 0.2 * c)  # noqa: E731
+    expected = decode(tone(np.asarray(COLOR, dtype=float)))  # tone_space display: on the encoded colour, decoded
     np.testing.assert_allclose(gooch, np.broadcast_to(expected, gooch.shape), rtol=RTOL, atol=0)
+    linear = lobe({"model": "gooch", "color": COLOR, "tone_space": "linear"}, incident, THETA)
+    np.testing.assert_allclose(linear, np.broadcast_to(tone(c), linear.shape), rtol=RTOL, atol=0)
     unlit = lobe({"model": "unlit", "color": COLOR}, incident, THETA)
     np.testing.assert_allclose(unlit, np.broadcast_to(c, unlit.shape), rtol=RTOL, atol=0)
 

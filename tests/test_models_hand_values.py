@@ -14,6 +14,8 @@ Z = np.array([[0.0, 0.0, 1.0]])
 
 
 def params(model, **values):
+    if model in ("gooch", "gooch_metal"):  # the formulas' arithmetic in linear light; display tones: test_gooch_paper.py
+        values.setdefault("tone_space", "linear")
     return MODELS[model].Params(model=model, **values)
 
 
