@@ -4,7 +4,8 @@
 (:mod:`pipeline.lighting.merl`, as MERL's BRDFRead.cpp): with the half vector ``h``, ``θ_h``
 its angle to ``n``, and ``θ_d``, ``φ_d`` the angles of ``l`` in ``h``'s frame, entry
 ``φ_d + 180·θ_d + 16200·θ_h`` of bins ``⌊90·sqrt(θ_h/(π/2))⌋``, ``⌊90·θ_d/(π/2)⌋`` and
-``⌊180·(φ_d mod π)/π⌋``; 0 where ``n·l <= 0`` or ``n·v <= 0``. A table of ``C/π``
+``⌊180·φ_d/π⌋`` clamped to [0, 179] (φ_d from ``atan2`` in (−π, π], plus π where negative:
+φ_d = π is bin 179, as BRDFRead.cpp); 0 where ``n·l <= 0`` or ``n·v <= 0``. A table of ``C/π``
 renders as lambert with colour ``C``. No ambient term. On the GPU the table is a float
 texture (180 × 8100 texels, GL_RGB32F, read with ``texelFetch``: bit-exact float32 entries).
 
@@ -76,8 +77,9 @@ vec3 sp_brdf_lookup(vec3 n, vec3 l, vec3 v) {{
   vec3 fallback = cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0));
   y = length(y) > 1e-6 ? normalize(y) : normalize(fallback);
   vec3 x = cross(y, h);
-  float phi_d = atan(dot(l, y), dot(l, x));
-  if (phi_d < 0.0) phi_d += {math.pi!r};
+  float phi_d = atan(dot(l, y), dot(l, x));  // in (−π, π]: −π (from a −0 y) is π
+  if (phi_d <= -{math.pi!r}) phi_d = {math.pi!r};
+  else if (phi_d < 0.0) phi_d += {math.pi!r};
   int i_h = clamp(int(floor({merl.THETA_H}.0 * sqrt(theta_h / {math.pi / 2!r}))), 0, {merl.THETA_H - 1});
   int i_d = clamp(int(floor({merl.THETA_D}.0 * theta_d / {math.pi / 2!r})), 0, {merl.THETA_D - 1});
   int i_p = clamp(int(floor({merl.PHI_D}.0 * phi_d / {math.pi!r})), 0, {merl.PHI_D - 1});

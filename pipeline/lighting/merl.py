@@ -3,7 +3,8 @@
 A file holds three int32 dimensions ``90 90 180`` (θ_h, θ_d, φ_d bins), then
 ``3 × 1,458,000`` float64 values in R, G, B blocks, scaled by 1/1500, 1.15/1500 and 1.66/1500.
 Entry ``φ_d + 180·θ_d + 16200·θ_h`` with bins ``⌊90·sqrt(θ_h/(π/2))⌋``, ``⌊90·θ_d/(π/2)⌋``,
-``⌊180·(φ_d mod π)/π⌋``; negative entries (unmeasured) are 0. The difference angles are those
+``⌊180·φ_d/π⌋`` clamped to [0, 179], with φ_d from ``atan2`` in (−π, π] plus π where negative
+(so φ_d = π, in the plane of incidence, is bin 179, not 0); negative entries (unmeasured) are 0. The difference angles are those
 of ``l`` in the frame of the half vector ``h``: rotated by −φ_h about ``n``, then by −θ_h about
 the fixed binormal (FACTS.md), i.e. ``y = n × h / ‖n × h‖``, ``x = y × h``.
 """
@@ -91,7 +92,8 @@ def write(path: str | os.PathLike, table: np.ndarray) -> None:
 
 
 def half_diff_angles(n: np.ndarray, l: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``θ_h, θ_d, φ_d`` (φ_d in [0, π)) of unit ``(N, 3)`` directions; where ``h = n`` any binormal ⊥ n serves."""
+    """``θ_h, θ_d, φ_d`` (φ_d in [0, π], as BRDFRead.cpp folds it) of unit ``(N, 3)`` directions;
+    where ``h = n`` any binormal ⊥ n serves."""
     h = l + v
     h = h / np.linalg.norm(h, axis=1, keepdims=True)
     theta_h = np.arccos(np.clip(np.einsum("ij,ij->i", n, h), -1.0, 1.0))
@@ -101,15 +103,16 @@ def half_diff_angles(n: np.ndarray, l: np.ndarray, v: np.ndarray) -> tuple[np.nd
     fallback = np.cross(n, np.where(np.abs(n[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]]))
     y = np.where(length > 1e-12, y / np.maximum(length, 1e-300), fallback / np.linalg.norm(fallback, axis=1, keepdims=True))
     x = np.cross(y, h)
-    phi_d = np.mod(np.arctan2(np.einsum("ij,ij->i", l, y), np.einsum("ij,ij->i", l, x)), np.pi)
-    return theta_h, theta_d, phi_d
+    phi_d = np.arctan2(np.einsum("ij,ij->i", l, y), np.einsum("ij,ij->i", l, x))
+    # atan2 in (−π, π] (a −0 component gives −π: that is π), plus π where negative: [0, π]
+    return theta_h, theta_d, np.where(phi_d <= -np.pi, np.pi, np.where(phi_d < 0.0, phi_d + np.pi, phi_d))
 
 
 def bins(theta_h: np.ndarray, theta_d: np.ndarray, phi_d: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """BRDFRead.cpp's bin indices of the angles."""
     half = np.clip(np.floor(THETA_H * np.sqrt(np.maximum(theta_h, 0.0) / (np.pi / 2))), 0, THETA_H - 1).astype(int)
     diff = np.clip(np.floor(THETA_D * theta_d / (np.pi / 2)), 0, THETA_D - 1).astype(int)
-    phi = np.clip(np.floor(PHI_D * np.mod(phi_d, np.pi) / np.pi), 0, PHI_D - 1).astype(int)
+    phi = np.clip(np.floor(PHI_D * phi_d / np.pi), 0, PHI_D - 1).astype(int)  # φ_d = π: 179
     return half, diff, phi
 
 
