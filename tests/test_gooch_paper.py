@@ -177,3 +177,19 @@ def test_a_gooch_metal_cylinders_cap_facing_the_camera_is_one_tone(interpolation
     assert cap.sum() > 10000
     spread = img[cap].max(axis=0) - img[cap].min(axis=0)
     assert spread.max() <= 1, spread
+
+
+@pytest.mark.parametrize("interpolation", ["phong", "gouraud", "flat"])
+def test_axis_curvature_shows_the_mean_stripe_where_no_milling_direction_exists(interpolation):
+    """A sphere is all umbilics (k1 = k2, q = 0): its minimum-curvature direction is noise, so
+    axis: curvature fades to the mean stripe, one tone. Measured: spread 0 levels (before the
+    q weight: 168–221, camouflage blotches). Bound 1."""
+    from scipy import ndimage
+
+    material = {"model": "gooch_metal", "color": "lightsteelblue", "axis": "curvature"}
+    scene = spec(material, source={"primitive": "sphere", "radius": 1, "resolution": 64})
+    scene["objects"][0] |= {"interpolation": interpolation, "transform": {"rotate": [-35, 20, 0]}}
+    img = pipeline.load(scene).render().astype(int)
+    inside = ndimage.binary_erosion(img.max(axis=2) > 0, iterations=2)
+    assert inside.sum() > 10000
+    assert (img[inside].max(axis=0) - img[inside].min(axis=0)).max() <= 1

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
-from typing import ClassVar, Literal
+from typing import Callable, ClassVar, Literal
 
 import numpy as np
 
@@ -61,6 +61,9 @@ class TangentField:
     kind: Literal["vector", "u", "v", "curvature_max", "curvature_min"]
     vector: tuple[float, float, float] | None = None
     param: str = "tangent"
+    #: ``weight(point_data) -> (N,)``: a factor in [0, 1] the mesh's field is scaled by (its
+    #: length then says how well defined the direction is; the surface record's ``tw``).
+    weight: Callable | None = None
 
 
 @dataclass(frozen=True, eq=False)

@@ -10,7 +10,9 @@ does not read:
 - ``Cd``: the diffuse colour at the point (the material's colour today; per-point colours
   from data arrays go here too),
 - ``t``: the model's direction field at the point (unit, not orthogonalised: the model
-  decides what to do with its normal part).
+  decides what to do with its normal part),
+- ``tw``: the direction field's length there before normalising (a weight the field carries:
+  1 for a constant vector; gooch_metal's curvature field is scaled by how well defined it is).
 
 A light sample is ``sp_LightSample {l, E}``: the unit direction towards the light and the
 irradiance colour arriving (SPEC §4), twin of :class:`LightSample`.
@@ -22,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 #: Optional members of the surface record, by the name a model declares in ``needs``.
-OPTIONAL_MEMBERS = {"color": "vec3 Cd;", "tangent": "vec3 t;"}
+OPTIONAL_MEMBERS = {"color": "vec3 Cd;", "tangent": "vec3 t;", "tangent_weight": "float tw;"}
 
 
 def surface_struct_glsl(needs: frozenset[str]) -> str:
@@ -43,15 +45,16 @@ class Surface:
     v: np.ndarray  # (N, 3)
     Cd: np.ndarray | None = None  # (N, 3), when the model needs "color"
     t: np.ndarray | None = None  # (N, 3), when the model needs "tangent"
+    tw: np.ndarray | None = None  # (N, 1), when the model needs "tangent_weight"
 
     def flipped(self) -> Surface:
         """The same points seen from the other side (``n → −n``), for two-sided shading."""
-        return Surface(-self.n, self.p, self.v, self.Cd, self.t)
+        return Surface(-self.n, self.p, self.v, self.Cd, self.t, self.tw)
 
     def select(self, mask: np.ndarray) -> Surface:
         """The rows where ``mask`` is true."""
         pick = lambda a: None if a is None else a[mask]  # noqa: E731
-        return Surface(self.n[mask], self.p[mask], self.v[mask], pick(self.Cd), pick(self.t))
+        return Surface(self.n[mask], self.p[mask], self.v[mask], pick(self.Cd), pick(self.t), pick(self.tw))
 
 
 @dataclass

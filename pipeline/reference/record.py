@@ -27,7 +27,8 @@ def surface(obj: SceneObject, color_space: str, p: np.ndarray, n: np.ndarray, v:
         cd = map_scalars(obj.color_map, values, obj.scalar_range, color_space)
     elif "color" in needs:
         cd = np.broadcast_to(model.diffuse_color(params).values(color_space), p.shape).copy()
-    return Surface(n, p, v, Cd=cd, t=unit(t) if t is not None and "tangent" in needs else None)
+    tw = np.linalg.norm(t, axis=1, keepdims=True) if t is not None and "tangent_weight" in needs else None
+    return Surface(n, p, v, Cd=cd, t=unit(t) if t is not None and "tangent" in needs else None, tw=tw)
 
 
 def scalars_on_mesh(obj: SceneObject, p: np.ndarray) -> np.ndarray:

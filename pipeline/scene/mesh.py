@@ -156,5 +156,8 @@ def with_tangent_field(mesh: pv.PolyData, material: Material) -> pv.PolyData:
     if field.kind not in mesh.point_data:
         mesh = filters.curvature(mesh)
     out = mesh.copy(deep=False)
-    out.point_data["Tangent"] = np.asarray(mesh.point_data[field.kind], dtype=np.float32)
+    tangent = np.asarray(mesh.point_data[field.kind], dtype=np.float64)
+    if field.weight is not None:
+        tangent = tangent * field.weight(mesh.point_data)[:, None]
+    out.point_data["Tangent"] = tangent.astype(np.float32)
     return out

@@ -21,6 +21,7 @@ class StageCode:
         self.qualifier = _QUALIFIER[space]
         self.samplers = "".join(f"uniform sampler2D {t.name};\n" for t in unit.textures)
         self.color_line = "  s.Cd = sp_Cd;\n" if "color" in needs else ""
+        self.tangent_weight = "tangent_weight" in needs
         self.entry = "sp_shade"  # the function that shades the surface record
         self.decode = ""
         self.tangent_vector = None
@@ -57,6 +58,8 @@ class StageCode:
         code += f"  s.p = {p};\n  s.v = {v};\n" + self.color_line
         if t is not None:
             code += f"  s.t = sp_unit({t});\n"
+            if self.tangent_weight:  # the direction field's length, before normalising
+                code += f"  s.tw = length({t});\n"
         return code
 
     def _view(self, parallel_flag: str) -> str:
