@@ -151,7 +151,7 @@ def test_half_diff_angles_match_brdfread():
         th, td, pd = merl.half_diff_angles(Z, l[None], v[None])
         eh, ed, ep = _brdfread_half_diff(l, v)
         assert th[0] == pytest.approx(eh, abs=1e-9) and td[0] == pytest.approx(ed, abs=1e-9)
-        assert math.cos(2 * (pd[0] - ep)) == pytest.approx(1.0, abs=1e-9)  # equal modulo π
+        assert pd[0] == pytest.approx(ep + math.pi if ep < 0 else ep, abs=1e-9)  # BRDFRead's fold, not mod π
 
 
 def test_theta_d_dependent_table_is_looked_up_by_the_difference_angle():
@@ -165,7 +165,7 @@ def test_theta_d_dependent_table_is_looked_up_by_the_difference_angle():
         v = np.array([math.sin(to) * math.cos(pr), math.sin(to) * math.sin(pr), math.cos(to)])
         eh, ed, ep = _brdfread_half_diff(l, v)
         expected = [min(int(ed / (math.pi / 2) * 90), 89), min(int(math.sqrt(eh / (math.pi / 2)) * 90), 89),
-                    min(int((ep % math.pi) / math.pi * 180), 179)]
+                    min(int((ep + math.pi if ep < 0 else ep) / math.pi * 180), 179)]
         assert list(merl.lookup(table, Z, l[None], v[None])[0]) == expected
 
 
