@@ -81,7 +81,7 @@ def test_apply_material_takes_the_brightest_plotter_light_as_key():
     assert cool_share(kit) > 0.02
 
 
-def test_equally_bright_lights_take_the_first_and_every_light_off_is_dark():
+def test_equally_bright_lights_take_the_first():
     from pipeline.render.vtk_lights import brightest_first
 
     lights = pipeline.load(spec({"model": "lambert"}, [
