@@ -5,9 +5,12 @@ import os
 import pipeline
 
 SCENE = {"render": {"size": [64, 48]}, "objects": [{"source": {"primitive": "sphere", "resolution": 24}}]}
-#: A plotter left open costs about 7 MiB (measured), so this bound catches one leaked per
-#: render many times over, while the ~5 KB per render measured today passes.
-MAX_GROWTH_MIB = 5
+#: A plotter left open costs about 7 MiB (measured), so one leaked per render grows 700 MiB
+#: here. Measured 2026-12-17: ~5 KB per render (0.5 MiB over the 100), and in about one run
+#: of three a single step of 7 MiB early on, then flat (the allocator taking a new pool; the
+#: tree before that day's changes does the same). 20 MiB passes both and still catches a
+#: plotter leaked every third render.
+MAX_GROWTH_MIB = 20
 
 
 def rss_mib() -> float:
