@@ -67,7 +67,8 @@ def parser() -> argparse.ArgumentParser:
     r = sub.add_parser("render", help="render a pipeline file to a PNG, off-screen")
     r.add_argument("file", help="pipeline file (YAML or JSON)")
     r.add_argument("-o", "--output", help="PNG to write, '-' for stdout (default: render.output, else FILE's name with .png)")
-    r.add_argument("--force", action="store_true", help="replace an existing output file even if it is not a PNG")
+    r.add_argument("--force", action="store_true",
+                   help="replace an existing regular .png file that is not a PNG (never an input, a link to one, or a special file)")
     r.add_argument("--size", type=_size, help="WIDTHxHEIGHT, overrides render.size")
     r.add_argument("-v", "--verbose", action="store_true", help="also print what the filters did")
     v = sub.add_parser("validate", help="check a pipeline file and the meshes it names, without rendering")
@@ -101,7 +102,8 @@ def parser() -> argparse.ArgumentParser:
     lobe.add_argument("--csv", metavar="CSV", help="also write theta_out_deg,r,g,b (linear), one row per θo")
     lobe.add_argument("--step", type=_step, default=1.0, metavar="DEG", help="θo step of the plot and CSV; divides 90 (default 1)")
     lobe.add_argument("--log", action="store_true", help="polar plot's radius in decades (4 below the peak; zeros at the centre)")
-    lobe.add_argument("--force", action="store_true", help="replace existing .png outputs that are not PNGs")
+    lobe.add_argument("--force", action="store_true",
+                      help="replace existing regular .png and .csv outputs that hold something else (never an input or a special file)")
     return p
 
 
@@ -142,14 +144,17 @@ def _report_filters(scene) -> None:
 
 def _render(args) -> int:
     import pipeline
-    from pipeline.files.png import output_problem, png_bytes, write_png
+    from pipeline.files.outputs import output_problem
+    from pipeline.files.png import png_bytes, write_png
+    from pipeline.scene.inputs import loaded_inputs
 
     start = time.perf_counter()
     scene = pipeline.load(args.file)
     to_stdout = args.output == "-"
     out = None if to_stdout else _output_path(args, scene)
+    inputs = loaded_inputs(scene.loaded)
     if out is not None:
-        problem = output_problem(out, [Path(args.file)], args.force)
+        problem = output_problem(out, inputs, args.force)
         if problem:
             print(f"{_output_where(args, scene)}: {problem}", file=sys.stderr)
             return EXIT_INVALID
@@ -159,7 +164,7 @@ def _render(args) -> int:
             sys.stdout.buffer.write(png_bytes(image))
             sys.stdout.flush()
             return EXIT_OK
-        write_png(out, image)
+        write_png(out, image, inputs)
     except OSError as exc:
         print(f"{out or '-o -'}: cannot write the image: {exc}", file=sys.stderr)
         return EXIT_INVALID
@@ -189,32 +194,52 @@ def _schema(args) -> int:
 def _compare(args) -> int:
     from pipeline.analysis import compare, compare_spectral
     from pipeline.config import load_config
+    from pipeline.files.outputs import OutputError, make_folder, output_folder_problem, output_problem, write_bytes
+    from pipeline.scene.inputs import loaded_inputs
 
     loaded = load_config(args.file)
-    compare.variants_asked(loaded, args.interpolations, args.resolutions)  # an argument error before any work
+    asked = compare.variants_asked(loaded, args.interpolations, args.resolutions)  # an argument error before any work
+    problem = output_folder_problem(args.output)
+    if problem:
+        print(f"-o {args.output}: {problem}", file=sys.stderr)
+        return EXIT_INVALID
     folder = Path(args.output)
-    if folder.exists() and not folder.is_dir():
-        print(f"-o {args.output}: exists and is not a folder", file=sys.stderr)
+    spectra = compare_spectral.has_spectra(loaded)
+    names = [f"error_{compare.variant_name(*v).replace(' ', '_')}.png" for v in asked] + ["report.json"]
+    names += ["trade.png"] * (len(asked) > 1) + ["spectral.json", "error_rgb_vs_spectral.png"] * spectra
+    inputs = loaded_inputs(loaded)
+    for name in names:  # every output checked before any rendering
+        problem = output_problem(folder / name, inputs, suffix=Path(name).suffix, force_option=None, folder_made=True)
+        if problem:
+            print(f"-o {args.output}: {name}: {problem}", file=sys.stderr)
+            return EXIT_INVALID
+    try:
+        make_folder(args.output)
+    except OutputError as exc:
+        print(f"-o {args.output}: {exc}", file=sys.stderr)
         return EXIT_INVALID
     run = compare.compare_all(loaded, args.interpolations, args.resolutions)
-    folder.mkdir(parents=True, exist_ok=True)
     top = compare.error_scale(run.error_maps)
-    for variant, de_map in zip(run.variants, run.error_maps):
-        name = variant.name.replace(" ", "_")
-        compare.error_map_png(folder / f"error_{name}.png", de_map, f"{Path(args.file).name}: {variant.name}", top)
-    print(compare.table(run))
-    (folder / "report.json").write_text(compare.report_json(run))
-    written = ["report.json", "error_*.png"]
-    if len(run.variants) > 1:
-        compare.trade_plot_png(folder / "trade.png", run.variants)
-        written.append("trade.png")
-    if compare_spectral.has_spectra(loaded):
-        difference, de_map = compare_spectral.rgb_against_spectral(loaded)
-        print(difference.table())
-        (folder / "spectral.json").write_text(difference.json())
-        compare.error_map_png(folder / "error_rgb_vs_spectral.png", de_map,
-                              f"{Path(args.file).name}: RGB against {difference.bands} bands")
-        written += ["spectral.json", "error_rgb_vs_spectral.png"]
+    try:
+        for variant, de_map in zip(run.variants, run.error_maps):
+            name = variant.name.replace(" ", "_")
+            compare.error_map_png(folder / f"error_{name}.png", de_map, f"{Path(args.file).name}: {variant.name}", top, inputs)
+        print(compare.table(run))
+        write_bytes(folder / "report.json", compare.report_json(run).encode(), inputs)
+        written = ["report.json", "error_*.png"]
+        if len(run.variants) > 1:
+            compare.trade_plot_png(folder / "trade.png", run.variants, inputs)
+            written.append("trade.png")
+        if spectra:
+            difference, de_map = compare_spectral.rgb_against_spectral(loaded)
+            print(difference.table())
+            write_bytes(folder / "spectral.json", difference.json().encode(), inputs)
+            compare.error_map_png(folder / "error_rgb_vs_spectral.png", de_map,
+                                  f"{Path(args.file).name}: RGB against {difference.bands} bands", inputs=inputs)
+            written += ["spectral.json", "error_rgb_vs_spectral.png"]
+    except OSError as exc:
+        print(f"-o {args.output}: cannot write: {exc}", file=sys.stderr)
+        return EXIT_INVALID
     print(f"wrote {', '.join(written)} in {folder}")
     return EXIT_OK
 

@@ -268,13 +268,14 @@ NOT_REPLACED = "the output exists and is not a PNG; not replaced (use --force to
     (["-o", "{tmp}/missing/lobe.png"], "-o {tmp}/missing/lobe.png: the output folder {tmp}/missing does not exist"),
     (["-o", "{tmp}/notes.png"], "-o {tmp}/notes.png: " + NOT_REPLACED),
     (["-o", "{tmp}/text.png"], "-o {tmp}/text.png (its 3D lobe {tmp}/text_3d.png): " + NOT_REPLACED),
-    (["--csv", "{tmp}"], "--csv {tmp}: the output is a folder"),
-    (["--csv", "{scene}"], "--csv {scene}: the output is an input file; choose another name"),
+    (["--csv", "{tmp}/folder.csv"], "--csv {tmp}/folder.csv: the output is a folder"),
+    (["--csv", "{scene}"], "--csv {scene}: the output must be a .csv file, got 'scene.yaml'"),
     (["--csv", "{tmp}/lobe_3d.png"], "--csv {tmp}/lobe_3d.png: the output is one of the plots; choose another name"),
 ])
 def test_bad_input_is_exit_2_and_nothing_is_written(scene, tmp_path, capsys, extra, message):
     (tmp_path / "notes.png").write_text("my notes")
     (tmp_path / "text_3d.png").write_text("my notes")
+    (tmp_path / "folder.csv").mkdir()
     before = sorted(tmp_path.iterdir())
     args = [a.format(tmp=tmp_path, scene=scene) for a in extra]
     if "-o" not in args:

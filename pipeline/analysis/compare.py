@@ -12,6 +12,7 @@ mesh, so theirs is the shading's error on that mesh only.
 """
 from __future__ import annotations
 
+import io
 import json
 import time
 from dataclasses import asdict, dataclass
@@ -24,6 +25,7 @@ from vtkmodules.vtkRenderingCore import vtkActor2D
 
 from pipeline.config import LoadedConfig
 from pipeline.errors import PipelineError, Problem
+from pipeline.files.outputs import write_bytes
 from pipeline.render.gl_checks import gl_renderer
 from pipeline.render.window import window_pixels
 from pipeline.scene.scene import Scene, load
@@ -63,8 +65,13 @@ class Variant:
 
     @property
     def name(self) -> str:
-        parts = [self.interpolation or "file", f"res {self.resolution}" if self.resolution else ""]
-        return " ".join(p for p in parts if p)
+        return variant_name(self.interpolation, self.resolution)
+
+
+def variant_name(interpolation: str | None, resolution: int | None) -> str:
+    """A variant's name in the table and report (``phong res 16``); its error map is ``error_<name>.png``."""
+    parts = [interpolation or "file", f"res {resolution}" if resolution else ""]
+    return " ".join(p for p in parts if p)
 
 
 @dataclass
@@ -221,7 +228,7 @@ def error_scale(maps: list[np.ndarray]) -> float:
     return max([1.0] + tops)
 
 
-def error_map_png(path: Path, de_map: np.ndarray, title: str, top: float | None = None) -> None:
+def error_map_png(path: Path, de_map: np.ndarray, title: str, top: float | None = None, inputs=()) -> None:
     """A perceptual (magma) map of ΔE00 with a legend in ΔE units; grey where no object is. The
     scale tops at ``top`` (:func:`error_scale` of the run), by default this map's 95th
     percentile (at least 1): silhouette misfits of a coarse mesh would otherwise wash out the
@@ -239,11 +246,20 @@ def error_map_png(path: Path, de_map: np.ndarray, title: str, top: float | None 
     ax.set_title(title, fontsize=9)
     ax.set_axis_off()
     fig.colorbar(shown, ax=ax, label="ΔE00 (CIEDE2000)", fraction=0.05, extend="max")
-    fig.savefig(path, bbox_inches="tight")
+    _save(fig, path, inputs)
+
+
+def _save(fig, path: Path, inputs) -> None:
+    """A figure written as PNG under the output policy (atomically, never over an input)."""
+    import matplotlib.pyplot as plt
+
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", bbox_inches="tight")
     plt.close(fig)
+    write_bytes(path, buffer.getvalue(), inputs)
 
 
-def trade_plot_png(path: Path, variants: list[Variant]) -> None:
+def trade_plot_png(path: Path, variants: list[Variant], inputs=()) -> None:
     """Mean ΔE00 against steady frame time, one line per interpolation: the curve a user picks from."""
     import matplotlib
 
@@ -266,8 +282,7 @@ def trade_plot_png(path: Path, variants: list[Variant]) -> None:
         ax.set_yscale("log")
     ax.legend(title="interpolation (labels: resolution)")
     ax.grid(True, which="both", alpha=0.3)
-    fig.savefig(path, bbox_inches="tight")
-    plt.close(fig)
+    _save(fig, path, inputs)
 
 
 def table(run: Comparison) -> str:

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import io
 import math
-import os
 import sys
 from pathlib import Path
 
@@ -148,35 +147,26 @@ def _pick_object(loaded, name: str | None):
     return objects[matches[0]].material, labels[matches[0]]
 
 
-def _csv_problem(path: Path, inputs: list[Path], plots: list[Path]) -> str | None:
-    """Why the CSV must not be written at ``path`` (beside ``plots``), or None."""
-    target = Path(os.path.realpath(path))
-    if target.is_dir():
-        return "the output is a folder"
-    if any(i.exists() and target.exists() and i.samefile(target) for i in inputs):
-        return "the output is an input file; choose another name"
-    if any(Path(os.path.realpath(p)) == target for p in plots):
-        return "the output is one of the plots; choose another name"
-    if not target.parent.is_dir():
-        return f"the output folder {target.parent} does not exist"
-    return None
-
-
 def lobe_command(args) -> int:
     """``shadepipe lobe``: check every output, compute and draw everything, then write it all."""
     from pipeline.config import load_config
-    from pipeline.files.png import output_problem, png_bytes, write_bytes
+    from pipeline.files.outputs import is_input, output_problem, write_bytes
+    from pipeline.files.png import png_bytes
+    from pipeline.scene.inputs import loaded_inputs
 
     loaded = load_config(args.file)
     material, label = _pick_object(loaded, args.object)
     polar_path = Path(args.output)
     lobe3d_path = polar_path.with_name(polar_path.stem + "_3d.png")
-    inputs = [Path(args.file)]
+    inputs = loaded_inputs(loaded)
     problems = [(f"-o {args.output}", output_problem(polar_path, inputs, args.force))]
     if not problems[0][1]:
         problems.append((f"-o {args.output} (its 3D lobe {lobe3d_path})", output_problem(lobe3d_path, inputs, args.force)))
     if args.csv:
-        problems.append((f"--csv {args.csv}", _csv_problem(Path(args.csv), inputs, [polar_path, lobe3d_path])))
+        plots = "the output is one of the plots; choose another name"
+        csv_problem = plots if is_input(args.csv, [polar_path, lobe3d_path]) else \
+            output_problem(args.csv, inputs, args.force, suffix=".csv")
+        problems.append((f"--csv {args.csv}", csv_problem))
     for where, problem in problems:
         if problem:
             print(f"{where}: {problem}", file=sys.stderr)
@@ -190,7 +180,7 @@ def lobe_command(args) -> int:
         outputs[Path(args.csv)] = csv_text(theta, values).encode()
     try:
         for path, data in outputs.items():
-            write_bytes(path, data)
+            write_bytes(path, data, inputs)
     except OSError as exc:
         print(f"{path}: cannot write: {exc}", file=sys.stderr)
         return EXIT_INVALID

@@ -31,7 +31,9 @@ from pipeline.errors import (
     EXIT_OK,
     Problem,
 )
-from pipeline.files.png import read_png, write_bytes, write_png
+from pipeline.files.outputs import OutputError, make_folder, output_folder_problem, output_problem, write_bytes
+from pipeline.files.png import read_png, write_png
+from pipeline.scene.inputs import data_inputs, file_inputs
 
 
 class UsageError(ValueError):
@@ -49,14 +51,21 @@ class Job:
 
 def output_folder(text: str) -> Path:
     """The ``-o DIR`` folder, created if missing."""
-    folder = Path(text)
-    if folder.exists() and not folder.is_dir():
-        raise UsageError(f"-o {text}: exists and is not a folder")
     try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UsageError(f"-o {text}: cannot create the output folder: {exc.strerror}") from None
-    return folder
+        return make_folder(text)
+    except OutputError as exc:
+        raise UsageError(f"-o {text}: {exc}") from None
+
+
+def check_outputs(outputs: list[Path], inputs: list[Path], option: str) -> None:
+    """Every output a batch or sweep will write, checked before any rendering: one line for the first refused."""
+    problem = output_folder_problem(option)
+    if problem:
+        raise UsageError(f"-o {option}: {problem}")
+    for out in outputs:
+        problem = output_problem(out, inputs, force_option=None, folder_made=True)
+        if problem:
+            raise UsageError(f"-o {option}: {out.name}: {problem}")
 
 
 def file_jobs(files: list[str], folder: Path) -> list[Job]:
@@ -71,9 +80,9 @@ def file_jobs(files: list[str], folder: Path) -> list[Job]:
     return [Job(file, file, folder / f"{Path(file).stem}.png") for file in files]
 
 
-def run(jobs: list[Job], args: argparse.Namespace) -> list[Outcome]:
+def run(jobs: list[Job], args: argparse.Namespace, inputs: list[Path] = ()) -> list[Outcome]:
     """Render every job in worker processes (``args``: jobs, dask, size, shared_output, quiet),
-    writing each PNG as it arrives; the outcomes in job order."""
+    writing each PNG as it arrives (never over one of ``inputs``); the outcomes in job order."""
     shared = bool(args.shared_output)
     # Dask workers run elsewhere, in another folder: they get absolute paths
     tasks = [Task(os.path.abspath(job.spec) if args.dask and isinstance(job.spec, str) else job.spec, args.size,
@@ -87,7 +96,7 @@ def run(jobs: list[Job], args: argparse.Namespace) -> list[Outcome]:
             if outcome.png is not None:
                 out = jobs[index].output
                 try:
-                    write_bytes(out, outcome.png)
+                    write_bytes(out, outcome.png, inputs)
                     outcome = replace(outcome, png=None)
                 except OSError as exc:
                     outcome = replace(outcome, png=None, problems=(Problem(str(out), "", f"cannot write the image: {exc}"),))
@@ -148,8 +157,10 @@ def batch_command(args: argparse.Namespace) -> int:
     try:
         _check_options(args)
         jobs = file_jobs(args.files, Path(args.output))
+        inputs = [path for file in args.files for path in file_inputs(file)]
+        check_outputs([job.output for job in jobs], inputs, args.output)
         output_folder(args.output)
-        results = run(jobs, args)
+        results = run(jobs, args, inputs)
     except (UsageError, DaskAddressError) as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
@@ -166,9 +177,13 @@ def sweep_command(args: argparse.Namespace) -> int:
         _check_options(args)
         settings = [parse_setting(text) for text in args.set]
         grid = variants(args.file, settings)
-        folder = output_folder(args.output)
+        folder = Path(args.output)
         jobs = [Job(f"{v.name} {v.label}", v, folder / f"{v.name}.png") for v in grid]
-        results = run(jobs, args)
+        inputs = file_inputs(args.file) + [path for v in grid for path in data_inputs(v.data, v.base_dir)]
+        sheet = folder / "sheet.png"
+        check_outputs([job.output for job in jobs] + [sheet], inputs, args.output)
+        output_folder(args.output)
+        results = run(jobs, args, inputs)
     except (UsageError, SweepError, DaskAddressError) as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
@@ -179,9 +194,8 @@ def sweep_command(args: argparse.Namespace) -> int:
     cells = [(read_png(job.output) if r.ok else None, "\n".join(v.values + (() if r.ok else ("(failed)",))))
              for job, r, v in zip(jobs, results, grid)]
     columns = len(settings[-1].values) if len(settings) > 1 else min(len(cells), 6)
-    sheet = folder / "sheet.png"
     try:
-        write_png(sheet, contact_sheet(cells, columns))
+        write_png(sheet, contact_sheet(cells, columns), inputs)
     except OSError as exc:
         print(f"{sheet}: cannot write the contact sheet: {exc}", file=sys.stderr)
         return EXIT_INVALID

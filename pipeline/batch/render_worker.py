@@ -19,7 +19,8 @@ import pyvista as pv
 
 from pipeline.batch.sweep import Variant
 from pipeline.errors import PipelineError, Problem
-from pipeline.files.png import png_bytes, write_bytes
+from pipeline.files.outputs import write_bytes
+from pipeline.files.png import png_bytes
 from pipeline.scene.scene import Scene, load
 
 #: What can be rendered: a pipeline file, a mapping, or a sweep's variant of a file.

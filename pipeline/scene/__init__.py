@@ -6,6 +6,7 @@
 - :mod:`~pipeline.scene.camera`: the camera, fitted to the scene, and set on a plotter.
 - :mod:`~pipeline.scene.edges`: silhouette and crease line actors.
 - :mod:`~pipeline.scene.scene`: :class:`Scene` and :func:`load`.
+- :mod:`~pipeline.scene.inputs`: the files a scene reads, which no output may replace.
 
 May import: filters, pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.lights,
 pipeline.config, pipeline.render, pipeline.shaders.

@@ -4,6 +4,7 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -53,13 +54,32 @@ def resolve_mesh_path(src: schema.MeshFile, base_dir: Path) -> Path:
     """The mesh file a source names: relative to the pipeline file, or inside a package."""
     if src.package is None:
         return Path(os.path.realpath(base_dir / src.file))  # realpath: a symlink loop is reported when read
+    return package_file(src.package, src.file)
+
+
+#: A top-level package name: no dots (``a.b`` would import ``a`` to find ``b``).
+_PACKAGE_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+def package_file(package: str, file: str) -> Path:
+    """``file`` inside the installed top-level ``package``'s folder, found without importing
+    anything (:func:`importlib.util.find_spec` reads where a top-level package lies and runs
+    none of its code); raise :class:`SourceError` for a submodule, a module that is not a
+    package, or a file outside the package's folder."""
+    if not isinstance(package, str) or not _PACKAGE_NAME.fullmatch(package):
+        raise SourceError(f"package {short(package)} is not a top-level package name (like pyvista); "
+                          "submodules are not looked into (finding one imports its parents)")
     try:
-        spec = importlib.util.find_spec(src.package)
+        spec = importlib.util.find_spec(package)
     except (ImportError, ValueError):
         spec = None
     if spec is None or not spec.submodule_search_locations:
-        raise SourceError(f"package {short(src.package)} is not installed (or is not a package)")
-    return Path(next(iter(spec.submodule_search_locations))) / src.file
+        raise SourceError(f"package {short(package)} is not installed (or is not a package)")
+    folder = Path(os.path.realpath(next(iter(spec.submodule_search_locations))))
+    path = Path(os.path.realpath(folder / file))
+    if folder not in path.parents:
+        raise SourceError(f"{short(file)} is outside package {package}'s folder {folder}")
+    return path
 
 
 def read_mesh(path: Path) -> pv.DataSet:

@@ -1,0 +1,64 @@
+"""The files a scene reads, which no output may replace (issue 27): its pipeline file, the
+meshes its sources name (inside a package too) and its measured tables.
+
+Found from the file's data as written, validated or not, so a batch knows the inputs of a
+scene that will fail as well; what cannot be resolved is left out (nothing reads it either).
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+from pipeline.config.lines import load_yaml_with_lines
+from pipeline.config.load import LoadedConfig
+from pipeline.files.checks import MAX_PIPELINE_FILE_BYTES, read_bounded
+from pipeline.scene.sources import SourceError, package_file
+
+
+def data_inputs(data: Any, base_dir: Path) -> list[Path]:
+    """Mesh files (``objects[i].source.file``, with its ``package``) and tables
+    (``objects[i].material.file``) named in a pipeline file's ``data``, resolved."""
+    found: list[Path] = []
+    objects = data.get("objects") if isinstance(data, dict) else None
+    for obj in objects if isinstance(objects, list) else []:
+        if not isinstance(obj, dict):
+            continue
+        source, material = obj.get("source"), obj.get("material")
+        if isinstance(source, dict) and isinstance(source.get("file"), str):
+            package = source.get("package")
+            try:
+                found.append(package_file(package, source["file"]) if isinstance(package, str)
+                             else Path(os.path.abspath(base_dir / source["file"])))
+            except (SourceError, ValueError, OSError):
+                pass
+        if isinstance(material, dict) and isinstance(material.get("file"), str):
+            found.append(Path(os.path.abspath(base_dir / material["file"])))
+    return found
+
+
+def file_inputs(file: str | os.PathLike) -> list[Path]:
+    """A pipeline file and the files it names (as far as it can be read)."""
+    path = Path(file)
+    try:
+        data, _ = load_yaml_with_lines(read_bounded(path, MAX_PIPELINE_FILE_BYTES, "pipeline file").decode("utf-8"))
+    except Exception:  # unreadable, not YAML, refused: such a file names nothing we could protect
+        data = None
+    return [path] + data_inputs(data, Path(os.path.abspath(path)).parent)
+
+
+def loaded_inputs(loaded: LoadedConfig) -> list[Path]:
+    """The inputs of a validated pipeline file: the file itself and what it names."""
+    own = [Path(loaded.source)] if loaded.source != "<dict>" else []
+    found = list(own)
+    for obj in loaded.config.objects:
+        file, package = getattr(obj.source, "file", None), getattr(obj.source, "package", None)
+        if file is not None:
+            try:
+                found.append(package_file(package, file) if package else Path(os.path.abspath(loaded.base_dir / file)))
+            except SourceError:
+                pass
+        table = getattr(obj.material, "file", None)
+        if isinstance(table, str):
+            found.append(Path(os.path.abspath(loaded.base_dir / table)))
+    return found

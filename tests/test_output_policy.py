@@ -1,0 +1,231 @@
+"""One output policy for every verb (issue 27): no output replaces an input of the scene (by
+path, through a link, by inode), a special file, or a file of another kind; each refusal is
+one line, exit 2, before anything renders, and leaves every file as it was."""
+from __future__ import annotations
+
+import os
+import stat
+
+import pytest
+import pyvista as pv
+
+from pipeline.cli import main
+from pipeline.files.outputs import OutputError, write_bytes
+from pipeline.lighting import merl
+from tests._brdfs import lambert_table
+from tests.conftest import run_cli
+
+SCENE = "render: {size: [40, 30]}\nobjects:\n  - source: {primitive: sphere, resolution: 8}\n"
+MESH_SCENE = "render: {size: [40, 30]}\nobjects:\n  - source: {file: m.vtp}\n"
+MERL_SCENE = "render: {size: [40, 30]}\nobjects:\n  - source: {primitive: sphere, resolution: 8}\n" \
+             "    material: {model: measured, file: b.binary}\n"
+
+
+def snapshot(*paths):
+    """What a user would check: each path's inode, kind and bytes (or its link target)."""
+    out = {}
+    for p in paths:
+        st = os.lstat(p)
+        content = os.readlink(p) if stat.S_ISLNK(st.st_mode) else (p.read_bytes() if stat.S_ISREG(st.st_mode) else None)
+        out[str(p)] = (st.st_ino, stat.S_IFMT(st.st_mode), content)
+    return out
+
+
+def refused(capsys, argv, line, *untouched):
+    before = snapshot(*untouched)
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err == line + "\n"
+    assert snapshot(*untouched) == before
+
+
+@pytest.fixture(scope="module")
+def merl_table(tmp_path_factory):
+    path = tmp_path_factory.mktemp("merl") / "b.binary"
+    merl.write(path, lambert_table([0.8, 0.5, 0.2]))
+    return path
+
+
+@pytest.fixture
+def merl_scene(tmp_path, merl_table):
+    os.link(merl_table, tmp_path / "b.binary")  # a hard link: no copy of 35 MB per test
+    (tmp_path / "scene.yaml").write_text(MERL_SCENE)
+    return tmp_path / "scene.yaml"
+
+
+# -- lobe --csv ---------------------------------------------------------------------------
+
+def test_lobe_csv_never_replaces_the_merl_table(merl_scene, tmp_path, capsys):
+    table = tmp_path / "b.binary"
+    os.symlink(table, tmp_path / "table.csv")
+    for csv in (table, tmp_path / "table.csv"):
+        line = (f"--csv {csv}: the output must be a .csv file, got 'b.binary'" if csv == table
+                else f"--csv {csv}: the output is an input file; choose another name")
+        refused(capsys, ["lobe", str(merl_scene), "-o", str(tmp_path / "l.png"), "--csv", str(csv), "--force"], line,
+                table, tmp_path / "table.csv")
+    assert not (tmp_path / "l.png").exists()
+
+
+def test_lobe_csv_never_replaces_a_fifo_or_a_device(tmp_path, capsys):
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    os.mkfifo(tmp_path / "pipe.csv")
+    specials = [tmp_path / "pipe.csv"]
+    if os.geteuid() == 0:  # a copy of /dev/full's node: the real one must not be put at risk
+        os.mknod(tmp_path / "full.csv", 0o666 | stat.S_IFCHR, os.makedev(1, 7))
+        specials.append(tmp_path / "full.csv")
+    for special in specials:
+        line = f"--csv {special}: the output exists and is not a regular file (a device, FIFO or socket); never replaced"
+        refused(capsys, ["lobe", str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "l.png"), "--csv", str(special),
+                         "--force"], line, special)
+
+
+def test_lobe_csv_replaces_its_own_csv_and_other_files_only_with_force(tmp_path, capsys):
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    notes = tmp_path / "notes.csv"
+    notes.write_text("a,b\n1,2\n")
+    line = f"--csv {notes}: the output exists and is not the lobe's CSV; not replaced (use --force to replace it)"
+    refused(capsys, ["lobe", str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "l.png"), "--csv", str(notes)], line, notes)
+    args = ["lobe", str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "l.png"), "--csv", str(notes), "--step", "45"]
+    assert main(args + ["--force"]) == 0 and notes.read_text().startswith("theta_out_deg,")
+    assert main(args) == 0  # its own CSV again: replaced without --force
+    capsys.readouterr()
+
+
+# -- batch and sweep ------------------------------------------------------------------------
+
+def test_batch_never_writes_over_a_pipeline_file_named_like_its_output(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "s.png").write_text(SCENE)
+    refused(capsys, ["batch", "s.png", "-o", "."], "-o .: s.png: the output is an input file; choose another name",
+            tmp_path / "s.png")
+
+
+def test_batch_never_writes_through_a_link_to_an_input(tmp_path, capsys):
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    (tmp_path / "out").mkdir()
+    os.symlink("../scene.yaml", tmp_path / "out" / "scene.png")
+    out = tmp_path / "out"
+    refused(capsys, ["batch", str(tmp_path / "scene.yaml"), "-o", str(out)],
+            f"-o {out}: scene.png: the output is an input file; choose another name",
+            tmp_path / "scene.yaml", out / "scene.png")
+
+
+def test_batch_checks_every_output_against_every_scenes_meshes_before_rendering(tmp_path, capsys):
+    pv.Sphere(theta_resolution=8, phi_resolution=8).save(tmp_path / "m.vtp")
+    (tmp_path / "a.yaml").write_text(SCENE)
+    (tmp_path / "b.yaml").write_text(MESH_SCENE)
+    out = tmp_path / "out"
+    out.mkdir()
+    os.link(tmp_path / "m.vtp", out / "a.png")  # a's output is a hard link of b's mesh
+    refused(capsys, ["batch", str(tmp_path / "a.yaml"), str(tmp_path / "b.yaml"), "-o", str(out)],
+            f"-o {out}: a.png: the output is an input file; choose another name", tmp_path / "m.vtp")
+    assert sorted(p.name for p in out.iterdir()) == ["a.png"]  # b, which would render, did not
+
+
+def test_batch_never_replaces_a_file_that_is_not_a_png(tmp_path, capsys):
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "scene.png").write_text("my notes")
+    out = tmp_path / "out"
+    refused(capsys, ["batch", str(tmp_path / "scene.yaml"), "-o", str(out)],
+            f"-o {out}: scene.png: the output exists and is not a PNG; not replaced (remove it or choose another name)",
+            out / "scene.png")
+
+
+def test_sweep_checks_the_sheet_and_every_variant(tmp_path, capsys):
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    out = tmp_path / "out"
+    out.mkdir()
+    argv = ["sweep", str(tmp_path / "scene.yaml"), "--set", "objects[0].source.radius=1,2", "-o", str(out)]
+    os.symlink(tmp_path / "scene.yaml", out / "sheet.png")
+    refused(capsys, argv, f"-o {out}: sheet.png: the output is an input file; choose another name",
+            tmp_path / "scene.yaml", out / "sheet.png")
+    os.unlink(out / "sheet.png")
+    os.mkfifo(out / "scene-1.png")
+    refused(capsys, argv, f"-o {out}: scene-1.png: the output exists and is not a regular file (a device, FIFO or socket); "
+            "never replaced", out / "scene-1.png")
+    assert sorted(p.name for p in out.iterdir()) == ["scene-1.png"]
+
+
+def test_sweep_protects_a_mesh_that_only_a_variant_names(tmp_path, capsys):
+    pv.Sphere(theta_resolution=8, phi_resolution=8).save(tmp_path / "m.vtp")
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    out = tmp_path / "out"
+    out.mkdir()
+    os.symlink(tmp_path / "m.vtp", out / "scene-0.png")
+    refused(capsys, ["sweep", str(tmp_path / "scene.yaml"), "--set", "objects[0].source={file: m.vtp}", "-o", str(out)],
+            f"-o {out}: scene-0.png: the output is an input file; choose another name", tmp_path / "m.vtp")
+
+
+# -- compare -o -----------------------------------------------------------------------------
+
+def test_compare_never_replaces_the_scene_through_report_json(tmp_path, capsys):
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    out = tmp_path / "out"
+    out.mkdir()
+    os.symlink(tmp_path / "scene.yaml", out / "report.json")
+    refused(capsys, ["compare", str(tmp_path / "scene.yaml"), "-o", str(out)],
+            f"-o {out}: report.json: the output is an input file; choose another name", tmp_path / "scene.yaml")
+    os.unlink(out / "report.json")
+    (out / "report.json").write_text(SCENE)  # a scene named report.json
+    refused(capsys, ["compare", str(out / "report.json"), "-o", str(out)],
+            f"-o {out}: report.json: the output is an input file; choose another name", out / "report.json")
+
+
+def test_compare_never_blocks_on_a_fifo_named_report_json(tmp_path):
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    os.mkfifo(tmp_path / "report.json")
+    result = run_cli("compare", tmp_path / "scene.yaml", "-o", tmp_path)  # run_cli times out: a hang fails
+    assert result.returncode == 2
+    assert result.stderr == f"-o {tmp_path}: report.json: the output exists and is not a regular file " \
+                            "(a device, FIFO or socket); never replaced\n"
+    assert stat.S_ISFIFO(os.lstat(tmp_path / "report.json").st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["report.json", "scene.yaml"]
+
+
+# -- render --force -------------------------------------------------------------------------
+
+def test_render_force_never_writes_through_a_link_onto_a_mesh_or_table(tmp_path, capsys, merl_table):
+    pv.Sphere(theta_resolution=8, phi_resolution=8).save(tmp_path / "m.vtp")
+    (tmp_path / "scene.yaml").write_text(MESH_SCENE)
+    os.symlink("m.vtp", tmp_path / "m.png")
+    refused(capsys, ["render", str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "m.png"), "--force"],
+            f"-o {tmp_path / 'm.png'}: the output is an input file; choose another name", tmp_path / "m.vtp")
+    os.link(tmp_path / "m.vtp", tmp_path / "hard.png")
+    refused(capsys, ["render", str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "hard.png"), "--force"],
+            f"-o {tmp_path / 'hard.png'}: the output is an input file; choose another name", tmp_path / "m.vtp")
+    (tmp_path / "merl.yaml").write_text(MERL_SCENE.replace("b.binary", str(merl_table)))
+    os.symlink(merl_table, tmp_path / "b.png")
+    refused(capsys, ["render", str(tmp_path / "merl.yaml"), "-o", str(tmp_path / "b.png"), "--force"],
+            f"-o {tmp_path / 'b.png'}: the output is an input file; choose another name", merl_table)
+
+
+def test_a_write_never_replaces_a_special_file_or_an_input(tmp_path):
+    os.mkfifo(tmp_path / "pipe.png")
+    with pytest.raises(OutputError, match="not a regular file"):
+        write_bytes(tmp_path / "pipe.png", b"x")
+    (tmp_path / "in.yaml").write_text(SCENE)
+    os.symlink("in.yaml", tmp_path / "link.png")
+    with pytest.raises(OutputError, match="is an input file"):
+        write_bytes(tmp_path / "link.png", b"x", [tmp_path / "in.yaml"])
+    assert (tmp_path / "in.yaml").read_text() == SCENE
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["in.yaml", "link.png", "pipe.png"]
+
+
+# -- package: -------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("package, file, message", [
+    ("this", "x.ply", "package 'this' is not installed (or is not a package)"),
+    ("this.zen", "x.ply", "package 'this.zen' is not a top-level package name (like pyvista); "
+                          "submodules are not looked into (finding one imports its parents)"),
+    ("pyvista", "../../../etc/passwd.ply", "'../../../etc/passwd.ply' is outside package pyvista's folder {folder}"),
+])
+def test_package_finds_files_without_importing_anything(tmp_path, package, file, message):
+    import importlib.util
+
+    folder = os.path.realpath(next(iter(importlib.util.find_spec("pyvista").submodule_search_locations)))
+    path = tmp_path / "scene.yaml"
+    path.write_text(f"objects:\n  - source: {{file: {file!r}, package: {package}}}\n")
+    result = run_cli("validate", path)
+    assert result.returncode == 2 and result.stdout == ""  # no Zen of Python
+    assert result.stderr == f"{path}:2 objects[0].source: {message.format(folder=folder)}\n"
