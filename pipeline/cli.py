@@ -6,8 +6,10 @@ expected), 1 internal error, 130 interrupted.
 from __future__ import annotations
 
 import argparse
+import errno
 import gc
 import json
+import os
 import re
 import sys
 import time
@@ -159,14 +161,14 @@ def _render(args) -> int:
             print(f"{_output_where(args, scene)}: {problem}", file=sys.stderr)
             return EXIT_INVALID
     image = scene.render(args.size)
-    try:
-        if to_stdout:
+    if to_stdout:  # a full or closed stdout is main's to report
+        if sys.stdout is not None:
             sys.stdout.buffer.write(png_bytes(image))
-            sys.stdout.flush()
-            return EXIT_OK
+        return EXIT_OK
+    try:
         write_png(out, image, inputs)
     except OSError as exc:
-        print(f"{out or '-o -'}: cannot write the image: {exc}", file=sys.stderr)
+        print(f"{out}: cannot write the image: {exc}", file=sys.stderr)
         return EXIT_INVALID
     if args.verbose:
         _report_filters(scene)
@@ -262,14 +264,35 @@ def _lobe(args) -> int:
     return lobe_command(args)
 
 
+def _stdout_gone() -> None:
+    """Point the process's stdout at /dev/null, so that nothing fails again as Python exits."""
+    if sys.stdout is sys.__stdout__ and sys.stdout is not None:
+        try:
+            null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, sys.stdout.fileno())
+            os.close(null)
+        except (OSError, ValueError):
+            pass
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run one command; its exit status. ``argv`` None means the process's own arguments."""
     args = parser().parse_args(argv)
     import pipeline  # sets up the off-screen window before VTK loads
 
     try:
-        return {"render": _render, "validate": _validate, "schema": _schema, "compare": _compare, "batch": _batch,
-                "sweep": _sweep, "lobe": _lobe}[args.command](args)
+        status = {"render": _render, "validate": _validate, "schema": _schema, "compare": _compare, "batch": _batch,
+                  "sweep": _sweep, "lobe": _lobe}[args.command](args)
+        if sys.stdout is not None:
+            sys.stdout.flush()  # a full or closed stdout fails here, not at exit
+        return status
+    except OSError as exc:
+        if exc.filename is not None or exc.errno not in (errno.EPIPE, errno.ENOSPC, errno.EIO, errno.EFBIG, errno.EDQUOT):
+            raise
+        _stdout_gone()
+        if exc.errno != errno.EPIPE:  # a closed pipe (`| head -c1`) is what the reader wanted: quietly
+            print(f"stdout: cannot write: {exc.strerror}", file=sys.stderr)
+        return EXIT_INVALID
     except pipeline.PipelineError as exc:
         for problem in exc.problems:
             print(problem, file=sys.stderr)

@@ -20,9 +20,13 @@ class DaskAddressError(ValueError):
 
 
 def check_address(text: str) -> str:
-    """``local:N`` or ``tcp://HOST:PORT`` (or ``tls://``), else :class:`DaskAddressError`."""
-    if _LOCAL.fullmatch(text) or re.fullmatch(r"(tcp|tls)://[^\s/:]+:\d+", text):
+    """``local:N`` or ``tcp://HOST:PORT``, else :class:`DaskAddressError` (``tls://`` needs
+    certificates shadepipe has no options for)."""
+    if _LOCAL.fullmatch(text) or re.fullmatch(r"tcp://[^\s/:]+:\d+", text):
         return text
+    if text.startswith("tls://"):
+        raise DaskAddressError(f"--dask {text}: tls:// needs TLS certificates, which shadepipe takes no options for; "
+                               "use tcp://HOST:PORT (e.g. through an SSH tunnel)")
     raise DaskAddressError(f"--dask {text}: expected local:N (N worker processes here) or tcp://HOST:PORT (a running scheduler)")
 
 

@@ -72,6 +72,10 @@ def parse_setting(text: str) -> Setting:
         raise SweepError(f"--set {text}: the values are not a YAML list: {getattr(exc, 'problem', None) or exc}") from None
     if not values:
         raise SweepError(f"--set {text}: no values given")
+    try:
+        json.dumps(values)
+    except ValueError:  # json refuses what refers to itself, as YAML's `&a [*a]` does
+        raise SweepError(f"--set {text}: a value contains itself (a YAML alias inside its own anchor)") from None
     return Setting(text, path, tuple(values))
 
 

@@ -155,6 +155,13 @@ class MeshFile(StrictModel):
         None, description="read `file` from inside this installed Python package (e.g. pyvista)"
     )
 
+    @field_validator("file")
+    @classmethod
+    def _nameable(cls, value: str) -> str:
+        if "\0" in value:
+            raise ValueError("the file name contains a NUL byte")
+        return value
+
 
 #: Tags of the ``source`` union: the primitives' names and ``file``.
 SOURCE_TAGS = ("sphere", "cube", "cylinder", "cone", "torus", "plane", "file")

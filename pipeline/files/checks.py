@@ -44,6 +44,8 @@ def regular_file_size(path: Path, what: str = "file") -> int:
         raise FileMissing(f"{what} not found") from None
     except OSError as exc:  # ELOOP (a symlink loop), EACCES, ENAMETOOLONG, ...
         raise FileCheckError(f"cannot open the {what}: {exc.strerror or exc}") from None
+    except ValueError:  # the OS cannot even be asked
+        raise FileCheckError(f"the {what}'s name contains a NUL byte") from None
     if stat.S_ISDIR(st.st_mode):
         raise FileCheckError(f"the {what} is a directory")
     if not stat.S_ISREG(st.st_mode):
@@ -137,6 +139,9 @@ def _ply_header(lines: list[str]) -> tuple[str, list[tuple[str, int, list[tuple]
             elements[-1][2].append((words[2], _PLY_TYPES[words[1]]))
         elif (words[0] == "property" and elements and len(words) == 5 and words[1] == "list"
               and words[2] in _PLY_TYPES and words[3] in _PLY_TYPES):
+            if _PLY_TYPES[words[2]][0] == "f":
+                raise FileCheckError(f"PLY header line {number}: a list's count must be an integer type "
+                                     f"(uchar, int, ...), got {words[2]}")
             elements[-1][2].append((words[4], _PLY_TYPES[words[2]], _PLY_TYPES[words[3]]))
         else:
             raise FileCheckError(f"PLY header line {number} is not understood: {line[:80]!r}")
@@ -237,6 +242,8 @@ def _walk_binary_lists(body: bytes, at: int, name: str, count: int, props, n_ver
             if offset + np.dtype(prop[1]).itemsize > len(body):
                 raise FileCheckError(f"the PLY file ends inside its {name} records (truncated)")
             lengths.append(int(np.frombuffer(body, order + prop[1], 1, offset)[0]))
+            if not 0 <= lengths[-1] <= len(body):  # a count of 2³¹ and more cannot be in the file
+                raise FileCheckError(f"the PLY file ends inside its {name} records (a list of {lengths[-1]} items)")
             offset += np.dtype(prop[1]).itemsize + lengths[-1] * np.dtype(prop[2]).itemsize
         else:
             offset += np.dtype(prop[1]).itemsize

@@ -51,6 +51,8 @@ class MeasuredParams(StrictModel):
     def _readable(cls, value: str | None, info: ValidationInfo) -> str | None:
         if value is None:
             return None
+        if "\0" in value:
+            raise ValueError("the file name contains a NUL byte")
         base = (info.context or {}).get("base_dir") or Path.cwd()
         path = Path(os.path.abspath(Path(base) / value))  # not resolve(): a symlink loop raises there
         merl.read(path)  # MerlError (a ValueError) names the file and what is wrong with it

@@ -10,6 +10,7 @@ reference.
 """
 from __future__ import annotations
 
+import re
 from typing import Annotated, Literal, Union
 
 import numpy as np
@@ -44,6 +45,11 @@ class ColorMap(StrictModel):
             pv.LookupTable(value, n_values=2)
         except (ValueError, KeyError) as exc:
             raise ValueError(f"unknown colormap {value!r} (matplotlib's names, e.g. viridis, coolwarm)") from exc
+        except ImportError as exc:  # PyVista's cmocean and colorcet colormaps need their package
+            found = re.search(r"`([A-Za-z0-9_.-]+)`", str(exc))
+            package = exc.name or (found[1] if found else "its package")
+            raise ValueError(f"colormap {value!r} needs the package {package}, which is not installed "
+                             f"(pip install {package})") from None
         return value
 
     @field_validator("range")

@@ -156,7 +156,7 @@ def _parse_mapping(value: dict) -> Color:
             raise ValueError(f"temperature must be a number of kelvin, got {short(arg)}")
         lo, hi = TEMPERATURE_RANGE
         if not lo <= arg <= hi:
-            raise ValueError(f"temperature must be between {lo:g} and {hi:g} K, got {arg:g}")
+            raise ValueError(f"temperature must be between {lo:g} and {hi:g} K, got {short(arg)}")
         return replace(Color.from_temperature(arg), spec={"temperature": arg})
     if key == "reflectance":
         return replace(Color.from_spectrum(_reflectance(arg)), spec={"reflectance": arg})
