@@ -15,7 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK
+from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK, short
 
 
 def _names(text: str) -> list[str]:
@@ -25,13 +25,32 @@ def _names(text: str) -> list[str]:
     return names
 
 
+#: Largest ``compare --resolutions``: one variant of a sphere at 256, 1024, 2048 took 3.3, 7.8,
+#: 24 s here (120×90, llvmpipe), and each --resolutions value is one more variant.
+MAX_COMPARE_RESOLUTION = 1024
+#: ``batch`` and ``sweep``'s default time limit of one scene, seconds: the largest scenes a file may
+#: hold (10,000 objects, 128 lights) take under a minute here.
+SCENE_TIMEOUT_S = 300.0
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not 0 < value <= 86400:
+        raise argparse.ArgumentTypeError(f"expected seconds in (0, 86400], got {short(text)}")
+    return value
+
+
 def _counts(text: str) -> list[int]:
     try:
         counts = [int(t) for t in text.split(",") if t.strip()]
     except ValueError:
         counts = []
-    if not counts or any(not 3 <= c <= 4096 for c in counts):
-        raise argparse.ArgumentTypeError(f"expected a comma-separated list of resolutions 3..4096, e.g. 8,16,32; got {text!r}")
+    if not counts or len(set(counts)) > 16 or any(not 3 <= c <= MAX_COMPARE_RESOLUTION for c in counts):
+        raise argparse.ArgumentTypeError(f"expected a comma-separated list of at most 16 resolutions 3..{MAX_COMPARE_RESOLUTION}, "
+                                         f"e.g. 8,16,32; got {short(text)}")
     return counts
 
 
@@ -116,6 +135,9 @@ def _many_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--dask", metavar="local:N|tcp://HOST:PORT", help="render on Dask: N local worker processes, or a running scheduler")
     p.add_argument("--shared-output", action="store_true", help="with --dask: workers write into DIR themselves (a folder they all see)")
     p.add_argument("--size", type=_size, help="WIDTHxHEIGHT, overrides render.size")
+    p.add_argument("--timeout", type=_seconds, default=SCENE_TIMEOUT_S, metavar="S",
+                   help=f"seconds one scene may take before its worker is stopped and the scene reported "
+                   f"(default {SCENE_TIMEOUT_S:g}; not with --dask)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
 
 

@@ -92,7 +92,7 @@ def run(jobs: list[Job], args: argparse.Namespace, inputs: list[Path] = ()) -> l
     written = 0
     with tqdm(total=len(jobs), file=sys.stderr, unit="scene", disable=quiet, leave=False) as bar, \
             _interrupt_reported(lambda: written, len(jobs)):
-        for index, outcome in outcomes(tasks, args.jobs, args.dask, isolated=True):
+        for index, outcome in outcomes(tasks, args.jobs, args.dask, isolated=True, timeout=getattr(args, "timeout", None)):
             if outcome.png is not None:
                 out = jobs[index].output
                 try:

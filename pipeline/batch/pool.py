@@ -8,6 +8,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import time
 from collections import deque
 from multiprocessing.connection import Connection, wait
 from typing import Iterable, Iterator
@@ -15,20 +16,22 @@ from typing import Iterable, Iterator
 import numpy as np
 
 from pipeline.batch.render_worker import Outcome, RenderError, Spec, Task, run_task
-from pipeline.errors import PipelineError
+from pipeline.errors import PipelineError, Problem
 
 
-def outcomes(tasks: list[Task], jobs: int = 1, dask=None, isolated: bool = False) -> Iterator[tuple[int, Outcome]]:
+def outcomes(tasks: list[Task], jobs: int = 1, dask=None, isolated: bool = False,
+             timeout: float | None = None) -> Iterator[tuple[int, Outcome]]:
     """``(index, outcome)`` for every task as it finishes: on ``dask`` (``"local:N"``,
     ``"tcp://HOST:PORT"`` or a ``distributed.Client``), else in ``jobs`` worker processes,
     else (``jobs=1``, not ``isolated``) here, in order. ``isolated``: worker processes even for
-    one job, so a crash fails one scene, not the caller."""
+    one job, so a crash fails one scene, not the caller. ``timeout``: seconds a worker process
+    may spend on one scene before it is killed and the scene reported (worker processes only)."""
     if dask is not None:
         from pipeline.batch.dask_pool import dask_outcomes
 
         yield from dask_outcomes(tasks, dask)
     elif isolated or (jobs > 1 and len(tasks) > 1):
-        yield from local_outcomes(tasks, jobs)
+        yield from local_outcomes(tasks, jobs, timeout)
     else:
         for index, task in enumerate(tasks):
             yield index, run_task(task)
@@ -63,6 +66,10 @@ def serve(read_fd: int, write_fd: int) -> None:
         if item is None:
             return
         index, task = item
+        try:
+            outbox.send(("started", index))  # the scene's clock starts now, after this process's imports
+        except BrokenPipeError:
+            return
         outcome = run_task(task)
         try:
             outbox.send((index, outcome))
@@ -91,9 +98,11 @@ class _Worker:
         self.tasks = Connection(task_w, readable=False)
         self.done = Connection(done_r, writable=False)
         self.index = -1
+        self.deadline = float("inf")
 
     def give(self, index: int, task: Task) -> None:
         self.index = index
+        self.deadline = float("inf")  # until the worker says it started
         self.tasks.send((index, task))
 
     def died(self) -> str:
@@ -120,9 +129,18 @@ class _Worker:
         self.done.close()
 
 
-def local_outcomes(tasks: list[Task], jobs: int) -> Iterator[tuple[int, Outcome]]:
+def _timed_out(task: Task, timeout: float) -> Problem:
+    """The one line of a scene stopped at the time limit."""
+    spec = task.spec
+    source = str(spec) if isinstance(spec, (str, os.PathLike)) else getattr(spec, "source", "<dict>")
+    name = f" (variant {spec.name})" if hasattr(spec, "name") and not isinstance(spec, (str, os.PathLike)) else ""
+    return Problem(source, "", f"stopped after {timeout:g} s{name}, the time limit of one scene (--timeout)")
+
+
+def local_outcomes(tasks: list[Task], jobs: int, timeout: float | None = None) -> Iterator[tuple[int, Outcome]]:
     """Tasks on ``jobs`` worker processes, one task at a time each. A worker that dies (a crash
-    in a reader or the driver) fails only the task it held and is replaced."""
+    in a reader or the driver) or spends more than ``timeout`` seconds on one scene fails only
+    the task it held and is replaced."""
     pending = deque(enumerate(tasks))
     busy: dict[Connection, _Worker] = {}
 
@@ -138,13 +156,25 @@ def local_outcomes(tasks: list[Task], jobs: int) -> Iterator[tuple[int, Outcome]
         for _ in range(min(jobs, len(tasks))):
             give_next()
         while busy:
-            for conn in wait(list(busy)):
+            now = time.monotonic()
+            first = min(w.deadline for w in busy.values())
+            ready = wait(list(busy), timeout=None if first == float("inf") else max(first - now, 0.0))
+            for worker in [w for w in busy.values() if w.deadline <= time.monotonic()] if not ready else []:
+                del busy[worker.done]
+                worker.stop(kill=True)
+                yield worker.index, Outcome(problems=(_timed_out(tasks[worker.index], timeout),), seconds=timeout)
+                give_next()
+            for conn in ready:
                 worker = busy.pop(conn)
                 try:
                     index, outcome = conn.recv()
                 except (EOFError, OSError):
                     yield worker.index, Outcome(error=f"the worker process died ({worker.died()}) rendering this scene")
                     give_next()
+                    continue
+                if index == "started":
+                    worker.deadline = time.monotonic() + timeout if timeout else float("inf")
+                    busy[conn] = worker
                     continue
                 yield index, outcome
                 give_next(worker)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import copy
 import itertools
 import json
+import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +23,9 @@ from pipeline.config.load import format_path, load_config, load_data
 from pipeline.errors import PipelineError
 
 FieldPath = tuple[str | int, ...]
+#: Most variants one sweep renders. Each is a deep copy of the file's data and a cell of the
+#: contact sheet at its full size: 1,000 cells of 640×480 make a sheet of about 0.9 GB.
+MAX_VARIANTS = 1000
 _PATH = re.compile(r"[A-Za-z_]\w*(?:\.[A-Za-z_]\w*|\[\d+\])*")
 _STEP = re.compile(r"([A-Za-z_]\w*)|\[(\d+)\]")
 
@@ -128,6 +132,10 @@ def variants(file: str | Path, settings: list[Setting]) -> list[Variant]:
     data, lines = load_yaml_with_lines(Path(file).read_text(encoding="utf-8"))
     for st in settings:
         set_field(copy.deepcopy(data), st.path, st.values[0], st.text)  # check the path once, up front
+    count = math.prod(len(st.values) for st in settings)
+    if count > MAX_VARIANTS:
+        sizes = "×".join(str(len(st.values)) for st in settings)
+        raise SweepError(f"--set: the grid has {sizes} = {count} variants; at most {MAX_VARIANTS} (split the sweep)")
     keys = _labels(settings)
     grid = list(itertools.product(*(st.values for st in settings)))
     width = len(str(len(grid) - 1))

@@ -15,13 +15,7 @@ from pipeline.errors import short
 from pipeline.lighting import MODELS
 from pipeline.lights import LIGHT_TYPES, DirectionalLight
 from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
-from pipeline.values.fields import (
-    MAX_MAGNITUDE,
-    ColorField,
-    Direction,
-    StrictModel,
-    Vec3,
-)
+from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, FileName, StrictModel, Vec3
 from pipeline.values.spectra import BAND_RANGE
 
 #: Models whose objects draw silhouette and crease edges by default (technical illustration).
@@ -147,20 +141,18 @@ class Plane(StrictModel):
     resolution: Annotated[int, Field(ge=1, le=4096)] = 10
 
 
+#: Most lights and objects a scene may have. On llvmpipe a sphere under 128, 256, 1000 lights took 3.5,
+#: 19.5, 175 s (the shader's loop compiles slowly); an object ~4.4 ms to draw (100,000: 7 minutes).
+MAX_LIGHTS, MAX_OBJECTS = 128, 10_000
+
+
 class MeshFile(StrictModel):
-    file: str = Field(
+    file: FileName = Field(
         description="mesh or dataset path (.ply .obj .stl .off .vtk .vtp .vtu .vts .vtr .vti .vtm), relative to the pipeline file"
     )
     package: str | None = Field(
         None, description="read `file` from inside this installed Python package (e.g. pyvista)"
     )
-
-    @field_validator("file")
-    @classmethod
-    def _nameable(cls, value: str) -> str:
-        if "\0" in value:
-            raise ValueError("the file name contains a NUL byte")
-        return value
 
 
 #: Tags of the ``source`` union: the primitives' names and ``file``.
@@ -347,6 +339,14 @@ class PipelineConfig(StrictModel):
         description="omitted: one camera-frame headlight; [] for none",
     )
     objects: list[ObjectConfig] = Field(min_length=1)
+
+    @field_validator("lights", "objects", mode="before")
+    @classmethod
+    def _bounded(cls, value, info):
+        limit = MAX_LIGHTS if info.field_name == "lights" else MAX_OBJECTS
+        if isinstance(value, (list, tuple)) and len(value) > limit:
+            raise ValueError(f"{len(value)} {info.field_name}; at most {limit} (a scene past that takes minutes to draw)")
+        return value
 
 
 def light_link_problems(data: dict) -> list[tuple[tuple, str]]:

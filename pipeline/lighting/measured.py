@@ -33,14 +33,14 @@ from pipeline.lighting.base import LightingModel, ModelShader, ShaderTexture
 from pipeline.lighting.surface import LightSample, Surface, dot
 from pipeline.lighting.tabulate import TabulatedMaterial, tabulated
 from pipeline.values.colors import shading_triple
-from pipeline.values.fields import StrictModel
+from pipeline.values.fields import FileName, StrictModel
 
 TABLE = "sp_brdf"
 
 
 class MeasuredParams(StrictModel):
     model: Literal["measured"]
-    file: str | None = Field(None, description="MERL binary BRDF file, relative to the pipeline file")
+    file: FileName | None = Field(None, description="MERL binary BRDF file, relative to the pipeline file")
     tabulate: TabulatedMaterial | None = Field(
         None, description="instead of a file: an analytic material (lambert, phong, blinn_phong, isotropic anisotropic) "
         "tabulated in the MERL format"
@@ -51,8 +51,6 @@ class MeasuredParams(StrictModel):
     def _readable(cls, value: str | None, info: ValidationInfo) -> str | None:
         if value is None:
             return None
-        if "\0" in value:
-            raise ValueError("the file name contains a NUL byte")
         base = (info.context or {}).get("base_dir") or Path.cwd()
         path = Path(os.path.abspath(Path(base) / value))  # not resolve(): a symlink loop raises there
         merl.read(path)  # MerlError (a ValueError) names the file and what is wrong with it

@@ -116,9 +116,12 @@ class Scene:
     def plotter(self, size: tuple[int, int] | None = None, off_screen: bool = True, into: pv.Plotter | None = None) -> pv.Plotter:
         """A ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot
         (``off_screen=False`` for an interactive window where there is a display). ``into``: an
-        empty plotter of this size to fill instead (a batch keeps one window and its shaders)."""
+        empty plotter to fill instead (a batch keeps one window and its shaders), resized to the
+        scene's size (``size``, else ``render.size``)."""
         w, h = self.size(size)
         pl = into if into is not None else pv.Plotter(off_screen=off_screen, window_size=(w, h), lighting=None)
+        if tuple(pl.window_size) != (w, h):
+            pl.window_size = (w, h)
         pl.ren_win.SetMultiSamples(self.config.render.samples)
         pl.set_background(self.config.render.background.written)
         transparent = self.config.render.background is TRANSPARENT
@@ -184,7 +187,13 @@ class Scene:
         for the next scene)."""
         pl = self.plotter(size, into=into)  # already rendered, its shaders checked
         try:
-            return window_pixels(pl.ren_win, alpha=self.config.render.background is TRANSPARENT)
+            image = window_pixels(pl.ren_win, alpha=self.config.render.background is TRANSPARENT)
+            w, h = self.size(size)
+            if image.shape[:2] != (h, w):  # a window that would not take the size (an on-screen one)
+                got = f"{image.shape[1]}x{image.shape[0]}"
+                raise PipelineError([Problem("Scene.render", "into", f"the plotter's window gives {got} pixels, "
+                                             f"not the {w}x{h} asked; pass an off-screen plotter or none")])
+            return image
         finally:
             if into is None:
                 pl.close()

@@ -149,3 +149,13 @@ def DirectionOrName(*names: str):
     """A direction ``[x, y, z]`` (not the zero vector) or one of the given names."""
     schema = {"anyOf": [_VEC3_JSON_SCHEMA, {"enum": list(names)}]}
     return Annotated[tuple[float, float, float] | str, PlainValidator(_direction_or_name(names)), WithJsonSchema(schema)]
+
+
+def _nameable(value: str) -> str:
+    if "\0" in value:
+        raise ValueError("the file name contains a NUL byte")
+    return value
+
+
+#: A file name in a pipeline file: the OS could not be asked about one with a NUL byte.
+FileName = Annotated[str, AfterValidator(_nameable)]
