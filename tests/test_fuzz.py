@@ -1,6 +1,8 @@
 """Property: whatever a pipeline file or mesh file holds, ``shadepipe render`` ends in exit 0
 with a whole image, lit wherever the float64 reference is lit, or in exit 2 with located lines;
-never a traceback, a crash, a hang, a runaway allocation or a partial file (issue 10).
+never a traceback, a crash, a hang, a runaway allocation or a partial file (issue 10). And
+whatever the command line and its output paths (issue 27), run in a scratch folder of inputs,
+links to them, FIFOs and other files: exit 0 or 2, and nothing there but a PNG is replaced.
 
 Each example runs the real command in a subprocess, with a timeout and an address-space cap.
 The example budget is fixed (15 of each kind: about a minute of CPU, 2 s a subprocess; more with
@@ -22,7 +24,7 @@ import numpy as np
 import pytest
 import pyvista as pv
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import pipeline
@@ -287,3 +289,107 @@ def test_any_mesh_file(kind, corruption):
         scene = folder / "scene.yaml"
         scene.write_text(f"render: {{size: [{SIZE[0]}, {SIZE[1]}]}}\nobjects:\n  - source: {{file: {name}}}\n")
         check_outcome(folder, scene, {"scene.yaml", name}, run_render(folder, scene))
+
+
+# -- command lines and output paths ---------------------------------------------------------
+
+SMALL = f"render: {{size: [{SIZE[0] // 2}, {SIZE[1] // 2}]}}\nobjects:\n  - source: {{primitive: sphere, resolution: 8}}\n"
+MESH_SCENE = f"render: {{size: [{SIZE[0] // 2}, {SIZE[1] // 2}]}}\nobjects:\n  - source: {{file: m.vtp}}\n"
+#: What the scratch folder holds before each command: none of it may change, except the PNG.
+EXISTING = ["scene.yaml", "mesh.yaml", "m.vtp", "notes.png", "notes.csv", "link.png", "mlink.png", "fifo.png",
+            "fifo.csv", "dir.png", "hard.png", "old.png"]
+NAMES = st.one_of(
+    st.sampled_from(["link.png", "mlink.png", "hard.png", "fifo.png", "fifo.csv", "notes.png"]),  # the hazards, often
+    st.sampled_from(EXISTING + ["new.png", "new.csv", "out", "out/x.png", "-", ".", "..", "/proc",
+                                "missing/x.png", "a" * 300 + ".png", "scene.png", "report.json"]),
+    st.builds(lambda stem, suffix: stem + suffix,
+              st.text(st.characters(blacklist_characters="\0/", blacklist_categories=("Cs",)), min_size=1, max_size=20),
+              st.sampled_from([".png", ".csv", ".json", ".yaml", ""])),
+)
+WORDS = st.one_of(st.sampled_from(["0", "-1", "1", "2", "45", "90", "1e9", "nan", "inf", "40x30", "0x0", "99999x1",
+                                   "8,16", "4096", "x=1", "objects[0].source.radius=1,2", "render.size=[8,8]",
+                                   "x=&a [*a]", "tls://h:1", "local:0", "tcp://h:1"]),
+                  st.text(st.characters(blacklist_characters="\0", blacklist_categories=("Cs",)), max_size=12))
+INPUTS = st.sampled_from(["scene.yaml", "mesh.yaml", "m.vtp", "fifo.png", "dir.png", "missing.yaml", "notes.png"])
+
+
+@st.composite
+def command_lines(draw) -> list[str]:
+    verb = draw(st.sampled_from(["render", "render", "lobe", "batch", "sweep", "compare", "validate"]))
+    argv = [verb, draw(INPUTS)]
+    if verb == "batch":
+        argv += draw(st.lists(INPUTS, max_size=2))
+    if verb == "sweep":
+        argv += ["--set", draw(WORDS)]
+    if verb != "validate":
+        argv += ["-o", draw(NAMES)]
+    options = {"render": ["--force", "--size"], "lobe": ["--force", "--csv", "--incident", "--step", "--log"],
+               "batch": ["--jobs", "--timeout", "--size", "--dask"], "sweep": ["--jobs", "--size"],
+               "compare": ["--resolutions", "--interpolations"], "validate": []}[verb]
+    if verb in ("render", "lobe") and draw(st.booleans()):
+        argv.append("--force")
+        options.remove("--force")
+    for option in draw(st.lists(st.sampled_from(options), max_size=2, unique=True)) if options else []:
+        argv.append(option)
+        if option == "--csv":
+            argv.append(draw(NAMES))
+        elif option not in ("--force", "--log"):
+            argv.append(draw(WORDS))
+    return argv
+
+
+def _scratch(folder: Path) -> None:
+    (folder / "scene.yaml").write_text(SMALL)
+    (folder / "mesh.yaml").write_text(MESH_SCENE)
+    pv.Sphere(theta_resolution=6, phi_resolution=6).save(folder / "m.vtp")
+    (folder / "notes.png").write_text("my notes")
+    (folder / "notes.csv").write_text("a,b\n")
+    os.symlink("scene.yaml", folder / "link.png")
+    os.symlink("m.vtp", folder / "mlink.png")
+    os.mkfifo(folder / "fifo.png")
+    os.mkfifo(folder / "fifo.csv")
+    (folder / "dir.png").mkdir()
+    os.link(folder / "m.vtp", folder / "hard.png")
+    (folder / "old.png").write_bytes(b"\x89PNG\r\n\x1a\n old")
+
+
+def _state(folder: Path) -> dict:
+    out = {}
+    for name in EXISTING:
+        st_ = os.lstat(folder / name)
+        kind = st_.st_mode & 0o170000
+        content = os.readlink(folder / name) if os.path.islink(folder / name) else \
+            (folder / name).read_bytes() if kind == 0o100000 else None
+        out[name] = (st_.st_ino, kind, content)
+    return out
+
+
+@FUZZ
+@given(argv=command_lines())
+@example(argv=["render", "mesh.yaml", "-o", "mlink.png", "--force"])  # the issue's cases, run every time
+@example(argv=["render", "mesh.yaml", "-o", "hard.png", "--force"])
+@example(argv=["lobe", "scene.yaml", "-o", "new.png", "--csv", "fifo.csv", "--force"])
+@example(argv=["batch", "mesh.yaml", "-o", "out/../mlink.png/.."])
+def test_any_command_line_and_output_path(argv):
+    """Exit 0 or 2, never a traceback; nothing of the scratch folder's but a PNG is ever
+    replaced (inputs, links to them, FIFOs, folders, other files), and no temporary file stays."""
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        _scratch(folder)
+        before = _state(folder)
+        try:
+            result = subprocess.run([sys.executable, "-m", "pipeline.cli", *argv], capture_output=True, text=True,
+                                    timeout=TIMEOUT_S, preexec_fn=_cap_memory, env=cli_env(), cwd=folder)
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"hung past {TIMEOUT_S} s on: {argv!r}")
+        context = f"\nargv: {argv!r}\nstdout: {result.stdout[-1500:]}\nstderr: {result.stderr[-1500:]}"
+        assert result.returncode in (0, 2), f"exit {result.returncode}" + context
+        assert "Traceback" not in result.stderr, context
+        if result.returncode == 2:
+            assert result.stderr.strip(), context
+        after = _state(folder)
+        changed = {name for name in EXISTING if after[name] != before[name]}
+        replaceable = {"old.png"} | ({"notes.png", "notes.csv"} if "--force" in argv else set())  # regular files
+        assert changed <= replaceable, f"changed {changed}" + context
+        left = list(folder.rglob("*.tmp"))
+        assert not left, f"left {left}" + context
