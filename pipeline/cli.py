@@ -152,7 +152,7 @@ def _output_path(args, scene) -> Path:
 def _output_where(args, scene) -> str:
     """Where the output path was given, for messages: ``-o OUT``, or the file's ``render.output`` line."""
     if args.output:
-        return f"-o {args.output}"
+        return f"-o {args.output}".replace("\0", "\\0")  # a NUL byte must not reach the terminal
     if scene.config.render.output:
         return str(scene.loaded.problem(("render", "output"), "")).rstrip(": ")
     return f"{args.file}: the default output"

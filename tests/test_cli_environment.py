@@ -64,8 +64,8 @@ def test_compare_into_proc(scene, capsys):
 
 
 def test_a_nul_byte_in_a_file_name(scene, tmp_path, capsys):
-    one_line(capsys, ["render", "s\0.yaml"], "s\0.yaml: the pipeline file's name contains a NUL byte")
-    one_line(capsys, ["render", scene, "-o", "a\0.png"], "-o a\0.png: the name contains a NUL byte")
+    one_line(capsys, ["render", "s\0.yaml"], "s\\0.yaml: the pipeline file's name contains a NUL byte")
+    one_line(capsys, ["render", scene, "-o", "a\0.png"], "-o a\\0.png: the name contains a NUL byte")
     for field, text, line in (
         ("render.output", 'render: {output: "a\\0.png"}\nobjects: [{source: {primitive: sphere}}]\n', 1),
         ("objects[0].source.file", 'objects: [{source: {file: "a\\0.ply"}}]\n', 1),

@@ -200,8 +200,11 @@ def test_bad_face_indices_and_all_degenerate_faces_are_input_errors(tmp_path):
 
 
 def test_missing_package_is_an_input_error():
-    (found,) = problems_of({"objects": [{"source": {"file": "x.ply", "package": "no_such_pkg.sub"}}]})
-    assert found == "<dict> objects[0].source: package 'no_such_pkg.sub' is not installed (or is not a package)"
+    (found,) = problems_of({"objects": [{"source": {"file": "x.ply", "package": "no_such_pkg"}}]})
+    assert found == "<dict> objects[0].source: package 'no_such_pkg' is not installed (or is not a package)"
+    (found,) = problems_of({"objects": [{"source": {"file": "x.ply", "package": "no_such_pkg.sub"}}]})  # never imported
+    assert found == "<dict> objects[0].source: package 'no_such_pkg.sub' is not a top-level package name (like pyvista); " \
+                    "submodules are not looked into (finding one imports its parents)"
 
 
 def test_a_value_where_a_mapping_belongs_names_the_keys_not_a_class(tmp_path):

@@ -50,7 +50,7 @@ def load_config(spec: str | os.PathLike | dict) -> LoadedConfig:
         message = f"expected a pipeline file's path or a mapping, got {type(spec).__name__}"
         raise PipelineError([Problem("pipeline.load", "", message)])
     path = Path(spec)
-    source = str(spec)
+    source = str(spec).replace("\0", "\\0")  # a NUL byte would reach the terminal in every message
     try:
         text = read_bounded(path, MAX_PIPELINE_FILE_BYTES, "pipeline file").decode("utf-8")
     except FileCheckError as exc:
