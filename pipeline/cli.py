@@ -6,14 +6,16 @@ expected), 1 internal error, 130 interrupted.
 from __future__ import annotations
 
 import argparse
+import errno
 import gc
 import json
+import os
 import re
 import sys
 import time
 from pathlib import Path
 
-from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK
+from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK, short
 
 
 def _names(text: str) -> list[str]:
@@ -23,13 +25,32 @@ def _names(text: str) -> list[str]:
     return names
 
 
+#: Largest ``compare --resolutions``: one variant of a sphere at 256, 1024, 2048 took 3.3, 7.8,
+#: 24 s here (120×90, llvmpipe), and each --resolutions value is one more variant.
+MAX_COMPARE_RESOLUTION = 1024
+#: ``batch`` and ``sweep``'s default time limit of one scene, seconds: the largest scenes a file may
+#: hold (10,000 objects, 128 lights) take under a minute here.
+SCENE_TIMEOUT_S = 300.0
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not 0 < value <= 86400:
+        raise argparse.ArgumentTypeError(f"expected seconds in (0, 86400], got {short(text)}")
+    return value
+
+
 def _counts(text: str) -> list[int]:
     try:
         counts = [int(t) for t in text.split(",") if t.strip()]
     except ValueError:
         counts = []
-    if not counts or any(not 3 <= c <= 4096 for c in counts):
-        raise argparse.ArgumentTypeError(f"expected a comma-separated list of resolutions 3..4096, e.g. 8,16,32; got {text!r}")
+    if not counts or len(set(counts)) > 16 or any(not 3 <= c <= MAX_COMPARE_RESOLUTION for c in counts):
+        raise argparse.ArgumentTypeError(f"expected a comma-separated list of at most 16 resolutions 3..{MAX_COMPARE_RESOLUTION}, "
+                                         f"e.g. 8,16,32; got {short(text)}")
     return counts
 
 
@@ -67,7 +88,8 @@ def parser() -> argparse.ArgumentParser:
     r = sub.add_parser("render", help="render a pipeline file to a PNG, off-screen")
     r.add_argument("file", help="pipeline file (YAML or JSON)")
     r.add_argument("-o", "--output", help="PNG to write, '-' for stdout (default: render.output, else FILE's name with .png)")
-    r.add_argument("--force", action="store_true", help="replace an existing output file even if it is not a PNG")
+    r.add_argument("--force", action="store_true",
+                   help="replace an existing regular .png file that is not a PNG (never an input, a link to one, or a special file)")
     r.add_argument("--size", type=_size, help="WIDTHxHEIGHT, overrides render.size")
     r.add_argument("-v", "--verbose", action="store_true", help="also print what the filters did")
     v = sub.add_parser("validate", help="check a pipeline file and the meshes it names, without rendering")
@@ -101,7 +123,8 @@ def parser() -> argparse.ArgumentParser:
     lobe.add_argument("--csv", metavar="CSV", help="also write theta_out_deg,r,g,b (linear), one row per θo")
     lobe.add_argument("--step", type=_step, default=1.0, metavar="DEG", help="θo step of the plot and CSV; divides 90 (default 1)")
     lobe.add_argument("--log", action="store_true", help="polar plot's radius in decades (4 below the peak; zeros at the centre)")
-    lobe.add_argument("--force", action="store_true", help="replace existing .png outputs that are not PNGs")
+    lobe.add_argument("--force", action="store_true",
+                      help="replace existing regular .png and .csv outputs that hold something else (never an input or a special file)")
     return p
 
 
@@ -112,6 +135,9 @@ def _many_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--dask", metavar="local:N|tcp://HOST:PORT", help="render on Dask: N local worker processes, or a running scheduler")
     p.add_argument("--shared-output", action="store_true", help="with --dask: workers write into DIR themselves (a folder they all see)")
     p.add_argument("--size", type=_size, help="WIDTHxHEIGHT, overrides render.size")
+    p.add_argument("--timeout", type=_seconds, default=SCENE_TIMEOUT_S, metavar="S",
+                   help=f"seconds one scene may take before its worker is stopped and the scene reported "
+                   f"(default {SCENE_TIMEOUT_S:g}; not with --dask)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
 
 
@@ -126,7 +152,7 @@ def _output_path(args, scene) -> Path:
 def _output_where(args, scene) -> str:
     """Where the output path was given, for messages: ``-o OUT``, or the file's ``render.output`` line."""
     if args.output:
-        return f"-o {args.output}"
+        return f"-o {args.output}".replace("\0", "\\0")  # a NUL byte must not reach the terminal
     if scene.config.render.output:
         return str(scene.loaded.problem(("render", "output"), "")).rstrip(": ")
     return f"{args.file}: the default output"
@@ -142,26 +168,29 @@ def _report_filters(scene) -> None:
 
 def _render(args) -> int:
     import pipeline
-    from pipeline.files.png import output_problem, png_bytes, write_png
+    from pipeline.files.outputs import output_problem
+    from pipeline.files.png import png_bytes, write_png
+    from pipeline.scene.inputs import loaded_inputs
 
     start = time.perf_counter()
     scene = pipeline.load(args.file)
     to_stdout = args.output == "-"
     out = None if to_stdout else _output_path(args, scene)
+    inputs = loaded_inputs(scene.loaded)
     if out is not None:
-        problem = output_problem(out, [Path(args.file)], args.force)
+        problem = output_problem(out, inputs, args.force)
         if problem:
             print(f"{_output_where(args, scene)}: {problem}", file=sys.stderr)
             return EXIT_INVALID
     image = scene.render(args.size)
-    try:
-        if to_stdout:
+    if to_stdout:  # a full or closed stdout is main's to report
+        if sys.stdout is not None:
             sys.stdout.buffer.write(png_bytes(image))
-            sys.stdout.flush()
-            return EXIT_OK
-        write_png(out, image)
+        return EXIT_OK
+    try:
+        write_png(out, image, inputs)
     except OSError as exc:
-        print(f"{out or '-o -'}: cannot write the image: {exc}", file=sys.stderr)
+        print(f"{out}: cannot write the image: {exc}", file=sys.stderr)
         return EXIT_INVALID
     if args.verbose:
         _report_filters(scene)
@@ -189,32 +218,52 @@ def _schema(args) -> int:
 def _compare(args) -> int:
     from pipeline.analysis import compare, compare_spectral
     from pipeline.config import load_config
+    from pipeline.files.outputs import OutputError, make_folder, output_folder_problem, output_problem, write_bytes
+    from pipeline.scene.inputs import loaded_inputs
 
     loaded = load_config(args.file)
-    compare.variants_asked(loaded, args.interpolations, args.resolutions)  # an argument error before any work
+    asked = compare.variants_asked(loaded, args.interpolations, args.resolutions)  # an argument error before any work
+    problem = output_folder_problem(args.output)
+    if problem:
+        print(f"-o {args.output}: {problem}", file=sys.stderr)
+        return EXIT_INVALID
     folder = Path(args.output)
-    if folder.exists() and not folder.is_dir():
-        print(f"-o {args.output}: exists and is not a folder", file=sys.stderr)
+    spectra = compare_spectral.has_spectra(loaded)
+    names = [f"error_{compare.variant_name(*v).replace(' ', '_')}.png" for v in asked] + ["report.json"]
+    names += ["trade.png"] * (len(asked) > 1) + ["spectral.json", "error_rgb_vs_spectral.png"] * spectra
+    inputs = loaded_inputs(loaded)
+    for name in names:  # every output checked before any rendering
+        problem = output_problem(folder / name, inputs, suffix=Path(name).suffix, force_option=None, folder_made=True)
+        if problem:
+            print(f"-o {args.output}: {name}: {problem}", file=sys.stderr)
+            return EXIT_INVALID
+    try:
+        make_folder(args.output)
+    except OutputError as exc:
+        print(f"-o {args.output}: {exc}", file=sys.stderr)
         return EXIT_INVALID
     run = compare.compare_all(loaded, args.interpolations, args.resolutions)
-    folder.mkdir(parents=True, exist_ok=True)
     top = compare.error_scale(run.error_maps)
-    for variant, de_map in zip(run.variants, run.error_maps):
-        name = variant.name.replace(" ", "_")
-        compare.error_map_png(folder / f"error_{name}.png", de_map, f"{Path(args.file).name}: {variant.name}", top)
-    print(compare.table(run))
-    (folder / "report.json").write_text(compare.report_json(run))
-    written = ["report.json", "error_*.png"]
-    if len(run.variants) > 1:
-        compare.trade_plot_png(folder / "trade.png", run.variants)
-        written.append("trade.png")
-    if compare_spectral.has_spectra(loaded):
-        difference, de_map = compare_spectral.rgb_against_spectral(loaded)
-        print(difference.table())
-        (folder / "spectral.json").write_text(difference.json())
-        compare.error_map_png(folder / "error_rgb_vs_spectral.png", de_map,
-                              f"{Path(args.file).name}: RGB against {difference.bands} bands")
-        written += ["spectral.json", "error_rgb_vs_spectral.png"]
+    try:
+        for variant, de_map in zip(run.variants, run.error_maps):
+            name = variant.name.replace(" ", "_")
+            compare.error_map_png(folder / f"error_{name}.png", de_map, f"{Path(args.file).name}: {variant.name}", top, inputs)
+        print(compare.table(run))
+        write_bytes(folder / "report.json", compare.report_json(run).encode(), inputs)
+        written = ["report.json", "error_*.png"]
+        if len(run.variants) > 1:
+            compare.trade_plot_png(folder / "trade.png", run.variants, inputs)
+            written.append("trade.png")
+        if spectra:
+            difference, de_map = compare_spectral.rgb_against_spectral(loaded)
+            print(difference.table())
+            write_bytes(folder / "spectral.json", difference.json().encode(), inputs)
+            compare.error_map_png(folder / "error_rgb_vs_spectral.png", de_map,
+                                  f"{Path(args.file).name}: RGB against {difference.bands} bands", inputs=inputs)
+            written += ["spectral.json", "error_rgb_vs_spectral.png"]
+    except OSError as exc:
+        print(f"-o {args.output}: cannot write: {exc}", file=sys.stderr)
+        return EXIT_INVALID
     print(f"wrote {', '.join(written)} in {folder}")
     return EXIT_OK
 
@@ -237,14 +286,35 @@ def _lobe(args) -> int:
     return lobe_command(args)
 
 
+def _stdout_gone() -> None:
+    """Point the process's stdout at /dev/null, so that nothing fails again as Python exits."""
+    if sys.stdout is sys.__stdout__ and sys.stdout is not None:
+        try:
+            null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, sys.stdout.fileno())
+            os.close(null)
+        except (OSError, ValueError):
+            pass
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run one command; its exit status. ``argv`` None means the process's own arguments."""
     args = parser().parse_args(argv)
     import pipeline  # sets up the off-screen window before VTK loads
 
     try:
-        return {"render": _render, "validate": _validate, "schema": _schema, "compare": _compare, "batch": _batch,
-                "sweep": _sweep, "lobe": _lobe}[args.command](args)
+        status = {"render": _render, "validate": _validate, "schema": _schema, "compare": _compare, "batch": _batch,
+                  "sweep": _sweep, "lobe": _lobe}[args.command](args)
+        if sys.stdout is not None:
+            sys.stdout.flush()  # a full or closed stdout fails here, not at exit
+        return status
+    except OSError as exc:
+        if exc.filename is not None or exc.errno not in (errno.EPIPE, errno.ENOSPC, errno.EIO, errno.EFBIG, errno.EDQUOT):
+            raise
+        _stdout_gone()
+        if exc.errno != errno.EPIPE:  # a closed pipe (`| head -c1`) is what the reader wanted: quietly
+            print(f"stdout: cannot write: {exc.strerror}", file=sys.stderr)
+        return EXIT_INVALID
     except pipeline.PipelineError as exc:
         for problem in exc.problems:
             print(problem, file=sys.stderr)

@@ -34,14 +34,14 @@ from pipeline.lighting.base import LightingModel, ModelShader, ShaderTexture
 from pipeline.lighting.surface import LightSample, Surface, dot
 from pipeline.lighting.tabulate import TabulatedMaterial, tabulated
 from pipeline.values.colors import shading_triple
-from pipeline.values.fields import StrictModel
+from pipeline.values.fields import FileName, StrictModel
 
 TABLE = "sp_brdf"
 
 
 class MeasuredParams(StrictModel):
     model: Literal["measured"]
-    file: str | None = Field(None, description="MERL binary BRDF file, relative to the pipeline file")
+    file: FileName | None = Field(None, description="MERL binary BRDF file, relative to the pipeline file")
     tabulate: TabulatedMaterial | None = Field(
         None, description="instead of a file: an analytic material (lambert, phong, blinn_phong, isotropic anisotropic) "
         "tabulated in the MERL format"
