@@ -1,4 +1,4 @@
-"""The one output policy: what any verb may write where (issue 27).
+"""The one output policy: what any verb may write where.
 
 Every file shadepipe writes (PNG, CSV, JSON: images, plots, contact sheets, error maps,
 reports) passes :func:`output_problem` before any work starts and is written by

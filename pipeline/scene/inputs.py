@@ -1,4 +1,4 @@
-"""The files a scene reads, which no output may replace (issue 27): its pipeline file, the
+"""The files a scene reads, which no output may replace: its pipeline file, the
 meshes its sources name (inside a package too) and its measured tables.
 
 Found from the file's data as written, validated or not, so a batch knows the inputs of a
