@@ -38,6 +38,17 @@ def run_cli(*args: str, cwd: Path | None = None, text: bool = True, **kwargs) ->
     )
 
 
+#: A pipeline file of one small, coarse sphere: quick to render where only the command's behaviour counts.
+TINY_SCENE = "render: {size: [40, 30]}\nobjects:\n  - source: {primitive: sphere, resolution: 8}\n"
+
+
+@pytest.fixture
+def scene(tmp_path) -> Path:
+    """:data:`TINY_SCENE` written as ``s.yaml`` in the test's folder."""
+    (tmp_path / "s.yaml").write_text(TINY_SCENE)
+    return tmp_path / "s.yaml"
+
+
 def interior(mask: np.ndarray, margin: int = 2) -> np.ndarray:
     """Pixels at least ``margin`` pixels inside ``mask`` (silhouettes excluded)."""
     return ndimage.binary_erosion(mask, iterations=margin)

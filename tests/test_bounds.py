@@ -1,4 +1,4 @@
-"""Unbounded work has a bound and a message (issue 27): sweep grids, compare's resolutions, a
+"""Unbounded work has a bound and a message: sweep grids, compare's resolutions, a
 batch scene's time, lights and objects per scene; and ``Scene.render(size, into=)`` gives the
 size asked for."""
 from __future__ import annotations
@@ -9,15 +9,7 @@ import pyvista as pv
 import pipeline
 from pipeline.cli import main
 from pipeline.config import load_config
-from tests.conftest import run_cli
-
-SCENE = "render: {size: [40, 30]}\nobjects:\n  - source: {primitive: sphere, resolution: 8}\n"
-
-
-@pytest.fixture
-def scene(tmp_path):
-    (tmp_path / "s.yaml").write_text(SCENE)
-    return tmp_path / "s.yaml"
+from tests.conftest import TINY_SCENE, run_cli
 
 
 def test_a_sweep_grid_past_1000_variants_is_refused_before_it_is_built(scene, tmp_path, capsys):
@@ -55,7 +47,7 @@ def test_a_batch_scene_past_its_time_limit_is_stopped_and_the_others_render(tmp_
     objects = "".join(f"  - {{source: {{primitive: sphere, resolution: 4, radius: 0.1}}, transform: {{translate: [{i % 60 * 0.2}, "
                       f"{i // 60 * 0.2}, 0]}}}}\n" for i in range(3000))  # about 13 s to load and draw here
     (tmp_path / "slow.yaml").write_text("render: {size: [40, 30]}\nobjects:\n" + objects)
-    (tmp_path / "quick.yaml").write_text(SCENE)
+    (tmp_path / "quick.yaml").write_text(TINY_SCENE)
     result = run_cli("batch", tmp_path / "slow.yaml", tmp_path / "quick.yaml", "-o", tmp_path / "out", "--timeout", "2")
     assert result.returncode == 2
     assert result.stderr == f"{tmp_path / 'slow.yaml'}: stopped after 2 s, the time limit of one scene (--timeout)\n"

@@ -1,9 +1,8 @@
-"""The command's environment and odd arguments never give a traceback (issue 27): each case is
+"""The command's environment and odd arguments never give a traceback: each case is
 exit 2 with one line on stderr, or, for a stdout the reader closed, exit 2 and nothing."""
 from __future__ import annotations
 
 import importlib.util
-import os
 import struct
 import subprocess
 import sys
@@ -12,14 +11,6 @@ import pytest
 
 from pipeline.cli import main
 from tests.conftest import cli_env
-
-SCENE = "render: {size: [40, 30]}\nobjects:\n  - source: {primitive: sphere, resolution: 8}\n"
-
-
-@pytest.fixture
-def scene(tmp_path):
-    (tmp_path / "s.yaml").write_text(SCENE)
-    return tmp_path / "s.yaml"
 
 
 def one_line(capsys, argv, expected):
