@@ -33,11 +33,11 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pipeline  # noqa: E402  (selects the off-screen window first)
 from _compare import machine  # noqa: E402
-from pipeline.lighting.surface import surface_struct_glsl  # noqa: E402
+from pipeline.lighting.shading_point import shading_point_glsl  # noqa: E402
 from pipeline.shaders.compose import NORMAL_GLSL  # noqa: E402
 from pipeline.shaders.composed import ComposedShader  # noqa: E402
 from pipeline.shaders.snippets import SAFE_POW_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL  # noqa: E402
-from pipeline.render.window import window_pixels  # noqa: E402
+from pipeline.vtk_side.pixels import window_pixels  # noqa: E402
 
 MAX_LIGHTS = 8
 _KIND = {"directional": 0, "point": 1, "spot": 2}
@@ -48,7 +48,7 @@ _LOBE = {"lambert": 0, "phong": 1, "blinn_phong": 2}
 # is the composed shader's, term by term and in the same order, so the pixels agree.
 UBER_GLSL = f"""\
 vec3 sp_u_vec(float a[{3 * MAX_LIGHTS}], int i) {{ return vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]); }}
-vec3 sp_uber(sp_Surface s) {{
+vec3 sp_uber(sp_ShadingPoint s) {{
   vec3 sp_color = sp_ka * s.Cd * sp_ambient;
   vec3 Cs = sp_u_metal == 1 ? s.Cd : sp_Cs;
   for (int i = 0; i < {MAX_LIGHTS}; ++i) {{
@@ -131,7 +131,7 @@ def uber_shader(scene: pipeline.Scene, obj) -> UberShader:
         "sp_u_cos_cone": pad(float(np.cos(np.radians(getattr(light, "cone_angle", 180.0)))) for light in lights),
         "sp_u_exponent": pad(getattr(light, "exponent", 0.0) for light in lights),
     }
-    dec = surface_struct_glsl(frozenset({"color"})) + NORMAL_GLSL + SAFE_POW_GLSL + UBER_GLSL + SRGB_ENCODE_GLSL
+    dec = shading_point_glsl(frozenset({"color"})) + NORMAL_GLSL + SAFE_POW_GLSL + UBER_GLSL + SRGB_ENCODE_GLSL
     # the composed surface record and output, with the uber sum in place of the composed one
     impl = composed.fragment_impl.replace("sp_shade(s)", "sp_uber(s)")
     return UberShader(fragment_dec=dec, fragment_impl=impl, uniforms=uniforms, lights=lights,

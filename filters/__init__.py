@@ -12,7 +12,8 @@ from filters.decimate import decimate
 from filters.explode import explode_faces, face_normals
 from filters.normals import normals
 from filters.smooth import smooth
-from filters.surface import elevation, extract_surface
+from filters.elevation import elevation
+from filters.extract_surface import extract_surface
 from filters.tangents import texture_derivatives, texture_tangents
 from filters.texture_map import texture_map
 from filters.threshold import threshold

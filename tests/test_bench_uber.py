@@ -4,7 +4,7 @@ import importlib.util
 import numpy as np
 import pytest
 
-from pipeline.render.window import window_pixels
+from pipeline.vtk_side.pixels import window_pixels
 from tests.conftest import ROOT
 
 _spec = importlib.util.spec_from_file_location("bench_uber", ROOT / "benchmarks" / "bench_uber.py")

@@ -17,9 +17,9 @@ from pipeline.shaders.compose import compose
 from pipeline.values.spectra import Bands
 from tests._brdfs import lambert_table
 
-#: The records every unit may read (pipeline.lighting.surface).
-RECORDS = {"sp_Surface", "sp_LightSample"}
-_TYPES = r"(?:void|bool|int|float|vec[234]|ivec[234]|mat3|sampler2D|sp_Surface|sp_LightSample)"
+#: The records every unit may read (pipeline.lighting.shading_point).
+RECORDS = {"sp_ShadingPoint", "sp_LightSample"}
+_TYPES = r"(?:void|bool|int|float|vec[234]|ivec[234]|mat3|sampler2D|sp_ShadingPoint|sp_LightSample)"
 _DECLARED = re.compile(rf"\b{_TYPES}\s+(sp_\w+)(?:\[\d*\])?\s*[(=;,\[]")
 _MORE = re.compile(rf"^\s*{_TYPES}\s+sp_\w+\s*=.*$", re.M)  # vec3 sp_a = ..., sp_b = ...;
 _DEFINE = re.compile(r"#define\s+(sp_\w+)")

@@ -8,7 +8,7 @@ import pytest
 from pipeline.lighting import MODELS, merl
 from pipeline.lighting.frame import shading_frame
 from pipeline.lighting.gooch_metal import stripe_values
-from pipeline.lighting.surface import LightSample, Surface
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
 
 C = np.array([[0.5, 0.25, 0.1]])  # a linear diffuse colour
 Z = np.array([[0.0, 0.0, 1.0]])
@@ -22,7 +22,7 @@ def params(model, **values):
 
 def surface(n, v=Z, t=None, cd=C):
     n = np.atleast_2d(np.asarray(n, float))
-    return Surface(n=n, p=np.zeros_like(n), v=np.atleast_2d(np.asarray(v, float)), Cd=cd, t=None if t is None else np.atleast_2d(np.asarray(t, float)))
+    return ShadingPoint(n=n, p=np.zeros_like(n), v=np.atleast_2d(np.asarray(v, float)), Cd=cd, t=None if t is None else np.atleast_2d(np.asarray(t, float)))
 
 
 def light(model, p, s, l, E=(1.0, 1.0, 1.0)):

@@ -235,7 +235,7 @@ ROUND_TRIP = [
 @pytest.mark.parametrize("spec", ROUND_TRIP, ids=lambda s: f"{s['type']}-{s.get('frame', 'world')}")
 def test_a_scene_light_given_to_vtk_reads_back_as_itself(spec):
     from pipeline.lights import LIGHT_TYPES
-    from pipeline.render.vtk_lights import renderer_lights, vtk_light
+    from pipeline.vtk_side.vtk_lights import renderer_lights, vtk_light
 
     light = LIGHT_TYPES[spec["type"]].model_validate(spec)
     pl = plotter()

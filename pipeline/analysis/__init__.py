@@ -4,6 +4,6 @@ space (``compare_textures``), ``tune`` (the cheapest settings within an error bu
 ladders, search, decimated meshes, commented YAML edits, table and plots), and ``lobe`` (a
 model's reflectance, plotted).
 
-May import: filters, pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.surface, pipeline.lights, pipeline.config,
-pipeline.render, pipeline.shaders, pipeline.scene, pipeline.reference, pipeline.plotting.
+May import: filters, pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.detail, pipeline.lights, pipeline.config,
+pipeline.vtk_side, pipeline.shaders, pipeline.scene, pipeline.reference, pipeline.plotting.
 """

@@ -26,8 +26,8 @@ from vtkmodules.vtkRenderingCore import vtkActor2D
 from pipeline.config import LoadedConfig
 from pipeline.errors import PipelineError, Problem
 from pipeline.files.outputs import write_bytes
-from pipeline.render.gl_checks import gl_renderer
-from pipeline.render.window import window_pixels
+from pipeline.vtk_side.gl_checks import gl_renderer
+from pipeline.vtk_side.pixels import window_pixels
 from pipeline.scene.scene import Scene, load
 
 #: Timing: rounds over all variants in turn (each round starts one variant further on, since a

@@ -27,7 +27,7 @@ from pipeline.config import load_config
 from pipeline.errors import PipelineError, Problem, short
 from pipeline.lighting import MODELS, get_model
 from pipeline.lighting.frame import shading_frame
-from pipeline.lighting.surface import LightSample, Surface, unit
+from pipeline.lighting.shading_point import LightSample, ShadingPoint, unit
 from pipeline.values.colormap import ColorMap, map_scalars
 from pipeline.values.fields import StrictModel
 from pipeline.values.fluorescence import reduced
@@ -91,7 +91,7 @@ def reflectance(params: StrictModel, l: np.ndarray, v: np.ndarray) -> np.ndarray
     needs = model.needs(params)
     v = np.asarray(v, dtype=np.float64)
     rows = lambda a: np.broadcast_to(a, v.shape).copy()
-    s = Surface(rows(NORMAL), np.zeros_like(v), v, Cd=rows(diffuse_rgb(params)) if "color" in needs else None,
+    s = ShadingPoint(rows(NORMAL), np.zeros_like(v), v, Cd=rows(diffuse_rgb(params)) if "color" in needs else None,
                 t=rows(tangent_vector(params)) if "tangent" in needs else None)
     s = shading_frame(s) if "frame" in needs else s
     result = model.reference_base(params, COLOR_SPACE, np.zeros(3), s)  # no ambient: only unlit's C_d remains

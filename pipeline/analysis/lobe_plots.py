@@ -93,7 +93,7 @@ def lobe3d_image(material, incident_deg: float, size: tuple[int, int] = LOBE3D_S
     import pyvista as pv
 
     from pipeline.plotting.material import add_mesh
-    from pipeline.render.window import window_pixels
+    from pipeline.vtk_side.pixels import window_pixels
     from pipeline.shaders.binding import compile_errors_raised
     from pipeline.values.colors import linear_to_srgb
 

@@ -11,7 +11,7 @@ import pyvista as pv
 
 import filters
 from pipeline.config.schema import ObjectConfig
-from pipeline.scene.sources import load_source, prepared_surface, surface_of
+from pipeline.scene.sources import load_source, prepared_surface, outer_surface
 
 
 def mesh_name(label: str, faces: int) -> str:
@@ -26,7 +26,7 @@ def decimated_meshes(obj: ObjectConfig, label: str, base_dir: Path, counts: list
     be the same mesh and are left out."""
     data = load_source(obj.source, base_dir)
     own_normals = not any(step.name == "normals" for step in obj.filters)  # as the scene keeps a file's normals
-    mesh = prepared_surface(data if isinstance(data, pv.PolyData) else surface_of(data), normals=own_normals)
+    mesh = prepared_surface(data if isinstance(data, pv.PolyData) else outer_surface(data), normals=own_normals)
     paths = {}
     for faces in sorted(counts, reverse=True):
         before, mesh = mesh.n_cells, filters.decimate(mesh, faces)

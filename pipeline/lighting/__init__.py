@@ -1,5 +1,5 @@
 """Lighting models, one module each (parameters + GLSL + float64 reference), by ``model:`` name,
-with the records they read (:mod:`~pipeline.lighting.surface`) and the contract they keep
+with the records they read (:mod:`~pipeline.lighting.shading_point`) and the contract they keep
 (:mod:`~pipeline.lighting.base`).
 
 May import: pipeline.errors, pipeline.files, pipeline.values.

@@ -25,7 +25,7 @@ from pydantic import Field, field_validator
 from pipeline.lighting.base import LightingModel, ModelShader, TangentField
 from pipeline.lighting.lambert import AMBIENT_GLSL, has_ambient, reference_ambient
 from pipeline.lighting.specular import HighlightParams
-from pipeline.lighting.surface import LightSample, Surface, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
 from pipeline.values.fields import DirectionOrName
 
 #: Smallest denominator of ``w``: keeps ``1/sqrt((n·l)(n·v))`` finite in float32 at grazing angles
@@ -53,7 +53,7 @@ class AnisotropicParams(HighlightParams):
 def ward_glsl(metal: bool) -> str:
     color = "s.Cd" if metal else "sp_Cs"
     return f"""\
-float sp_ward(sp_Surface s, vec3 l) {{
+float sp_ward(sp_ShadingPoint s, vec3 l) {{
   float nl = dot(s.n, l), nv = dot(s.n, s.v);
   if (nl <= 0.0 || nv <= 0.0) return 0.0;
   vec3 h = l + s.v;
@@ -61,13 +61,13 @@ float sp_ward(sp_Surface s, vec3 l) {{
   float denominator = max(4.0 * sp_roughness_x * sp_roughness_y * sqrt(nl) * sqrt(nv), {MIN_WARD_DENOMINATOR:.0e});
   return exp(-(ht * ht + hb * hb) / (hn * hn)) / denominator;
 }}
-vec3 sp_light(sp_Surface s, sp_LightSample L) {{
+vec3 sp_light(sp_ShadingPoint s, sp_LightSample L) {{
   return L.E * max(dot(s.n, L.l), 0.0) * (sp_kd * s.Cd + sp_ks * {color} * sp_ward(s, L.l));
 }}
 """
 
 
-def reference_ward(params: AnisotropicParams, s: Surface, l: np.ndarray) -> np.ndarray:
+def reference_ward(params: AnisotropicParams, s: ShadingPoint, l: np.ndarray) -> np.ndarray:
     """Ward's ``w`` (times π), ``(N, 1)``; 0 where ``n·l <= 0`` or ``n·v <= 0``."""
     nl, nv = dot(s.n, l), dot(s.n, s.v)
     t, b = s.t, s.b
@@ -101,7 +101,7 @@ class Anisotropic(LightingModel):
         values = {"sp_ka": params.ambient} if ambient else {}
         values["sp_kd"] = params.diffuse
         if params.specular == 0:
-            glsl = "vec3 sp_light(sp_Surface s, sp_LightSample L) { return L.E * max(dot(s.n, L.l), 0.0) * sp_kd * s.Cd; }\n"
+            glsl = "vec3 sp_light(sp_ShadingPoint s, sp_LightSample L) { return L.E * max(dot(s.n, L.l), 0.0) * sp_kd * s.Cd; }\n"
         else:
             glsl = ward_glsl(params.metal)
             values |= {"sp_ks": params.specular, "sp_roughness_x": params.roughness[0], "sp_roughness_y": params.roughness[1]}
@@ -114,7 +114,7 @@ class Anisotropic(LightingModel):
     def reference_base(self, params, color_space, ambient, s):
         return reference_ambient(params, ambient, s)
 
-    def reference_light(self, params, color_space, s: Surface, L: LightSample):
+    def reference_light(self, params, color_space, s: ShadingPoint, L: LightSample):
         color = params.diffuse * s.Cd
         if params.specular > 0:
             specular_color = s.Cd if params.metal else params.specular_rgb.values(color_space)

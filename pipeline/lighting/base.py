@@ -10,15 +10,15 @@ and light type, that each declared uniform is read and set and that nothing unde
 
 What a model's GLSL defines:
 
-- ``vec3 sp_base(sp_Surface s)`` when :attr:`ModelShader.base`: the light-independent part
+- ``vec3 sp_base(sp_ShadingPoint s)`` when :attr:`ModelShader.base`: the light-independent part
   (ambient, or the unlit colour);
 - unless the model takes no lights (``lights == "none"``), what one light sample adds: either
-  ``vec3 sp_light(sp_Surface s, sp_LightSample L)``, or, for a model whose light adds
+  ``vec3 sp_light(sp_ShadingPoint s, sp_LightSample L)``, or, for a model whose light adds
   ``E · Σ_k colour_k · weight_k`` (:attr:`ModelShader.terms`), the ``float`` weight functions,
   which the composer sums over the lights before the colours multiply (as VTK sums its own).
 
 ``reference_base`` / ``reference_light`` are the same two functions over
-:class:`~pipeline.lighting.surface.Surface` and :class:`~pipeline.lighting.surface.LightSample`
+:class:`~pipeline.lighting.shading_point.ShadingPoint` and :class:`~pipeline.lighting.shading_point.LightSample`
 arrays; the reference renderer sums them light by light (the shader's per-term sums are the
 same sum, re-associated). ``lights`` says which samples the model is handed: every linked
 light (``"each"``), the object's key light alone (``"key"``, Gooch), or none (``"none"``,
@@ -36,7 +36,7 @@ from typing import Callable, ClassVar, Literal
 
 import numpy as np
 
-from pipeline.lighting.surface import LightSample, Surface
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
 from pipeline.values.fields import StrictModel
 
 UniformValue = float | int | tuple[float, float, float] | list[float]  # a list is a float array
@@ -81,10 +81,10 @@ class ModelShader:
     glsl: str  #: defines sp_base (if ``base``) and sp_light, or the weight functions ``terms`` names
     uniforms: dict[str, UniformValue] = field(default_factory=dict)  #: the material uniforms the GLSL declares, with values
     reads: frozenset[str] = frozenset()  #: names of :data:`COMPOSER_NAMES` the GLSL uses
-    base: bool = False  #: the GLSL defines ``vec3 sp_base(sp_Surface s)``
+    base: bool = False  #: the GLSL defines ``vec3 sp_base(sp_ShadingPoint s)``
     #: ``(colour, weight)`` pairs when one light adds ``E · Σ colour · weight(s, L)``: GLSL colour
     #: expressions that no light changes (``sp_kd * s.Cd``) and the names of the ``float
-    #: weight(sp_Surface s, sp_LightSample L)`` functions defined in place of ``sp_light``.
+    #: weight(sp_ShadingPoint s, sp_LightSample L)`` functions defined in place of ``sp_light``.
     terms: tuple[tuple[str, str], ...] = ()
     textures: tuple[ShaderTexture, ...] = ()  #: float tables the GLSL reads
 
@@ -126,10 +126,10 @@ class LightingModel(ABC):
         (``Color.values`` and ``colors.shading_triple`` give them); ``ambient_on``: whether the
         scene's ambient light is non-zero. The GLSL must not depend on ``color_space``."""
 
-    def reference_base(self, params, color_space: str, ambient: np.ndarray, s: Surface) -> np.ndarray:
+    def reference_base(self, params, color_space: str, ambient: np.ndarray, s: ShadingPoint) -> np.ndarray:
         """Float64 light-independent term, ``(N, 3)``; ``ambient`` is the scene's ambient colour × intensity."""
         return np.zeros_like(s.n)
 
-    def reference_light(self, params, color_space: str, s: Surface, L: LightSample) -> np.ndarray:
+    def reference_light(self, params, color_space: str, s: ShadingPoint, L: LightSample) -> np.ndarray:
         """Float64 contribution of one light sample, ``(N, 3)``."""
         raise NotImplementedError(f"{self.name} does not use lights")

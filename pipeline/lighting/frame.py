@@ -10,7 +10,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from pipeline.lighting.surface import Surface, dot, unit
+from pipeline.lighting.shading_point import ShadingPoint, dot, unit
 
 #: A tangent whose part perpendicular to ``n`` is shorter than this is taken as parallel to ``n``.
 PARALLEL_TANGENT = 1e-4
@@ -39,7 +39,7 @@ def orthonormal_tangent(n: np.ndarray, t: np.ndarray) -> np.ndarray:
     return np.where(length > PARALLEL_TANGENT, u / np.maximum(length, 1e-300), unit(np.cross(n, a)))
 
 
-def shading_frame(s: Surface) -> Surface:
+def shading_frame(s: ShadingPoint) -> ShadingPoint:
     """``s`` with ``t`` orthonormalised against ``n`` and ``b = n × t``: the twin of :data:`FRAME_LINES`."""
     t = orthonormal_tangent(s.n, s.t)
     return replace(s, t=t, b=np.cross(s.n, t))

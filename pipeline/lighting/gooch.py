@@ -42,7 +42,7 @@ from pipeline.lighting.specular import (
     specular_color_glsl,
     specular_uniforms,
 )
-from pipeline.lighting.surface import LightSample, Surface, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
 from pipeline.lighting.texture_params import SurfaceDetail
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE, WHITE, linear_to_srgb, shading_triple, srgb_to_linear
@@ -161,17 +161,17 @@ class Gooch(LightingModel):
         tone = f"{out_of}sp_tone({into}s.Cd), dot(s.n, L.l)))"
         uniforms = tone_uniforms(params, color_space) | tone_space_uniforms(params, color_space)
         if params.specular == 0:
-            light = f"vec3 sp_light(sp_Surface s, sp_LightSample L) {{ return {tone}; }}\n"
+            light = f"vec3 sp_light(sp_ShadingPoint s, sp_LightSample L) {{ return {tone}; }}\n"
             return ModelShader(TONE_GLSL + space + light, uniforms)
         light = (
-            "vec3 sp_light(sp_Surface s, sp_LightSample L) {\n"
+            "vec3 sp_light(sp_ShadingPoint s, sp_LightSample L) {\n"
             + f"  return {tone} + L.E * ({specular_color_glsl(metal=False)}) * sp_specular(s, L);\n"
             + "}\n"
         )
         return ModelShader(TONE_GLSL + space + BLINN_LOBE_GLSL + SPECULAR_GLSL + light,
                            uniforms | specular_uniforms(params, color_space), reads=frozenset({"sp_pow"}))
 
-    def reference_light(self, params, color_space, s: Surface, L: LightSample):
+    def reference_light(self, params, color_space, s: ShadingPoint, L: LightSample):
         C = to_tone_space(params, color_space, s.Cd)
         tone = from_tone_space(params, color_space, reference_tone(params, color_space, C, dot(s.n, L.l)))
         if params.specular == 0:

@@ -41,7 +41,7 @@ from pipeline.lighting.gooch import (
     tone_uniforms,
     tones_in_display,
 )
-from pipeline.lighting.surface import LightSample, Surface, dot, unit
+from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot, unit
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE
 from pipeline.values.fields import DirectionOrName
@@ -140,12 +140,12 @@ class GoochMetal(LightingModel):
         wq = "min(s.tw, 1.0)" if params.axis == "curvature" else "1.0"
         banded = f"sp_band(s.n, L.l, s.t, {wq}) * {into}s.Cd)"
         if params.cool_warm:
-            light = f"vec3 sp_light(sp_Surface s, sp_LightSample L) {{ return {out_of}sp_tone({banded}, dot(s.n, L.l))); }}\n"
+            light = f"vec3 sp_light(sp_ShadingPoint s, sp_LightSample L) {{ return {out_of}sp_tone({banded}, dot(s.n, L.l))); }}\n"
             return ModelShader(BANDS_GLSL + TONE_GLSL + space + light, stripes | tone_uniforms(params, color_space), reads)
-        light = f"vec3 sp_light(sp_Surface s, sp_LightSample L) {{ return {out_of}{banded}); }}\n"
+        light = f"vec3 sp_light(sp_ShadingPoint s, sp_LightSample L) {{ return {out_of}{banded}); }}\n"
         return ModelShader(BANDS_GLSL + space + light, stripes, reads)
 
-    def reference_light(self, params, color_space, s: Surface, L: LightSample):
+    def reference_light(self, params, color_space, s: ShadingPoint, L: LightSample):
         wq = s.tw if params.axis == "curvature" and s.tw is not None else 1.0
         banded = reference_band(stripe_values(params.seed), s.n, L.l, s.t, wq) * to_tone_space(params, color_space, s.Cd)
         if params.cool_warm:

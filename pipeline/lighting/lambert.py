@@ -22,7 +22,7 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.lighting.base import LightingModel, ModelShader
-from pipeline.lighting.surface import LightSample, Surface, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
 from pipeline.lighting.texture_params import SurfaceDetail
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE
@@ -30,9 +30,9 @@ from pipeline.values.fields import MAX_MAGNITUDE
 from pipeline.values.fluorescence import Fluorescent
 
 #: GLSL of the ambient term; ``sp_ambient`` is the scene's ambient colour × intensity.
-AMBIENT_GLSL = "vec3 sp_base(sp_Surface s) { return sp_ka * s.Cd * sp_ambient; }\n"
+AMBIENT_GLSL = "vec3 sp_base(sp_ShadingPoint s) { return sp_ka * s.Cd * sp_ambient; }\n"
 #: GLSL of the diffuse weight of one light, max(n·l, 0): no light from behind the surface.
-DIFFUSE_GLSL = "float sp_diffuse(sp_Surface s, sp_LightSample L) { return max(dot(s.n, L.l), 0.0); }\n"
+DIFFUSE_GLSL = "float sp_diffuse(sp_ShadingPoint s, sp_LightSample L) { return max(dot(s.n, L.l), 0.0); }\n"
 #: ``k_d · C_d``, the colour that the lights' summed diffuse weights scale (``ModelShader.terms``).
 DIFFUSE_COLOR_GLSL = "sp_kd * s.Cd"
 #: What one light adds, ``E · k_d · C_d · max(n·l, 0)``, as the composer's light terms.
@@ -59,11 +59,11 @@ def diffuse_shader(params, ambient_on: bool) -> ModelShader:
                        reads=frozenset({"sp_ambient"}), base=True, terms=LAMBERT_TERMS)
 
 
-def reference_ambient(params, ambient: np.ndarray, s: Surface) -> np.ndarray:
+def reference_ambient(params, ambient: np.ndarray, s: ShadingPoint) -> np.ndarray:
     return params.ambient * s.Cd * ambient
 
 
-def reference_diffuse(params, s: Surface, L: LightSample) -> np.ndarray:
+def reference_diffuse(params, s: ShadingPoint, L: LightSample) -> np.ndarray:
     return L.E * params.diffuse * s.Cd * np.maximum(dot(s.n, L.l), 0.0)
 
 

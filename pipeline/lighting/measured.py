@@ -31,7 +31,7 @@ from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from pipeline.lighting import merl
 from pipeline.lighting.base import LightingModel, ModelShader, ShaderTexture
-from pipeline.lighting.surface import LightSample, Surface, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
 from pipeline.lighting.tabulate import TabulatedMaterial, tabulated
 from pipeline.values.colors import shading_triple
 from pipeline.values.fields import FileName, StrictModel
@@ -85,7 +85,7 @@ vec3 sp_brdf_lookup(vec3 n, vec3 l, vec3 v) {{
   int i_p = clamp(int(floor({merl.PHI_D}.0 * phi_d / {math.pi!r})), 0, {merl.PHI_D - 1});
   return texelFetch({TABLE}, ivec2(i_p, i_h * {merl.THETA_D} + i_d), 0).rgb;
 }}
-vec3 sp_light(sp_Surface s, sp_LightSample L) {{
+vec3 sp_light(sp_ShadingPoint s, sp_LightSample L) {{
   float nl = dot(s.n, L.l), nv = dot(s.n, s.v);
   if (nl <= 0.0 || nv <= 0.0) return vec3(0.0);
   return L.E * {math.pi!r} * sp_uplift(sp_brdf_lookup(s.n, L.l, s.v)) * nl;
@@ -104,7 +104,7 @@ class Measured(LightingModel):
         return ModelShader(LOOKUP_GLSL, reads=frozenset({"sp_uplift"}),
                            textures=(ShaderTexture(TABLE, merl.texture_rows(params.table())),))
 
-    def reference_light(self, params, color_space, s: Surface, L: LightSample):
+    def reference_light(self, params, color_space, s: ShadingPoint, L: LightSample):
         nl, nv = dot(s.n, L.l), dot(s.n, s.v)
         lit = (nl > 0) & (nv > 0)
         f = shading_triple(merl.lookup(params.table(), s.n, L.l, s.v), color_space)

@@ -21,7 +21,7 @@ from pipeline.lighting.lambert import (
     reference_ambient,
     reference_diffuse,
 )
-from pipeline.lighting.surface import LightSample, Surface, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
 from pipeline.values.colors import WHITE
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField
 
@@ -32,7 +32,7 @@ Lobe = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 #: ``float sp_lobe(n, l, v)``, 0 where ``n·l <= 0``; the light's term is ``E · k_s · C_s``
 #: (:func:`specular_color_glsl`) times it. Reads the composer's ``sp_pow``.
 SPECULAR_GLSL = """\
-float sp_specular(sp_Surface s, sp_LightSample L) {
+float sp_specular(sp_ShadingPoint s, sp_LightSample L) {
   return dot(s.n, L.l) > 0.0 ? sp_pow(sp_lobe(s.n, L.l, s.v), sp_shininess) : 0.0;
 }
 """
@@ -50,7 +50,7 @@ def specular_uniforms(params, color_space: str) -> dict:
     return values
 
 
-def reference_specular(params, color_space: str, s: Surface, L: LightSample, lobe: Lobe) -> np.ndarray:
+def reference_specular(params, color_space: str, s: ShadingPoint, L: LightSample, lobe: Lobe) -> np.ndarray:
     """``E · k_s · C_s · max(lobe, 0)^p`` where ``n·l > 0``, else 0."""
     specular_color = s.Cd if getattr(params, "metal", False) else params.specular_rgb.values(color_space)
     cosine = np.power(np.maximum(lobe(s.n, L.l, s.v), 0.0), params.shininess)

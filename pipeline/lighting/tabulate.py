@@ -21,7 +21,7 @@ from pipeline.lighting.blinn_phong import BlinnPhong, BlinnPhongParams
 from pipeline.lighting.lambert import Lambert, LambertParams
 from pipeline.lighting.phong import Phong, PhongParams
 from pipeline.lighting.frame import shading_frame
-from pipeline.lighting.surface import LightSample, Surface
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
 from pipeline.values.colors import Color
 
 #: The models whose materials can be tabulated, by name.
@@ -51,7 +51,7 @@ def tabulated(params) -> np.ndarray:
 
     def brdf(n: np.ndarray, l: np.ndarray, v: np.ndarray) -> np.ndarray:
         t = np.broadcast_to([1.0, 0.0, 0.0], n.shape)  # isotropic: any tangent serves
-        s = Surface(n, np.zeros_like(n), v, Cd=np.broadcast_to(cd, n.shape), t=t)
+        s = ShadingPoint(n, np.zeros_like(n), v, Cd=np.broadcast_to(cd, n.shape), t=t)
         s = shading_frame(s) if "frame" in model.needs(params) else s
         radiance = model.reference_light(params, "linear", s, LightSample(l, np.ones_like(n)))
         cosine = np.pi * l[:, 2:3]

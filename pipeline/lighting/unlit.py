@@ -26,7 +26,7 @@ class Unlit(LightingModel):
     lights = "none"
 
     def shader(self, params: UnlitParams, color_space, ambient_on: bool) -> ModelShader:
-        return ModelShader("vec3 sp_base(sp_Surface s) { return s.Cd; }\n", base=True)
+        return ModelShader("vec3 sp_base(sp_ShadingPoint s) { return s.Cd; }\n", base=True)
 
     def reference_base(self, params, color_space, ambient, s):
         return s.Cd.copy()

@@ -2,7 +2,7 @@
 
 A light sample at a surface point ``p`` is the unit direction ``l`` towards the light and the
 irradiance colour ``E = intensity · color · att · spot`` (SPEC §4): ``sp_LightSample`` in GLSL,
-:class:`~pipeline.lighting.surface.LightSample` in the reference. A light never adds into
+:class:`~pipeline.lighting.shading_point.LightSample` in the reference. A light never adds into
 the colour itself; the composer hands its samples to the model. Lights are given in world
 coordinates, or with ``frame: camera`` in the camera's own frame (x right, y up, looking
 along −z, as VTK's view coordinates), so that they move with the camera. The shader works in
@@ -15,7 +15,7 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.lighting.surface import LightSample
+from pipeline.lighting.shading_point import LightSample
 from pipeline.values.colors import WHITE
 from pipeline.values.fields import MAX_INTENSITY, ColorField, StrictModel
 

@@ -5,7 +5,7 @@ from typing import Literal
 
 import numpy as np
 
-from pipeline.lighting.surface import LightSample
+from pipeline.lighting.shading_point import LightSample
 from pipeline.lights.base import Light, vec3
 from pipeline.values.fields import Direction
 

@@ -11,7 +11,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.lighting.surface import LightSample
+from pipeline.lighting.shading_point import LightSample
 from pipeline.lights.base import MIN_LIGHT_DISTANCE, Light, vec3
 from pipeline.values.fields import Vec3
 

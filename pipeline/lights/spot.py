@@ -12,7 +12,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pipeline.lighting.surface import LightSample
+from pipeline.lighting.shading_point import LightSample
 from pipeline.lights.base import vec3
 from pipeline.lights.point import PointLight
 from pipeline.values.fields import MAX_MAGNITUDE, Direction

@@ -2,6 +2,6 @@
 ``remove_material`` and ``add_mesh``. (Named ``plotting``, not ``pyvista``, so that it never
 reads as the library itself.)
 
-May import: filters, pipeline.errors, pipeline.values, pipeline.lighting, pipeline.surface, pipeline.lights, pipeline.config,
-pipeline.render, pipeline.shaders, pipeline.scene.
+May import: filters, pipeline.errors, pipeline.values, pipeline.lighting, pipeline.detail, pipeline.lights, pipeline.config,
+pipeline.vtk_side, pipeline.shaders, pipeline.scene.
 """

@@ -10,7 +10,7 @@ from vtkmodules.vtkRenderingCore import vtkActor
 
 from pipeline.plotting.actors import mesh_of
 from pipeline.shaders.composed import UV
-from pipeline.surface.inputs import TextureInput
+from pipeline.detail.inputs import TextureInput
 from pipeline.values.texture import Texels
 
 

@@ -26,7 +26,7 @@ from pipeline.plotting.actors import (
     set_per_vertex_interpolation,
     use_poly_data_mapper,
 )
-from pipeline.render.vtk_lights import brightest_first, lights_layout, renderer_lights
+from pipeline.vtk_side.vtk_lights import brightest_first, lights_layout, renderer_lights
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.scene.mesh import (
     FilterError,
@@ -39,7 +39,7 @@ from pipeline.scene.sources import SourceError
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import compose, handed_lights
 from pipeline.shaders.composed import CENTROID, TANGENT, UV
-from pipeline.surface.inputs import SurfaceInputError
+from pipeline.detail.inputs import SurfaceInputError
 from pipeline.values.colors import BLACK, WHITE
 
 _SOURCE = "apply_material"
@@ -84,7 +84,7 @@ def apply_material(
     its own lookup table and range map become ``C_d``.
 
     Without ``lights``, the actor is lit by ``renderer``'s own lights (``pyvista.Light`` /
-    ``vtkLight``; see :mod:`pipeline.render.vtk_lights` for how they map), re-read at every
+    ``vtkLight``; see :mod:`pipeline.vtk_side.vtk_lights` for how they map), re-read at every
     render, so lights the user moves, recolours or switches still count; a model that shades from
     a key light (gooch, gooch_metal) takes the brightest switched-on one (intensity × luminance;
     of equal ones the first). Without ``renderer`` either, as a pipeline file without ``lights``:

@@ -18,8 +18,8 @@ renders imports it; ``compare`` and the tests do).
 - :mod:`pipeline.reference.mesh`: per-vertex (Gouraud) and per-face (flat) shading of the
   actual tessellation.
 
-May import: filters, pipeline.errors, pipeline.values, pipeline.lighting, pipeline.surface, pipeline.lights, pipeline.config,
-pipeline.render, pipeline.shaders, pipeline.scene.
+May import: filters, pipeline.errors, pipeline.values, pipeline.lighting, pipeline.detail, pipeline.lights, pipeline.config,
+pipeline.vtk_side, pipeline.shaders, pipeline.scene.
 """
 from pipeline.reference.metric import delta_e
 from pipeline.reference.raycast import ReferenceImage, render_reference

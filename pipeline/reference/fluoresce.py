@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.lighting.surface import Surface, dot
+from pipeline.lighting.shading_point import ShadingPoint, dot
 from pipeline.values import spectra
 from pipeline.values.colors import WHITE
 from pipeline.values.fluorescence import reduced
@@ -53,7 +53,7 @@ def _reradiated_srgb(fl, light_1nm: np.ndarray, lo: int, hi: int) -> np.ndarray:
     return spectra.xyz_to_srgb() @ xyz
 
 
-def fluorescence(scene, obj, s: Surface, cam) -> np.ndarray:
+def fluorescence(scene, obj, s: ShadingPoint, cam) -> np.ndarray:
     """Float64 linear sRGB that ``obj``'s fluorescence adds at the surface points ``s``, ``(N, 3)``."""
     params = obj.config.material
     fl, bands = params.fluorescence, scene.bands

@@ -33,7 +33,7 @@ import filters
 from pipeline.lighting import get_model
 from pipeline.scene.camera import apply_camera
 from pipeline.scene.scene import Scene, SceneObject, build_mesh
-from pipeline.surface.inputs import UV_ARRAY
+from pipeline.detail.inputs import UV_ARRAY
 from pipeline.values.colormap import scalars
 
 # vtkValuePass's array modes (VTK_SCALAR_MODE_USE_POINT_FIELD_DATA / _CELL_FIELD_DATA)

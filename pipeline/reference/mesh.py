@@ -20,15 +20,15 @@ import numpy as np
 from filters import face_normals
 from pipeline.lighting import get_model
 from pipeline.lighting.facing import flipped, flips_back_faces
-from pipeline.lighting.surface import Surface
+from pipeline.lighting.shading_point import ShadingPoint
 from pipeline.reference.rays import camera_rays
-from pipeline.reference.record import stage_inputs, surface
+from pipeline.reference.record import shading_point, stage_inputs
 from pipeline.reference.shade import shade
 from pipeline.reference.tangents import exact_tangents
 from pipeline.scene.camera import Camera
 from pipeline.scene.scene import Scene, SceneObject
-from pipeline.surface.inputs import UV_ARRAY
-from pipeline.surface.lookup import pixel_steps, texel_colors
+from pipeline.detail.inputs import UV_ARRAY
+from pipeline.detail.lookup import pixel_steps, texel_colors
 from pipeline.values.colormap import map_scalars, scalars
 from pipeline.values.colors import encode_output
 
@@ -148,7 +148,7 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
     if obj.color_map is not None:  # Gouraud maps at the vertices, flat per face (exploded: corner 0)
         values = scalars(np.asarray(obj.mesh.point_data[obj.color_map.array]), obj.color_map.component)
         values = values[triangles[:, 0]] if obj.config.interpolation == "flat" else values
-    s = surface(obj, scene.color_space, p, n, v, tangent, values)
+    s = shading_point(obj, scene.color_space, p, n, v, tangent, values)
     texture = stage_inputs(obj, scene.color_space).texture
     hit = r.face >= 0
     faces = r.face[hit]
@@ -174,12 +174,12 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         weights = r.bary_screen[hit] if obj.config.interpolation_space == "screen" else r.bary[hit]
         per_pixel = np.einsum("ik,ik->i", weights, vertex_scalars[triangles[faces]])
         mapped = map_scalars(obj.color_map, per_pixel, obj.scalar_range, scene.color_space)
-        values = shade(scene, obj, Surface(np.zeros_like(mapped), np.zeros_like(mapped), np.zeros_like(mapped), mapped), cam)
+        values = shade(scene, obj, ShadingPoint(np.zeros_like(mapped), np.zeros_like(mapped), np.zeros_like(mapped), mapped), cam)
     out[hit] = values
     return out
 
 
-def _interpolated(scene: Scene, obj: SceneObject, s: Surface, cam: Camera, faces, corners, use_back, weights) -> np.ndarray:
+def _interpolated(scene: Scene, obj: SceneObject, s: ShadingPoint, cam: Camera, faces, corners, use_back, weights) -> np.ndarray:
     """Per-pixel values of ``s`` shaded per face (flat) or per vertex and interpolated with ``weights``.
     A vertex shader has no notion of facing: both sides are shaded where they differ, as on the GPU."""
     front = shade(scene, obj, s, cam)

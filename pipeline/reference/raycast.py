@@ -18,12 +18,12 @@ from pipeline.lighting.facing import shaded_normals
 from pipeline.reference.gbuffer import render_gbuffer
 from pipeline.reference.intersect import PRIMITIVES, intersect
 from pipeline.reference.rays import camera_rays
-from pipeline.reference.record import stage_inputs, surface
+from pipeline.reference.record import shading_point, stage_inputs
 from pipeline.reference.shade import shade
 from pipeline.reference.tangents import exact_tangents
 from pipeline.reference.texcoords import has_exact_uv, plane_frame, plane_uv, steps_at
 from pipeline.scene.scene import Scene, SceneObject
-from pipeline.surface.inputs import UV_ARRAY
+from pipeline.detail.inputs import UV_ARRAY
 from pipeline.values.colors import encode_output
 
 #: Filters after which a primitive's mesh is no longer that primitive's surface (moved or cut).
@@ -108,7 +108,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None, viewer: 
         n = shaded_normals(normals[sel], np.einsum("ij,ij->i", normals[sel], v) < 0, obj.config.two_sided)
         if methods[k] == "exact" or "Tangent" not in obj.mesh.point_data:  # a constant vector field, or none
             tangents = exact_tangents(obj, p, n)
-        shaded[sel] = shade(scene, obj, surface(obj, scene.color_space, p, n, v, tangents, values, uv, steps, frame,
+        shaded[sel] = shade(scene, obj, shading_point(obj, scene.color_space, p, n, v, tangents, values, uv, steps, frame,
                                                  spectral=scene.bands is not None), cam)
     pixels = np.empty((len(dirs), 3), dtype=np.uint8)
     pixels[:] = scene.config.render.background.pixel()

@@ -1,4 +1,4 @@
-"""The float64 surface record (:class:`pipeline.lighting.surface.Surface`) of an object at given
+"""The float64 surface record (:class:`pipeline.lighting.shading_point.ShadingPoint`) of an object at given
 points, filled as the shader fills it: normals, viewer directions, the direction field its
 model reads and the diffuse colour ``C_d``, from the material or from a colormap whose scalars
 are interpolated on the object's mesh; then the surface stage (a texture's texel times ``C_d``).
@@ -9,17 +9,17 @@ import numpy as np
 
 from pipeline.lighting import get_model
 from pipeline.lighting.frame import shading_frame
-from pipeline.lighting.surface import Surface, unit
+from pipeline.lighting.shading_point import ShadingPoint, unit
 from pipeline.scene.scene import SceneObject
-from pipeline.surface.inputs import surface_inputs
-from pipeline.surface.lookup import apply_inputs
+from pipeline.detail.inputs import surface_inputs
+from pipeline.detail.lookup import apply_inputs
 from pipeline.values.colormap import map_scalars, scalars
 
 
-def surface(obj: SceneObject, color_space: str, p: np.ndarray, n: np.ndarray, v: np.ndarray,
+def shading_point(obj: SceneObject, color_space: str, p: np.ndarray, n: np.ndarray, v: np.ndarray,
             t: np.ndarray | None = None, scalars: np.ndarray | None = None, uv: np.ndarray | None = None,
             steps: tuple[np.ndarray, np.ndarray] | None = None,
-            frame: tuple[np.ndarray, np.ndarray] | None = None, spectral: bool = False) -> Surface:
+            frame: tuple[np.ndarray, np.ndarray] | None = None, spectral: bool = False) -> ShadingPoint:
     """The surface record of ``obj`` at world points ``p``: normals ``n``, viewer directions ``v``,
     the direction field ``t`` (when its model needs one) and ``C_d``, as the shader fills it, then
     the surface stage at texture coordinates ``uv`` (with the lookup's per-pixel ``steps`` and the
@@ -40,14 +40,14 @@ def surface(obj: SceneObject, color_space: str, p: np.ndarray, n: np.ndarray, v:
     elif "color" in needs:
         cd = np.broadcast_to(model.diffuse_color(params).values(color_space), p.shape).copy()
     tw = np.linalg.norm(t, axis=1, keepdims=True) if t is not None and "tangent_weight" in needs else None
-    s = Surface(n, p, v, Cd=cd, t=unit(t) if t is not None and "tangent" in needs else None, tw=tw)
+    s = ShadingPoint(n, p, v, Cd=cd, t=unit(t) if t is not None and "tangent" in needs else None, tw=tw)
     if uv is not None:
         s = apply_inputs(stage_inputs(obj, color_space), s, color_space, uv, steps, frame)
     return shading_frame(s) if "frame" in needs else s
 
 
 def stage_inputs(obj: SceneObject, color_space: str):
-    """The object's surface stage (:func:`pipeline.surface.inputs.surface_inputs`) in ``color_space``."""
+    """The object's surface stage (:func:`pipeline.detail.inputs.surface_inputs`) in ``color_space``."""
     return surface_inputs(obj.config.material, obj.config.interpolation, color_space)
 
 

@@ -10,7 +10,7 @@ from dataclasses import replace
 import numpy as np
 
 from pipeline.lighting import get_model
-from pipeline.lighting.surface import Surface
+from pipeline.lighting.shading_point import ShadingPoint
 from pipeline.reference.fluoresce import fluorescence
 from pipeline.reference.record import stage_inputs
 from pipeline.scene.camera import Camera
@@ -18,7 +18,7 @@ from pipeline.scene.scene import Scene, SceneObject
 from pipeline.shaders.compose import handed_lights
 
 
-def shade(scene: Scene, obj: SceneObject, s: Surface, cam: Camera) -> np.ndarray:
+def shade(scene: Scene, obj: SceneObject, s: ShadingPoint, cam: Camera) -> np.ndarray:
     """Float64 shaded values of ``obj`` at the surface points ``s``: the model's base plus its
     light term for each light handed to it, exactly the composed shader's sum. A spectral
     scene is shaded band group by band group (``s.Cd`` in linear RGB is then each group's
@@ -47,7 +47,7 @@ def _group_color(obj: SceneObject, rgb: np.ndarray, group, textured: bool) -> np
     return group.uplift(rgb) * bands if textured else np.broadcast_to(bands, rgb.shape).copy()
 
 
-def _shade_in(scene: Scene, obj: SceneObject, s: Surface, cam: Camera, cs) -> np.ndarray:
+def _shade_in(scene: Scene, obj: SceneObject, s: ShadingPoint, cam: Camera, cs) -> np.ndarray:
     """:func:`shade` in one colour space or spectral band group ``cs``."""
     params = obj.config.material
     model = get_model(params.model)

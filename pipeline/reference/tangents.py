@@ -8,7 +8,7 @@ import numpy as np
 
 from pipeline.config import sources as schema
 from pipeline.lighting import get_model
-from pipeline.lighting.surface import unit
+from pipeline.lighting.shading_point import unit
 from pipeline.scene.scene import SceneObject
 
 

@@ -10,6 +10,6 @@
 - :mod:`~pipeline.scene.scene`: :class:`Scene` and :func:`load`.
 - :mod:`~pipeline.scene.inputs`: the files a scene reads, which no output may replace.
 
-May import: filters, pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.surface, pipeline.lights,
-pipeline.config, pipeline.render, pipeline.shaders.
+May import: filters, pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.detail, pipeline.lights,
+pipeline.config, pipeline.vtk_side, pipeline.shaders.
 """

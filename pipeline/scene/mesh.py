@@ -13,14 +13,14 @@ from pipeline.config.filter_steps import DATASET_FILTERS, FilterStep
 from pipeline.config.schema import Material
 from pipeline.files.checks import memory_left
 from pipeline.lighting import get_model
-from pipeline.surface.inputs import UV_ARRAY
+from pipeline.detail.inputs import UV_ARRAY
 from pipeline.scene.sources import (
     SourceError,
     check_coordinates,
     check_dataset,
     is_volume,
     prepared_surface,
-    surface_of,
+    outer_surface,
 )
 from pipeline.values.colormap import ColorMap, array_problem, data_range
 
@@ -99,7 +99,7 @@ def shading_mesh(
                 f"{', '.join(data.point_data.keys()) or 'none'})"
             )
         else:
-            data = surface_of(data)
+            data = outer_surface(data)
     mesh = prepared_surface(data, normals)
     check_memory(mesh.n_cells, interpolation)
     if matrix is not None:
@@ -143,7 +143,7 @@ def run_filter(j: int, step: FilterStep, data: pv.DataSet) -> pv.DataSet:
     try:
         out = getattr(filters, step.name)(data, **step.params.model_dump())
         if isinstance(data, pv.PolyData) and not isinstance(out, pv.PolyData):
-            out = prepared_surface(surface_of(out))
+            out = prepared_surface(outer_surface(out))
     except (ValueError, SourceError) as exc:  # the filter refusing its input
         raise FilterError(j, step.name, str(exc)) from None
     if out.n_cells == 0:

@@ -20,9 +20,9 @@ from pipeline.errors import PipelineError, Problem, short
 from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.lights.base import light_color
-from pipeline.render.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
-from pipeline.render.vtk_lights import scene_vtk_lights
-from pipeline.render.window import covered_pixels, window_pixels
+from pipeline.vtk_side.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
+from pipeline.vtk_side.vtk_lights import scene_vtk_lights
+from pipeline.vtk_side.pixels import covered_pixels, window_pixels
 from pipeline.scene.camera import Camera, apply_camera, fit_camera
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.scene.mesh import (
@@ -37,7 +37,7 @@ from pipeline.scene.transforms import is_identity, object_matrix
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import compose
 from pipeline.shaders.composed import ComposedShader
-from pipeline.surface.inputs import SurfaceInputError, surface_inputs
+from pipeline.detail.inputs import SurfaceInputError, surface_inputs
 from pipeline.values.colormap import ColorMap
 from pipeline.values.colors import TRANSPARENT
 from pipeline.values.spectra import Bands

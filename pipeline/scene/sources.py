@@ -15,7 +15,7 @@ from pipeline.config import sources as schema
 from pipeline.errors import short
 from pipeline.files.checks import FileCheckError, FileMissing
 from pipeline.files.mesh_checks import check_mesh_file
-from pipeline.render.vtk_messages import captured_vtk_messages, message_text
+from pipeline.vtk_side.vtk_messages import captured_vtk_messages, message_text
 from pipeline.scene.trial_read import TrialReadError, trial_read
 from pipeline.values.fields import MAX_COORDINATE, MIN_EXTENT
 
@@ -87,7 +87,7 @@ def package_file(package: str, file: str) -> Path:
 def read_mesh(path: Path) -> pv.DataSet:
     """Read a mesh or dataset file (a multiblock file's blocks combined); raise
     :class:`SourceError` with the reason. Grids and volumes are returned as they are: the
-    object's filters, or :func:`surface_of`, turn them into a surface."""
+    object's filters, or :func:`outer_surface`, turn them into a surface."""
     if path.suffix.lower() not in MESH_EXTENSIONS:
         raise SourceError(f"unsupported mesh format {short(path.suffix)}; expected one of {', '.join(MESH_EXTENSIONS)}")
     try:
@@ -243,7 +243,7 @@ def is_volume(data: pv.DataSet) -> bool:
     return isinstance(data, (pv.ImageData, pv.RectilinearGrid)) and all(d > 1 for d in data.dimensions)
 
 
-def surface_of(data: pv.DataSet) -> pv.PolyData:
+def outer_surface(data: pv.DataSet) -> pv.PolyData:
     """The outer surface of a grid (as PyVista's ``add_mesh`` shows it), its arrays kept."""
     return data.extract_surface(pass_pointid=False, pass_cellid=False, algorithm="dataset_surface")
 

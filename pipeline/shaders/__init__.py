@@ -10,5 +10,5 @@ VTK actor.
 - :mod:`~pipeline.shaders.snippets`: the safe ``pow``, the exact sRGB encode, GLSL literals.
 - :mod:`~pipeline.shaders.binding`: replacements, uniforms, attributes and tables on an actor.
 
-May import: pipeline.errors, pipeline.values, pipeline.lighting, pipeline.surface, pipeline.lights, pipeline.render.
+May import: pipeline.errors, pipeline.values, pipeline.lighting, pipeline.detail, pipeline.lights, pipeline.vtk_side.
 """

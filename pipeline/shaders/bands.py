@@ -40,11 +40,11 @@ def banded(bands: Bands, per_group: list[dict], rgb_tables: bool) -> tuple[dict,
 
 
 def shade_bands(bands: Bands, reads_color: bool, mapped: bool, textured: bool = False) -> str:
-    """``vec3 sp_shade_bands(sp_Surface s)``: linear sRGB from ``sp_shade`` per band group.
+    """``vec3 sp_shade_bands(sp_ShadingPoint s)``: linear sRGB from ``sp_shade`` per band group.
     ``s.Cd`` comes in as linear RGB when ``mapped`` (mapped colours: their uplift is C_d) or
     ``textured`` (the texel alone: its uplift times the material colour's bands is C_d)."""
     groups = len(bands.groups)
-    code = "vec3 sp_shade_bands(sp_Surface s) {\n  vec3 rgb = vec3(0.0);\n"
+    code = "vec3 sp_shade_bands(sp_ShadingPoint s) {\n  vec3 rgb = vec3(0.0);\n"
     if mapped or textured:
         code += _const_array("mat3", "sp_uplift_Cd", [glsl_mat3(g.uplift_matrix) for g in bands.groups])
         code += "  vec3 Cd = s.Cd;\n"

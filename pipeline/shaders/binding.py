@@ -15,7 +15,7 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import vtkShader, vtkTextureObject
 
 from pipeline.errors import ShaderCompileError
-from pipeline.render.vtk_messages import captured_vtk_messages, message_text
+from pipeline.vtk_side.vtk_messages import captured_vtk_messages, message_text
 from pipeline.shaders.composed import ComposedShader
 
 

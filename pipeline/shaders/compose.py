@@ -2,13 +2,13 @@
 
 Only what the scene uses is emitted (STYLE.md, after Filament's and three.js's generators):
 the model's terms that its parameters make non-zero, the surface members it declares
-(:mod:`pipeline.lighting.surface`), one sample function per light it is handed with only that
+(:mod:`pipeline.lighting.shading_point`), one sample function per light it is handed with only that
 light type's code (no spot test without a spot light, no falloff for ``none``), no ambient
 code when the ambient light is black, the sRGB encoding only in linear mode, and only the
 varyings, vertex attributes and tables the interpolation and the model need.
 
 The composer owns the loop over lights and every line around the model's and lights' own
-units (:class:`~pipeline.lighting.base.ModelShader`, the contract): ``vec3 sp_shade(sp_Surface
+units (:class:`~pipeline.lighting.base.ModelShader`, the contract): ``vec3 sp_shade(sp_ShadingPoint
 s)`` is the model's ``sp_base(s)`` plus ``sp_light(s, sp_sample_i(s.p))`` for each light handed
 to it (every linked light, or the key light alone, as the model declares). A model whose light
 adds ``E · Σ colour · weight`` (lambert, phong, blinn_phong: ``terms``) is summed as VTK sums
@@ -20,7 +20,7 @@ sum is evaluated where the interpolation says (the seeds, "Shading interpolation
 - ``gouraud``: per vertex, in the vertex shader; the colours are interpolated.
 - ``flat``: once per face (its right-handed normal, at its centroid), a ``flat`` varying.
 
-The surface stage (:mod:`pipeline.surface`: a texture as ``C_d``) fills the record between the
+The surface stage (:mod:`pipeline.detail`: a texture as ``C_d``) fills the record between the
 geometry and the model, in :class:`~pipeline.shaders.stages.StageCode`.
 
 ``interpolation_space: screen`` makes the varyings ``noperspective`` (the seeds' depth
@@ -46,7 +46,7 @@ import numpy as np
 from pipeline.lighting import get_model
 from pipeline.lighting.base import ModelShader
 from pipeline.lighting.frame import FRAME_GLSL
-from pipeline.lighting.surface import surface_struct_glsl
+from pipeline.lighting.shading_point import shading_point_glsl
 from pipeline.lights import Light
 from pipeline.lights.base import light_color, vec3
 from pipeline.shaders.bands import banded, shade_bands
@@ -59,7 +59,7 @@ from pipeline.shaders.snippets import (
     SRGB_ENCODE_GLSL,
 )
 from pipeline.shaders.stages import StageCode
-from pipeline.surface.inputs import TextureInput, surface_inputs
+from pipeline.detail.inputs import TextureInput, surface_inputs
 from pipeline.values.colormap import ColorMap
 from pipeline.values.spectra import Bands
 
@@ -91,12 +91,12 @@ def handed_lights(model, lights: list[Light]) -> tuple[Light, ...]:
 
 
 def _shade_function(unit: ModelShader, lights: tuple[Light, ...], fluoresce: str = "") -> str:
-    """Light sample functions, the model's unit, and ``vec3 sp_shade(sp_Surface s)`` summing them
+    """Light sample functions, the model's unit, and ``vec3 sp_shade(sp_ShadingPoint s)`` summing them
     (plus ``sp_fluoresce(s)`` when ``fluoresce``, its GLSL, is given)."""
     has_base = unit.base
     labels = [f"{light.kind}{f' {light.name!r}' if light.name else ''}, {light.frame} frame" for light in lights]
     terms = unit.terms if lights else ()
-    body = ["vec3 sp_shade(sp_Surface s) {\n"]
+    body = ["vec3 sp_shade(sp_ShadingPoint s) {\n"]
     if terms:
         sums = [f"sp_sum{k}" for k in range(len(terms))]
         body.append(f"  vec3 {', '.join(f'{name} = vec3(0.0)' for name in sums)};\n")
@@ -160,7 +160,7 @@ def compose(
     as ``C_d`` (in place of the material's), VTK's own use of it switched off.
     Raises ``ValueError`` when the model cannot be shaded so (an interpolation it does not
     allow, no key light, a surface input it cannot take:
-    :class:`~pipeline.surface.inputs.SurfaceInputError`).
+    :class:`~pipeline.detail.inputs.SurfaceInputError`).
     """
     model = get_model(material.model)
     if interpolation not in model.interpolations:
@@ -199,7 +199,7 @@ def compose(
     header += f", {spectral.n} bands\n" if spectral is not None else "\n"
     normals = (NORMAL_GLSL if model.lights != "none" else "") + (FRAME_GLSL if "frame" in needs else "")
     fluoresce = fluorescence_glsl(material, lights, spectral) if has_fluorescence(material) and lights else ""
-    shade = surface_struct_glsl(needs) + normals + helpers + parts.decode + bands_code + _shade_function(unit, lights, fluoresce)
+    shade = shading_point_glsl(needs) + normals + helpers + parts.decode + bands_code + _shade_function(unit, lights, fluoresce)
     textured = inputs.texture is not None
     if spectral is not None and textured:  # the surface stage leaves the texel alone in s.Cd, for sp_shade_bands
         parts.color_line = "  s.Cd = vec3(1.0);\n"

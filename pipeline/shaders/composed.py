@@ -24,7 +24,7 @@ class VertexAttribute:
 CENTROID = VertexAttribute("sp_centroidMC", "Centroid")
 #: The model's direction field per point, in model coordinates (filters.texture_tangents, filters.curvature).
 TANGENT = VertexAttribute("sp_tangentMC", "Tangent")
-#: Texture coordinates (u, v) per point, for the surface stage (pipeline.surface.inputs.UV_ARRAY).
+#: Texture coordinates (u, v) per point, for the surface stage (pipeline.detail.inputs.UV_ARRAY).
 UV = VertexAttribute("sp_uvMC", "UV", 2)
 #: The surface's derivatives by the texture coordinates, the frame of normal and bump maps (filters.texture_derivatives).
 DPDU = VertexAttribute("sp_dpduMC", "dPdu")

@@ -1,4 +1,4 @@
-"""The GLSL of fluorescence (SPEC §3b): ``vec3 sp_fluoresce(sp_Surface s)``, what the surface
+"""The GLSL of fluorescence (SPEC §3b): ``vec3 sp_fluoresce(sp_ShadingPoint s)``, what the surface
 re-radiates from every light handed to it, diffusely (``k_d · max(n·l, 0)``, as the diffuse term).
 
 A light's band values are one fixed spectrum ``Ê`` (intensity × colour, the ``sp_L<i>_E`` of every
@@ -37,7 +37,7 @@ def _spectral(material, lights, bands: Bands) -> str:
         decls += f"const vec3 sp_fl_F{i}[{groups}] = vec3[{groups}]({', '.join(glsl_vec3(f[3 * g:3 * g + 3]) for g in range(groups))});\n"
         body += (f"  sp_g = {k // 3};\n  {{ sp_LightSample L = sp_sample_{i}(s.p); "
                  f"f += sp_fl_F{i}[g_out] * (L.E[{k % 3}] / {glsl_float(e_hat[k])} * max(dot(s.n, L.l), 0.0)); }}\n")
-    return decls + "vec3 sp_fluoresce(sp_Surface s) {\n" + body + "  sp_g = g_out;\n  return f;\n}\n"
+    return decls + "vec3 sp_fluoresce(sp_ShadingPoint s) {\n" + body + "  sp_g = g_out;\n  return f;\n}\n"
 
 
 def fluorescence_glsl(material, lights, spectral: Bands | None) -> str:
@@ -48,7 +48,7 @@ def fluorescence_glsl(material, lights, spectral: Bands | None) -> str:
     samples = "".join(f"  {{ sp_LightSample L = sp_sample_{i}(s.p); e += L.E * max(dot(s.n, L.l), 0.0); }}\n"
                       for i in range(len(lights)))
     return (f"const mat3 sp_fl_M = {glsl_mat3(m)};  // the reduced re-radiation matrix ({material.fluorescence.reduction}), × k_d\n"
-            "vec3 sp_fluoresce(sp_Surface s) {\n  vec3 e = vec3(0.0);\n" + samples + "  return sp_fl_M * e;\n}\n")
+            "vec3 sp_fluoresce(sp_ShadingPoint s) {\n  vec3 e = vec3(0.0);\n" + samples + "  return sp_fl_M * e;\n}\n")
 
 
 def has_fluorescence(material) -> bool:

@@ -2,7 +2,7 @@
 stage, the varyings and attributes that carry it there, and where the result is written
 (the seeds, "Shading interpolation"; SPEC §4).
 
-The surface stage (:mod:`pipeline.surface`) runs on the filled record before the model:
+The surface stage (:mod:`pipeline.detail`) runs on the filled record before the model:
 ``sp_surface_inputs(s, uv, dpdu, dpdv)`` in the fragment stage (phong, unlit), from the texture
 coordinates and the surface's derivatives by them (varyings). Shading per vertex or face,
 the model runs twice, with the material's ``C_d`` and with none, and the fragment stage takes
@@ -17,8 +17,8 @@ from pipeline.lighting.frame import FRAME_LINES
 from pipeline.lights.base import vec3
 from pipeline.shaders.composed import CENTROID, DPDU, DPDV, TANGENT, UV, ComposedShader, VertexAttribute
 from pipeline.shaders.snippets import SRGB_DECODE_GLSL
-from pipeline.surface.inputs import SurfaceInputs
-from pipeline.surface.texture_glsl import stage_glsl, stage_tables, texture_glsl
+from pipeline.detail.inputs import SurfaceInputs
+from pipeline.detail.texture_glsl import stage_glsl, stage_tables, texture_glsl
 
 _QUALIFIER = {"perspective": "smooth", "screen": "noperspective"}
 
@@ -31,7 +31,7 @@ class StageCode:
         self.interpolation, self.space, self.two_sided, self.viewer = interpolation, space, two_sided, viewer
         self.qualifier = _QUALIFIER[space]
         self.inputs = inputs
-        # the surface stage's tables and GLSL (fragment, after sp_Surface's declaration); shading
+        # the surface stage's tables and GLSL (fragment, after sp_ShadingPoint's declaration); shading
         # per vertex, only the texture's lookup (vec3 sp_map_texel(vec2 uv)) in the fragment stage
         tables = stage_tables(inputs, color_space)
         self.textures = unit.textures + tables
@@ -103,14 +103,14 @@ class StageCode:
         stage = "  sp_surface_inputs(s, sp_uv.xy, vec3(0.0), vec3(0.0));\n" if self.stage_code else ""  # unlit: no frame
         return ComposedShader(
             fragment_dec=varyings["fragment"] + self.samplers + shade + self.stage_code + out_dec,
-            fragment_impl=header + "  sp_Surface s;\n" + self.color_line + stage + f"  vec3 sp_color = {self.entry}(s);\n" + out_impl,
+            fragment_impl=header + "  sp_ShadingPoint s;\n" + self.color_line + stage + f"  vec3 sp_color = {self.entry}(s);\n" + out_impl,
             vertex_dec=self._attribute_decs() + varyings["vertex"], vertex_impl=vertex_impl,
             geometry_dec=varyings.get("geometry_dec", ""), geometry_impl=varyings.get("geometry_impl", ""),
             attributes=self.attributes(), **common,
         )
 
     def _surface(self, n: str, p: str, v: str, t: str | None, unit: bool = False) -> str:
-        code = f"  sp_Surface s;\n  s.n = {'sp_checked_normal' if unit else 'sp_unit_normal'}({n});\n"
+        code = f"  sp_ShadingPoint s;\n  s.n = {'sp_checked_normal' if unit else 'sp_unit_normal'}({n});\n"
         if self.interpolation == "phong":  # the fragment's normal, negated on back faces as VTK hands it over
             code += fragment_normal_glsl("s.n", self.two_sided)
         code += f"  s.p = {p};\n  s.v = {v};\n" + self.color_line

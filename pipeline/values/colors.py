@@ -105,7 +105,7 @@ class Color:
         """The triple that shading uses: linear for ``linear``, encoded for ``display``, three
         bands of a surface colour for a :class:`~pipeline.values.spectra.BandGroup`."""
         if not isinstance(color_space, str):
-            return color_space.surface(self)
+            return color_space.reflectance(self)
         return np.array(self.linear if color_space == "linear" else self.encoded, dtype=np.float64)
 
 

@@ -297,8 +297,8 @@ class BandGroup:
         """Linear sRGB ``(..., 3)`` → this group's band values ``(..., 3)``."""
         return np.asarray(linear_rgb, dtype=np.float64) @ self.uplift_matrix.T
 
-    def surface(self, color) -> np.ndarray:
-        """A :class:`~pipeline.values.colors.Color` as a surface colour in this group's bands."""
+    def reflectance(self, color) -> np.ndarray:
+        """A :class:`~pipeline.values.colors.Color` as a reflectance (an object's colour) in this group's bands."""
         spectrum = color.spectrum
         if spectrum is not None and spectrum.kind == "reflectance":
             return self._take(self.bands.average(self.bands.take(spectrum.values)))
@@ -311,4 +311,4 @@ class BandGroup:
         if spectrum is not None and spectrum.kind == "emission":
             b = self.bands
             return self._take(b.normalised(spectrum.values) / b.daylight)
-        return self.surface(color)
+        return self.reflectance(color)

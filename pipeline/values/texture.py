@@ -5,7 +5,7 @@ A :class:`Texels` image holds 8-bit sRGB-encoded texels with row 0 at ``v = 0`` 
 the picture) and column 0 at ``u = 0``. Texel ``(i, j)`` covers ``u ∈ [i/W, (i+1)/W)``,
 ``v ∈ [j/H, (j+1)/H)``; its centre is at ``((i + ½)/W, (j + ½)/H)``, as in OpenGL.
 
-Lookups (the same arithmetic as :mod:`pipeline.surface.texture_glsl`, in float64):
+Lookups (the same arithmetic as :mod:`pipeline.detail.texture_glsl`, in float64):
 
 - ``wrap: repeat`` takes ``u − ⌊u⌋``; ``clamp`` clamps texel indices to the image.
 - ``nearest``: the texel that covers ``(u, v)``.

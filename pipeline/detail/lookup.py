@@ -11,8 +11,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from pipeline.lighting.surface import Surface, dot, unit
-from pipeline.surface.inputs import BumpInput, NormalMapInput, SurfaceInputs, TextureInput
+from pipeline.lighting.shading_point import ShadingPoint, dot, unit
+from pipeline.detail.inputs import BumpInput, NormalMapInput, SurfaceInputs, TextureInput
 from pipeline.values.texture import bilinear, bilinear_gradient, mip_level, mipmapped, nearest
 
 
@@ -29,9 +29,9 @@ def texel_colors(texture: TextureInput, color_space: str, uv: np.ndarray,
     return mipmapped(levels, uv, texture.wrap, lam)
 
 
-def apply_inputs(inputs: SurfaceInputs, s: Surface, color_space: str, uv: np.ndarray | None,
+def apply_inputs(inputs: SurfaceInputs, s: ShadingPoint, color_space: str, uv: np.ndarray | None,
                  steps: tuple[np.ndarray, np.ndarray] | None = None,
-                 frame: tuple[np.ndarray, np.ndarray] | None = None) -> Surface:
+                 frame: tuple[np.ndarray, np.ndarray] | None = None) -> ShadingPoint:
     """The record ``s`` after the stage: ``C_d`` times the texel at ``uv``, then ``n`` perturbed
     by a normal or bump map in the ``frame`` ``(∂p/∂u, ∂p/∂v)`` at the points."""
     if inputs.texture is not None:

@@ -1,8 +1,8 @@
 """The records every lighting model reads: the surface point and one light sample.
 
 One surface record (STYLE.md, after three.js's ``GeometricContext`` and Mitsuba's
-``SurfaceInteraction``) in two twins: the GLSL struct ``sp_Surface`` and the NumPy
-:class:`Surface` over ``(N, …)`` arrays. Both always hold ``n`` (unit normal), ``p``
+``SurfaceInteraction``) in two twins: the GLSL struct ``sp_ShadingPoint`` and the NumPy
+:class:`ShadingPoint` over ``(N, …)`` arrays. Both always hold ``n`` (unit normal), ``p``
 (position) and ``v`` (unit, towards the viewer); the optional members exist only when the
 object's model asks for them (:data:`OPTIONAL_MEMBERS`), so a shader carries nothing its model
 does not read:
@@ -29,18 +29,18 @@ import numpy as np
 OPTIONAL_MEMBERS = {"color": "vec3 Cd;", "tangent": "vec3 t;", "tangent_weight": "float tw;", "frame": "vec3 b;"}
 
 
-def surface_struct_glsl(needs: frozenset[str]) -> str:
-    """The GLSL declarations of ``sp_Surface`` (with only the members in ``needs``) and ``sp_LightSample``."""
+def shading_point_glsl(needs: frozenset[str]) -> str:
+    """The GLSL declarations of ``sp_ShadingPoint`` (with only the members in ``needs``) and ``sp_LightSample``."""
     members = "".join(f"  {decl}\n" for name, decl in OPTIONAL_MEMBERS.items() if name in needs)
     return (
-        "struct sp_Surface {\n  vec3 n;\n  vec3 p;\n  vec3 v;\n" + members + "};\n"
+        "struct sp_ShadingPoint {\n  vec3 n;\n  vec3 p;\n  vec3 v;\n" + members + "};\n"
         "struct sp_LightSample {\n  vec3 l;\n  vec3 E;\n};\n"
     )
 
 
 @dataclass
-class Surface:
-    """Float64 twin of ``sp_Surface``: rows are surface points, all vectors unit length."""
+class ShadingPoint:
+    """Float64 twin of ``sp_ShadingPoint``: rows are surface points, all vectors unit length."""
 
     n: np.ndarray  # (N, 3)
     p: np.ndarray  # (N, 3)
@@ -50,14 +50,14 @@ class Surface:
     tw: np.ndarray | None = None  # (N, 1), when the model needs "tangent_weight"
     b: np.ndarray | None = None  # (N, 3), when the model needs "frame"
 
-    def flipped(self) -> Surface:
+    def flipped(self) -> ShadingPoint:
         """The same points seen from the other side (``n → −n``, so ``b = n × t`` too), for two-sided shading."""
-        return Surface(-self.n, self.p, self.v, self.Cd, self.t, self.tw, None if self.b is None else -self.b)
+        return ShadingPoint(-self.n, self.p, self.v, self.Cd, self.t, self.tw, None if self.b is None else -self.b)
 
-    def select(self, mask: np.ndarray) -> Surface:
+    def select(self, mask: np.ndarray) -> ShadingPoint:
         """The rows where ``mask`` is true."""
         pick = lambda a: None if a is None else a[mask]  # noqa: E731
-        return Surface(self.n[mask], self.p[mask], self.v[mask], pick(self.Cd), pick(self.t), pick(self.tw), pick(self.b))
+        return ShadingPoint(self.n[mask], self.p[mask], self.v[mask], pick(self.Cd), pick(self.t), pick(self.tw), pick(self.b))
 
 
 @dataclass

@@ -1,14 +1,8 @@
-"""Outer surfaces of grids, and the height arrays drawn on surfaces."""
+"""A height array drawn on a surface: each point's position between two points."""
 from __future__ import annotations
 
 import numpy as np
 import pyvista as pv
-
-
-def extract_surface(data: pv.DataSet) -> pv.PolyData:
-    """Return the outer surface of ``data`` (VTK's dataset surface filter, as PyVista's
-    ``add_mesh`` shows a grid), with its point and cell arrays."""
-    return data.extract_surface(pass_pointid=False, pass_cellid=False, algorithm="dataset_surface")
 
 
 def elevation(mesh: pv.DataSet, low: tuple[float, float, float], high: tuple[float, float, float]) -> pv.DataSet:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from pipeline.lighting.base import ShaderTexture
-from pipeline.surface.inputs import SurfaceInputs, TextureInput
+from pipeline.detail.inputs import SurfaceInputs, TextureInput
 from pipeline.values.texture import Texels
 
 #: The samplers of the colour texture's, normal map's and height map's tables.
@@ -102,7 +102,7 @@ def data_table(name: str, texels: Texels) -> ShaderTexture:
 
 
 def stage_glsl(inputs: SurfaceInputs, color_space: str) -> str:
-    """The lookups of ``inputs`` and ``void sp_surface_inputs(inout sp_Surface s, vec2 uv,
+    """The lookups of ``inputs`` and ``void sp_surface_inputs(inout sp_ShadingPoint s, vec2 uv,
     vec3 dpdu, vec3 dpdv)``: ``C_d`` times the texel, then ``n`` perturbed in the frame (a
     vertex whose frame is degenerate keeps its normal)."""
     code, body = "", ""
@@ -131,7 +131,7 @@ def stage_glsl(inputs: SurfaceInputs, color_space: str) -> str:
     s.n = sp_unit_normal(abs(sp_D) * s.n + sign(sp_D) * (sp_dh.x * cross(s.n, dpdv) + sp_dh.y * cross(dpdu, s.n)));
   }}
 """
-    return code + "void sp_surface_inputs(inout sp_Surface s, vec2 uv, vec3 dpdu, vec3 dpdv) {\n" + body + "}\n"
+    return code + "void sp_surface_inputs(inout sp_ShadingPoint s, vec2 uv, vec3 dpdu, vec3 dpdv) {\n" + body + "}\n"
 
 
 def _lookup(prefix: str, wrap: str, gradient: bool = False) -> str:
