@@ -91,13 +91,10 @@ def section(name: str, title: str, text: str = "") -> str:
 
 
 def docstring(obj) -> str:
-    """An object's docstring for a user: the design notes' section numbers (SPEC §n, which users
-    do not have) and a model's numpydoc parameter list (the table below it says the same) left out."""
+    """An object's docstring for a user, a model's numpydoc parameter list (the table below it
+    says the same) left out."""
     text = inspect.cleandoc(obj.__doc__ or "")
     text = re.sub(r":\w+:`~?([^`]+)`", r"`\1`", text)  # Sphinx roles read as code
-    text = re.sub(r"\s*\(SPEC §[\w.]+\)", "", text)
-    text = re.sub(r",\s*SPEC §[\w.]+\)", ")", text)
-    text = re.sub(r"(;\s*)?SPEC §[\w.]+(,\s*)?", "", text).replace("()", "")
     return text.split("\nParameters\n")[0].split("\n\nParameters")[0].strip()
 
 

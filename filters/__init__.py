@@ -1,6 +1,6 @@
 """Mesh filters: each takes a ``pyvista.PolyData`` and returns a new one, never mutating its input.
 
-Array functions at their cores (STYLE.md, after trimesh); VTK or pymeshlab where it already
+Array functions at their cores (after trimesh); VTK or pymeshlab where it already
 does a step well. Independent of shadepipe's pipeline: nothing here knows a pipeline file.
 
 May import: nothing of ours.

@@ -6,7 +6,7 @@ import pyvista as pv
 from filters.arrays import point_array
 
 
-def threshold(data: pv.DataSet, array: str, range: tuple[float, float]) -> pv.DataSet:  # noqa: A002 (SPEC's name)
+def threshold(data: pv.DataSet, array: str, range: tuple[float, float]) -> pv.DataSet:  # noqa: A002 (the pipeline file's name)
     """Return the cells of ``data`` whose ``array`` values lie in ``[lo, hi]`` (PyVista's
     ``threshold``: for a point array, cells whose every point does), with all arrays. The
     result is an unstructured grid; a scene takes its outer surface. Raises ``ValueError`` for

@@ -11,8 +11,8 @@ def transform(mesh: pv.PolyData, matrix: np.ndarray) -> pv.PolyData:
     """Return a copy of ``mesh`` with points mapped by the 4x4 affine ``matrix``.
 
     Point normals (``point_data["Normals"]``) and cell normals are mapped by the inverse
-    transpose of the upper-left 3x3 block and renormalised (the seeds' "Transforming
-    Normals": ``n_new = T^-T n``); tangent arrays (:data:`~filters.constants.TANGENT_ARRAYS`)
+    transpose of the upper-left 3x3 block and renormalised
+    (``n_new = T^-T n``); tangent arrays (:data:`~filters.constants.TANGENT_ARRAYS`)
     lie in the surface and are mapped by the block itself, then renormalised. A mirroring matrix (negative determinant) also reverses
     the face winding so that the right-handed face normals keep pointing outwards.
 

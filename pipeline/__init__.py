@@ -1,6 +1,6 @@
 """shadepipe: classic local illumination through VTK shader replacements, off-screen.
 
-Public API (SPEC §5): :func:`load` → :class:`Scene` (``render()``, ``plotter()``);
+Public API: :func:`load` → :class:`Scene` (``render()``, ``plotter()``);
 :func:`apply_material` / :func:`remove_material` for any PyVista/VTK actor, :func:`add_mesh`
 for a PyVista plotter, :func:`render_many` for many scenes at once, and :func:`tune` for the
 cheapest settings of a scene within an error budget.
@@ -8,7 +8,7 @@ cheapest settings of a scene within an error budget.
 import os as _os
 
 # Choose VTK's EGL window before VTK is first imported: otherwise the wheel tries X first and
-# prints "bad X server connection" without a display (FACTS.md). Pixels are identical.
+# prints "bad X server connection" without a display (VTK 9.7's wheel). Pixels are identical.
 if not _os.environ.get("DISPLAY"):
     _os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 

@@ -1,4 +1,4 @@
-"""The ``shadepipe`` command: render, validate, schema, compare, tune, batch, sweep (SPEC §5), lobe (§3b).
+"""The ``shadepipe`` command: render, validate, schema, compare, tune, batch, sweep, lobe.
 
 Exit status: 0 ok, 2 invalid input (one line per problem: file, field path, what was
 expected), 1 internal error, 130 interrupted.

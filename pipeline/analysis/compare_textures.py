@@ -1,4 +1,4 @@
-"""``shadepipe compare`` for a scene with textures: the seed's trade measured, not only shown.
+"""``shadepipe compare`` for a scene with textures: the filters' and screen space's trade measured, not only shown.
 
 For every textured object, the GPU image with each filter (nearest, linear, mipmap) in each
 interpolation space (perspective, screen) against the exact texture: the float64 reference at

@@ -1,4 +1,4 @@
-"""Reflectance lobes (SPEC §3b): a material's float64 ``R`` for one light of ``E = 1``.
+"""Reflectance lobes (docs/cli.md#lobe): a material's float64 ``R`` for one light of ``E = 1``.
 
 The lobe is taken in the surface's own frame: ``n = z``, the light in the plane of incidence
 (the x-z plane) at ``l = (sin θi, 0, cos θi)``, the viewer at ``v = (−sin θo, 0, cos θo)``

@@ -1,4 +1,4 @@
-"""``shadepipe lobe`` (SPEC §3b): a material's lobe as a polar plot, a 3D lobe and a CSV.
+"""``shadepipe lobe`` (docs/cli.md#lobe): a material's lobe as a polar plot, a 3D lobe and a CSV.
 
 The polar plot (matplotlib, Agg, imported only here) shows ``R(θo)`` per channel in the plane
 of incidence as seen along +y (x to the right, the normal up), so the light comes in on the

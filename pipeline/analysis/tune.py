@@ -1,5 +1,5 @@
 """``shadepipe tune``: per object, the cheapest settings whose render stays within an error
-budget of the scene's truth, measured (SPEC §5).
+budget of the scene's truth, measured.
 
 The truth is the float64 reference of the file as given, at its render size, with a local
 viewer: a primitive ray-cast exactly, a mesh file from the G-buffers of its undecimated mesh;

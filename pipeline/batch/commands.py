@@ -1,4 +1,4 @@
-"""``shadepipe batch`` and ``shadepipe sweep``: many scenes, one progress bar, one summary (SPEC §5).
+"""``shadepipe batch`` and ``shadepipe sweep``: many scenes, one progress bar, one summary (docs/cli.md#batch, docs/cli.md#sweep).
 
 Outputs are named after the inputs (``DIR/<stem>.png``, a sweep's ``DIR/<stem>-<k>.png``) and
 written atomically as each scene finishes; one scene's failure never stops the others. Exit

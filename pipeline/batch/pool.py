@@ -1,4 +1,4 @@
-"""Rendering many scenes: in this process, in local worker processes, or on Dask (SPEC §5).
+"""Rendering many scenes: in this process, in local worker processes, or on Dask (docs/python.md).
 
 Every worker is long-lived and renders its tasks one after another in its kept window
 (:mod:`pipeline.batch.render_worker`). Results come back as they finish, tagged with their index.

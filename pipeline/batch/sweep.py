@@ -1,4 +1,4 @@
-"""Variants of one pipeline file over a grid of field values (``shadepipe sweep``, SPEC §5).
+"""Variants of one pipeline file over a grid of field values (``shadepipe sweep``, docs/cli.md#sweep).
 
 ``--set objects[0].material.shininess=8,32,128`` names a field as error messages do and lists
 its values as YAML (``[1, 0, 0]``, ``tan``, ``"#ff8800"`` and ``1e-3`` read as in a pipeline

@@ -1,4 +1,4 @@
-"""The ``filters:`` steps of an object (SPEC §3, §3a): each filter's parameters, and the
+"""The ``filters:`` steps of an object (docs/filters.md): each filter's parameters, and the
 one-key step that names it.
 """
 from __future__ import annotations

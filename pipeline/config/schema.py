@@ -1,4 +1,4 @@
-"""The version-1 pipeline-file schema (SPEC §3), as pydantic models.
+"""The version-1 pipeline-file schema (docs/pipeline-file.md), as pydantic models.
 
 Every node forbids unknown keys. Materials are a union tagged by ``model`` (each model's own
 parameter class, :mod:`pipeline.lighting`), lights a union tagged by ``type``
@@ -91,8 +91,8 @@ class CameraConfig(StrictModel):
     elevation: float = Field(0.0, ge=-360, le=360, allow_inf_nan=False, description="degrees up, after azimuth")
     zoom: float = Field(1.0, gt=0, le=1000, allow_inf_nan=False, description="> 1 narrows the view (vtkCamera.Zoom)")
     viewer: Literal["local", "infinite"] = Field(
-        "local", description="local: v towards the camera at each point; infinite: one v for the image (the seeds' "
-        "infinite viewer; exact for parallel projection)"
+        "local", description="local: v towards the camera at each point; infinite: one v for the image (a "
+        "viewer at infinity; exact for parallel projection)"
     )
 
     @model_validator(mode="after")
@@ -114,7 +114,7 @@ LightConfig = Annotated[Union[tuple(LIGHT_TYPES.values())], Field(discriminator=
 #: Most lights and objects a scene may have. On llvmpipe a sphere under 128, 256, 1000 lights took 3.5,
 #: 19.5, 175 s (the shader's loop compiles slowly); re-measured 2026-12-17 under a 3 GiB cap: 128
 #: point lights 5.8 s. Small spheres, 40x30, under the cap: 2000 objects 17 s, 3000 37 s, 5000 95 s
-#: (time per object grows with the count), 10,000 aborted (issue 26): 3000 stays within a minute.
+#: (time per object grows with the count), 10,000 aborted: 3000 stays within a minute.
 MAX_LIGHTS, MAX_OBJECTS = 128, 3000
 
 

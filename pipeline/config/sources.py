@@ -1,4 +1,4 @@
-"""The ``source`` of an object (SPEC §3, §3a): the primitives, each built with PyVista and
+"""The ``source`` of an object (docs/pipeline-file.md#sources-objectssource): the primitives, each built with PyVista and
 centred at the origin, and mesh or dataset files; a union tagged by ``primitive`` or ``file``.
 """
 from __future__ import annotations

@@ -1,5 +1,5 @@
 """What an object's material declares for the surface stage, checked once against its model,
-interpolation and colour space (SPEC §3c).
+interpolation and colour space (docs/README.md#textures).
 
 Inputs, in the order they run: a texture as ``C_d = texel × color`` for every model that reads
 ``C_d``; a normal map or a bump map, which perturb ``n`` in the frame ``(t, b, n)`` built once

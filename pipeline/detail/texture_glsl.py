@@ -1,7 +1,7 @@
 """The GLSL of the surface stage: texture lookups (``vec3 <table>_texel(vec2 uv)``), the tables
 they read, and ``sp_surface_inputs``, which fills and perturbs the record.
 
-The texels go up as a float table (GL_RGB32F, read with ``texelFetch``, bit-exact; FACTS.md)
+The texels go up as a float table (GL_RGB32F, read with ``texelFetch``, bit-exact, as VTK uploads float32 scalars)
 in the shading colour space, the mip levels side by side; the wrap and the nearest / bilinear /
 trilinear filters are written out here, with the arithmetic of :mod:`pipeline.values.texture`,
 so that the float64 reference does the same lookups. Not ``vtkTexture``'s sampler: GL's

@@ -3,7 +3,7 @@ promise held against the file's size and this machine's memory.
 
 VTK's PLY, legacy and XML readers (and pymeshlab's OFF reader) trust their headers: a header
 claiming 2e9 faces aborts (``bad_alloc``) and a legacy ``.vtk`` declaring 2e9 points allocates
-them (FACTS.md, "Measured 2026-12-14"). The format checks (``*_checks`` modules) read the file
+them (measured 2026-12-14, VTK 9.7.2). The format checks (``*_checks`` modules) read the file
 themselves, bounded by its real size, and raise :class:`FileCheckError` saying what is wrong.
 """
 from __future__ import annotations

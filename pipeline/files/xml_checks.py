@@ -3,8 +3,8 @@
 VTK's XML readers allocate what the tags say before reading a byte of data: a DataArray of 10⁸
 components or an extent of 10⁹ aborts (``std::bad_alloc``), 2³² components wraps and hangs, a
 zlib header claiming 3·10⁹ blocks aborts, a negative appended offset or one past the end reads
-outside the data, a ``.vtm`` index of 10⁹ allocates 10⁹ blocks (FACTS.md, "Measured
-2026-12-17"). The tags are read with regular expressions (no XML parser sees raw appended
+outside the data, a ``.vtm`` index of 10⁹ allocates 10⁹ blocks (measured
+2026-12-17, VTK 9.7.2). The tags are read with regular expressions (no XML parser sees raw appended
 bytes), every size is held against the file's own size (times :data:`MAX_COMPRESSION_RATIO`
 where the file is compressed), and each data block's header against the bytes after it.
 """

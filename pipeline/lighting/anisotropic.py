@@ -1,4 +1,4 @@
-"""anisotropic: Ward's elliptical Gaussian lobe along a tangent field (Ward 1992, SPEC §4).
+"""anisotropic: Ward's elliptical Gaussian lobe along a tangent field (Ward 1992).
 
 The tangent ``t`` (``tangent: [x, y, z]`` in the object's frame, ``u`` / ``v``: the direction
 in which that texture coordinate grows, or ``curvature``: the direction of maximum principal

@@ -1,6 +1,6 @@
 """The contract between a lighting model and the shader composer, written down once.
 
-A model is one small unit (STYLE.md, after Mitsuba's BSDF plugins): validated parameters,
+A model is one small unit (after Mitsuba's BSDF plugins): validated parameters,
 GLSL, and the float64 NumPy reference of the same formula, side by side. The composer
 (:mod:`pipeline.shaders.compose`) owns the loop over lights and every other line of the
 shader; for one material, a model hands it a :class:`ModelShader`: its GLSL, the uniforms that
@@ -26,7 +26,7 @@ unlit). :meth:`LightingModel.needs` names the optional surface members read (``c
 ``tangent``) and :meth:`LightingModel.tangent` where the direction field comes from.
 
 All vectors are unit length, in one common frame: ``n`` the surface normal, ``l`` towards the
-light, ``v`` towards the viewer (SPEC §2).
+light, ``v`` towards the viewer (docs/README.md).
 """
 from __future__ import annotations
 
@@ -112,7 +112,7 @@ class LightingModel(ABC):
     def color_affine(self, params, color_space) -> bool:
         """Whether ``R`` is, channel by channel, ``a + b·C_d`` (with ``a``, ``b`` free of ``C_d``):
         then a colour shaded per vertex or face with the material's ``C_d``, times a texel per
-        fragment, is the texel's ``C_d`` shaded (flat and Gouraud textures, SPEC §3c)."""
+        fragment, is the texel's ``C_d`` shaded (flat and Gouraud textures, docs/README.md#textures)."""
         return True
 
     def diffuse_color(self, params):

@@ -1,7 +1,7 @@
-"""blinn_phong: Lambert plus the half-vector lobe (seeds, "Specular Component"; Blinn 1977).
+"""blinn_phong: Lambert plus the half-vector lobe (Blinn 1977).
 
 ``R = lambert + Σ E_i · k_s · C_s · max(n·h_i, 0)^p``, ``h_i = (l_i + v)/‖l_i + v‖``, counted
-only where ``n·l_i > 0`` (SPEC §4).
+only where ``n·l_i > 0``.
 
 Parameters: as phong (color, ambient, diffuse, specular, specular_color, metal, shininess).
 """

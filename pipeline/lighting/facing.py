@@ -1,4 +1,4 @@
-"""Which normal a surface point is shaded with (SPEC §4), decided here once for the shader
+"""Which normal a surface point is shaded with (``two_sided``: docs/README.md), decided here once for the shader
 composer and the float64 references alike.
 
 A point is on a back face where the face turns away from the viewer. On a two-sided object a
@@ -27,5 +27,5 @@ def shaded_normals(n: np.ndarray, back: np.ndarray, two_sided: bool) -> np.ndarr
 
 def fragment_normal_glsl(name: str, two_sided: bool) -> str:
     """GLSL statements turning ``name``, a fragment's normal negated on back faces (as VTK's
-    fragment template hands ``normalVCVSOutput`` over; FACTS.md), into the shaded normal."""
+    fragment template hands ``normalVCVSOutput`` over), into the shaded normal."""
     return "" if flips_back_faces(two_sided) else f"  if (!gl_FrontFacing) {name} = -{name};  // one-sided: its own n\n"

@@ -1,4 +1,4 @@
-"""lambert: ambient plus Lambert's cosine law (seeds, "Diffuse Component"; SPEC §4).
+"""lambert: ambient plus Lambert's cosine law (Lambert 1760).
 
 ``R = A + Σ E_i · k_d · C_d · max(n·l_i, 0)`` with ``A = k_a · C_d · ambient``.
 
@@ -39,7 +39,7 @@ DIFFUSE_COLOR_GLSL = "sp_kd * s.Cd"
 LAMBERT_TERMS = ((DIFFUSE_COLOR_GLSL, "sp_diffuse"),)
 
 
-class LambertParams(Fluorescent, SurfaceDetail):  # fluorescence: every model with a diffuse term (SPEC §3b)
+class LambertParams(Fluorescent, SurfaceDetail):  # fluorescence: every model with a diffuse term (docs/README.md#fluorescence)
     model: Literal["lambert"]
     color: DiffuseColor = SURFACE
     ambient: float = Field(0.1, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False, description="k_a")

@@ -1,4 +1,4 @@
-"""measured: a MERL measured BRDF, looked up per light (Matusik et al. 2003; SPEC §4).
+"""measured: a MERL measured BRDF, looked up per light (Matusik et al. 2003).
 
 ``R = Σ E_i · π·f(l_i, v) · max(n·l_i, 0)``, ``f`` the table entry of the directions' bins
 (:mod:`pipeline.lighting.merl`, as MERL's BRDFRead.cpp): with the half vector ``h``, ``θ_h``

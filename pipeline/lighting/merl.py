@@ -6,7 +6,7 @@ Entry ``φ_d + 180·θ_d + 16200·θ_h`` with bins ``⌊90·sqrt(θ_h/(π/2))⌋
 ``⌊180·φ_d/π⌋`` clamped to [0, 179], with φ_d from ``atan2`` in (−π, π] plus π where negative
 (so φ_d = π, in the plane of incidence, is bin 179, not 0); negative entries (unmeasured) are 0. The difference angles are those
 of ``l`` in the frame of the half vector ``h``: rotated by −φ_h about ``n``, then by −θ_h about
-the fixed binormal (FACTS.md), i.e. ``y = n × h / ‖n × h‖``, ``x = y × h``.
+the fixed binormal (not the rotated one: only a θ_d-dependent table shows the difference), i.e. ``y = n × h / ‖n × h‖``, ``x = y × h``.
 """
 from __future__ import annotations
 

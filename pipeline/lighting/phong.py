@@ -1,7 +1,7 @@
-"""phong: Lambert plus Phong's lobe about the mirror direction (seeds, "Specular Component").
+"""phong: Lambert plus Phong's lobe about the mirror direction (Phong 1975).
 
 ``R = lambert + Σ E_i · k_s · C_s · max(r_i·v, 0)^p``, ``r_i = 2(n·l_i)n − l_i``, counted only
-where ``n·l_i > 0`` (SPEC §4).
+where ``n·l_i > 0``.
 
 Parameters: those of lambert (color, ambient, diffuse), plus
 specular : float >= 0, default 0.5 (``k_s``); specular_color : colour, default white (``C_s``);

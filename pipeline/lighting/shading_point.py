@@ -1,6 +1,6 @@
 """The records every lighting model reads: the surface point and one light sample.
 
-One surface record (STYLE.md, after three.js's ``GeometricContext`` and Mitsuba's
+One surface record (after three.js's ``GeometricContext`` and Mitsuba's
 ``SurfaceInteraction``) in two twins: the GLSL struct ``sp_ShadingPoint`` and the NumPy
 :class:`ShadingPoint` over ``(N, …)`` arrays. Both always hold ``n`` (unit normal), ``p``
 (position) and ``v`` (unit, towards the viewer); the optional members exist only when the
@@ -17,7 +17,7 @@ does not read:
   (:mod:`pipeline.lighting.frame`, built once by the composer).
 
 A light sample is ``sp_LightSample {l, E}``: the unit direction towards the light and the
-irradiance colour arriving (SPEC §4), twin of :class:`LightSample`.
+irradiance colour arriving (docs/lights.md), twin of :class:`LightSample`.
 """
 from __future__ import annotations
 

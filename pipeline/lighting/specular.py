@@ -2,8 +2,8 @@
 
 ``R = lambert + Σ E_i · k_s · C_s · max(c_i, 0)^p``, counted only where ``n·l_i > 0`` (no
 highlight from a light behind the surface); ``c_i`` is the model's lobe cosine (``r·v`` for
-Phong, ``n·h`` for Blinn-Phong). ``specular_color`` (``C_s``) makes the difference the seeds
-call metal vs plastic: white highlights for plastic, highlights in the object colour for
+Phong, ``n·h`` for Blinn-Phong). ``specular_color`` (``C_s``) makes the difference between
+metal and plastic: white highlights for plastic, highlights in the object colour for
 metal; ``metal: true`` is the shorthand for ``specular_color`` = ``color``.
 """
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The material fields of surface detail (SPEC §3c), one mixin every model that reads ``C_d`` takes.
+"""The material fields of surface detail (docs/README.md#textures), one mixin every model that reads ``C_d`` takes.
 
 ``texture: {file: image.png | .jpg}`` or ``{checker: {squares: [nu, nv], colors: [c0, c1]}}``,
 with ``wrap: repeat | clamp`` and ``filter: nearest | linear | mipmap``: ``C_d = texel × color``
@@ -132,8 +132,8 @@ class SurfaceDetail(StrictModel):
     @model_validator(mode="before")
     @classmethod
     def _white_under_a_texture(cls, value):
-        """Under a texture ``color`` defaults to white, so the texture shows as it is (SPEC §3c);
-        otherwise to the models' light blue (issue 26)."""
+        """Under a texture ``color`` defaults to white, so the texture shows as it is;
+        otherwise to the models' light blue, which shows on the default white background."""
         if isinstance(value, dict) and value.get("texture") is not None and "color" not in value and "color" in cls.model_fields:
             value = {**value, "color": "white"}
         return value

@@ -1,4 +1,4 @@
-"""unlit: the object colour as it is, ``R = C_d`` (SPEC §4); lights and normals play no part.
+"""unlit: the object colour as it is, ``R = C_d``; lights and normals play no part.
 
 Parameters
 ----------

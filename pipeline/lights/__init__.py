@@ -1,4 +1,4 @@
-"""Light types (SPEC §3, §4), one module each: schema, GLSL of one sample, float64 reference.
+"""Light types (docs/lights.md), one module each: schema, GLSL of one sample, float64 reference.
 
 May import: pipeline.errors, pipeline.values, pipeline.lighting.
 """

@@ -1,7 +1,7 @@
 """What every light provides: its schema, the GLSL of one sample, and the float64 reference.
 
 A light sample at a surface point ``p`` is the unit direction ``l`` towards the light and the
-irradiance colour ``E = intensity · color · att · spot`` (SPEC §4): ``sp_LightSample`` in GLSL,
+irradiance colour ``E = intensity · color · att · spot``: ``sp_LightSample`` in GLSL,
 :class:`~pipeline.lighting.shading_point.LightSample` in the reference. A light never adds into
 the colour itself; the composer hands its samples to the model. Lights are given in world
 coordinates, or with ``frame: camera`` in the camera's own frame (x right, y up, looking
@@ -79,7 +79,7 @@ class Light(StrictModel):
 
 def light_color(color, color_space) -> np.ndarray:
     """A light's colour in the shading colour space, or as an emission in a spectral
-    :class:`~pipeline.values.spectra.BandGroup` (SPEC §3b: normalised to Y = 1 per unit intensity)."""
+    :class:`~pipeline.values.spectra.BandGroup` (normalised to Y = 1 per unit intensity, docs/README.md#spectral)."""
     return color.values(color_space) if isinstance(color_space, str) else color_space.emission(color)
 
 

@@ -1,6 +1,6 @@
-"""point: a light at ``position`` shining every way, with falloff ``att = 1 | 1/r | 1/r²`` (SPEC §4).
+"""point: a light at ``position`` shining every way, with falloff ``att = 1 | 1/r | 1/r²``.
 
-The seeds ("Falloff"): 1/r² is physically correct but tends to look bad, 1/r is the usual
+Falloff: 1/r² is physically correct but tends to look bad, 1/r is the usual
 compromise, and none is what most renderers use; all three are offered. No falloff code is
 compiled for ``none``.
 """

@@ -1,4 +1,4 @@
-"""spot: a point light limited to a cone about ``direction`` (SPEC §4).
+"""spot: a point light limited to a cone about ``direction``.
 
 With ``s = max(dot(−l, d), 0)``, ``spot = s^exponent`` inside the cone (angle to the axis ≤
 ``cone_angle``) and 0 outside; falloff as for point lights. Outside the cone the sample

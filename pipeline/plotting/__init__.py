@@ -1,4 +1,4 @@
-"""shadepipe materials in ordinary PyVista plotting code (SPEC §5): ``apply_material``,
+"""shadepipe materials in ordinary PyVista plotting code (docs/python.md): ``apply_material``,
 ``remove_material`` and ``add_mesh``. (Named ``plotting``, not ``pyvista``, so that it never
 reads as the library itself.)
 

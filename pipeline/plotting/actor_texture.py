@@ -1,5 +1,5 @@
 """A PyVista/VTK actor's own texture (``add_mesh(texture=...)``) as the surface stage's ``C_d``
-texture, and the texture coordinates its vertex shader reads (SPEC §3c)."""
+texture, and the texture coordinates its vertex shader reads (docs/README.md#textures)."""
 from __future__ import annotations
 
 import numpy as np

@@ -51,7 +51,7 @@ def mesh_of(actor: vtkActor):
 
 def use_poly_data_mapper(actor: vtkActor) -> vtkMapper | None:
     """Vertex attributes and shader events need the ``vtkPolyDataMapper`` that draws: PyVista's
-    ``vtkDataSetMapper`` makes one only at its first render (FACTS.md), so it is swapped for a
+    ``vtkDataSetMapper`` makes one only at its first render, so it is swapped for a
     ``vtkPolyDataMapper`` with the same settings and input. Returns the swapped-out mapper."""
     mapper = actor.GetMapper()
     if isinstance(mapper, vtkPolyDataMapper):
@@ -67,7 +67,7 @@ def use_poly_data_mapper(actor: vtkActor) -> vtkMapper | None:
 
 def check_draws_surfaces(actor: vtkActor) -> None:
     """Refuse an actor that draws lines or points: shader replacements go into every
-    primitive's program (FACTS.md), and the lighting code needs the normals only faces have,
+    primitive's program (triangles, lines, points), and the lighting code needs the normals only faces have,
     so VTK would print its whole failed line shader and draw the lines unshaded."""
     if actor.GetProperty().GetRepresentation() != VTK_SURFACE:
         message = "shades surfaces only; this actor is drawn as wireframe or points (style='surface' is needed)"

@@ -1,4 +1,4 @@
-"""shadepipe materials in ordinary PyVista/VTK plotting code (SPEC §5): :func:`apply_material`,
+"""shadepipe materials in ordinary PyVista/VTK plotting code (docs/python.md): :func:`apply_material`,
 :func:`remove_material` and the one-call :func:`add_mesh`."""
 from __future__ import annotations
 
@@ -154,7 +154,7 @@ def apply_material(
         raise _error("actor", str(exc)) from None
     material = obj.material
     if texture is not None and "color" in type(material).model_fields and "color" not in material.model_fields_set:
-        material = material.model_copy(update={"color": WHITE})  # the texture as it is (SPEC §3c), as under texture:
+        material = material.model_copy(update={"color": WHITE})  # the texture as it is, as under texture:
 
     # VTK looks point scalars up in its colour texture at interpolated coordinates (PyVista's
     # interpolate_before_map): screen space must interpolate those too

@@ -1,4 +1,4 @@
-"""Float64 fluorescence (SPEC §3b), written apart from the shader path: re-radiation at 1 nm.
+"""Float64 fluorescence (docs/README.md#fluorescence), written apart from the shader path: re-radiation at 1 nm.
 
 Spectral scenes: for every light, its spectrum at 1 nm over the rendered range (an emission
 normalised to Y = 1 at 1 nm, a dark lamp to D65's radiant power over 300–780 nm at Y = 1; any other colour D65

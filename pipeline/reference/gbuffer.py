@@ -4,7 +4,7 @@ Mesh files and data sets (contours, grids' surfaces) have no analytic form, so t
 takes their geometry from the meshes the scene built (after filters and transform): VTK's
 ``vtkValuePass`` (inside ``vtkCameraPass`` → ``vtkSequencePass``, on plain
 ``vtkPolyDataMapper``\\ s) rasterises a float32 point or cell array per pixel, one component per
-draw, read back at float precision (FACTS.md). Drawn arrays: the world position, the smoothly
+draw, read back at float precision (within ~3 ulp). Drawn arrays: the world position, the smoothly
 interpolated vertex normal, the object index, and where the model reads them the colormap's
 scalar (point arrays interpolated across the face, cell arrays by the face's id) and the mesh's
 direction field. The points are then shaded in float64 exactly as ray-cast ones are.

@@ -1,7 +1,7 @@
 """Float64 references of per-vertex (Gouraud) and per-face (flat) shading on the actual mesh.
 
 The exact-geometry reference (:mod:`pipeline.reference`) says what a surface should look
-like; this one says what the seeds' Gouraud and flat shading of *this tessellation* look
+like; this one says what Gouraud and flat shading of *this tessellation* look
 like: the model's NumPy reference evaluated at the mesh's vertices (Gouraud) or at each face's
 centroid with its right-handed normal (flat), then interpolated across each triangle with
 perspective-correct or screen-space barycentric weights. Rays are cast through the same pixel

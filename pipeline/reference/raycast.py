@@ -1,7 +1,7 @@
 """Float64 reference renderer: ray-cast analytic primitives, shade with the models' NumPy references.
 
 Exact geometry and exact normals, the same camera rays as VTK's (pixel centres, vertical view
-angle), the same conventions (SPEC §2, §4). It renders what a finely tessellated GPU image
+angle), the same conventions (docs/README.md, docs/models.md). It renders what a finely tessellated GPU image
 converges to, so the two can be compared per pixel (CIEDE2000, :func:`pipeline.reference.metric.delta_e`).
 Exact sources: every primitive (sphere, cube, plane, cylinder, cone, torus) under any object
 transform; every other object is shaded from float G-buffers of its own mesh (gbuffer.py).

@@ -1,5 +1,5 @@
 """Camera rays as VTK casts them: world-space origins and unit directions through pixel centres
-(vertical view angle, row 0 at the top, SPEC §2), and the projection of world points back to
+(vertical view angle, row 0 at the top), and the projection of world points back to
 those pixel coordinates.
 """
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The camera of a scene (SPEC §3): given, or fitted to the scene's bounds as VTK would.
+"""The camera of a scene (docs/README.md#camera): given, or fitted to the scene's bounds as VTK would.
 
 The same :class:`Camera` drives the VTK renderer and the float64 reference renderer, so both
 see the scene through identical rays.

@@ -2,7 +2,7 @@
 
 VTK's XML and legacy readers store connectivity as the file gives it: a point id past the
 point count, a negative one, offsets that decrease or a hexahedron with 3 ids make the first
-filter read out of bounds (segfault, double free; FACTS.md, "Measured 2026-12-17"). These
+filter read out of bounds (segfault, double free; measured 2026-12-17, VTK 9.7.2). These
 checks are vectorised over VTK's own arrays and return a sentence saying what is wrong.
 """
 from __future__ import annotations

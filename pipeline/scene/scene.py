@@ -1,4 +1,4 @@
-"""A loaded scene: meshes ready to shade, and the renders made from them (SPEC §5)."""
+"""A loaded scene: meshes ready to shade, and the renders made from them (docs/python.md)."""
 from __future__ import annotations
 
 import operator
@@ -262,7 +262,7 @@ def load(spec: str | Path | dict | LoadedConfig) -> Scene:
 def object_lights(cfg: PipelineConfig, obj: ObjectConfig) -> list[Light]:
     """The lights that reach ``obj`` (:func:`linked_lights`), key light first; in a file that
     names no ``lights``, a gooch or gooch_metal object that links none gets the paper's key
-    light (SPEC §4: perpendicular to the gaze, from up and to the right) instead of the headlight."""
+    light (Gooch et al. 1998: perpendicular to the gaze, from up and to the right) instead of the headlight."""
     if "lights" not in cfg.model_fields_set and obj.lights is None and get_model(obj.material.model).lights == "key":
         return [PAPER_KEY_LIGHT]
     return linked_lights(cfg.lights, obj.lights)

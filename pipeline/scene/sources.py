@@ -28,7 +28,7 @@ class SourceError(ValueError):
 
 
 def build_primitive(src) -> pv.PolyData:
-    """A primitive (SPEC §3) built with PyVista, centred at the origin."""
+    """A primitive (docs/pipeline-file.md#sources-objectssource) built with PyVista, centred at the origin."""
     if isinstance(src, schema.Sphere):
         return pv.Sphere(radius=src.radius, theta_resolution=src.resolution, phi_resolution=src.resolution)
     if isinstance(src, schema.Cube):

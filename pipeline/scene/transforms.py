@@ -1,4 +1,4 @@
-"""Object transforms of a pipeline file as 4x4 matrices (SPEC §3)."""
+"""Object transforms of a pipeline file as 4x4 matrices (docs/README.md: scale, rotate about x, y, z, translate)."""
 from __future__ import annotations
 
 import numpy as np

@@ -3,10 +3,10 @@ a corrupt file ends the child and not the render.
 
 VTK's readers (and pymeshlab's OFF reader) trust what a file says: truncated or negative
 appended offsets, OBJ ``vt`` and OFF indices past the end and lying zlib headers segfault,
-abort (``std::bad_alloc``) or hang inside the reader (FACTS.md, "Measured 2026-12-17"). The
+abort (``std::bad_alloc``) or hang inside the reader (measured 2026-12-17, VTK 9.7.2). The
 child runs the same reader under an address-space cap and a time limit, then checks the cells
 it got (:mod:`~pipeline.scene.cell_checks`); only a file that passes is read in this process.
-``fork`` keeps the imports: the trial costs one more read (benchmarks/RESULTS.md, issue 26).
+``fork`` keeps the imports: the trial costs one more read (benchmarks/RESULTS.md, "Mesh-file checks").
 """
 from __future__ import annotations
 

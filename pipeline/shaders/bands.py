@@ -1,4 +1,4 @@
-"""The GLSL of a spectral render (SPEC §3b): the values that differ between band groups as
+"""The GLSL of a spectral render (docs/README.md#spectral): the values that differ between band groups as
 ``const`` arrays indexed by ``sp_g``, each group's bands-to-sRGB matrix and uplift, and
 ``sp_shade_bands``, which runs ``sp_shade`` once per group and sums them in linear sRGB."""
 from __future__ import annotations

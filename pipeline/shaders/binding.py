@@ -153,7 +153,7 @@ class ShaderBinding:
 
     def _table_binder(self, renderer: vtkRenderer):
         """An UpdateShaderEvent callback that uploads the float tables once (GL_RGB32F, nearest:
-        read back bit-exact, FACTS.md) and binds them to their samplers."""
+        read back bit-exact) and binds them to their samplers."""
         textures = self.shader.textures
 
         @calldata_type(VTK_OBJECT)
@@ -186,7 +186,7 @@ class ShaderBinding:
 def compile_errors_raised() -> Iterator[None]:
     """Raise :class:`ShaderCompileError` with VTK's log if a shader fails during the block.
 
-    VTK logs a failed compile and still renders an image from the broken program (FACTS.md).
+    VTK logs a failed compile and still renders an image from the broken program (VTK 9.7).
     """
     with captured_vtk_messages() as messages:
         yield

@@ -1,6 +1,6 @@
 """Compose the shaders of one object from its model, the lights that reach it, and its interpolation.
 
-Only what the scene uses is emitted (STYLE.md, after Filament's and three.js's generators):
+Only what the scene uses is emitted (after Filament's and three.js's generators):
 the model's terms that its parameters make non-zero, the surface members it declares
 (:mod:`pipeline.lighting.shading_point`), one sample function per light it is handed with only that
 light type's code (no spot test without a spot light, no falloff for ``none``), no ambient
@@ -14,7 +14,7 @@ to it (every linked light, or the key light alone, as the model declares). A mod
 adds ``E · Σ colour · weight`` (lambert, phong, blinn_phong: ``terms``) is summed as VTK sums
 its own lights: ``Σ E · weight`` per term, times the colour once. The helpers of
 :data:`~pipeline.lighting.base.COMPOSER_NAMES` are emitted only when a unit reads them. The
-sum is evaluated where the interpolation says (the seeds, "Shading interpolation"):
+sum is evaluated where the interpolation says (Gouraud 1971, Phong 1975):
 
 - ``phong``: per fragment, from interpolated normals and positions.
 - ``gouraud``: per vertex, in the vertex shader; the colours are interpolated.
@@ -23,11 +23,11 @@ sum is evaluated where the interpolation says (the seeds, "Shading interpolation
 The surface stage (:mod:`pipeline.detail`: a texture as ``C_d``) fills the record between the
 geometry and the model, in :class:`~pipeline.shaders.stages.StageCode`.
 
-``interpolation_space: screen`` makes the varyings ``noperspective`` (the seeds' depth
-distortion); the default is perspective-correct. The fragment shader always ends the same
+``interpolation_space: screen`` makes the varyings ``noperspective`` (screen-space
+distortion, docs/README.md#textures); the default is perspective-correct. The fragment shader always ends the same
 way: clamp the sum to [0, 1], sRGB-encode (linear mode), write ``fragOutput0``.
 
-A spectral render (SPEC §3b) shades the bands three at a time: ``sp_shade_bands`` runs
+A spectral render (docs/README.md#spectral) shades the bands three at a time: ``sp_shade_bands`` runs
 ``sp_shade`` once per band group ``sp_g`` and sums each group's values through its
 bands-to-sRGB matrix. The models' GLSL is unchanged: every value that differs between groups
 (colours, light colours) becomes a ``const`` array indexed by ``sp_g``, under the uniform's
@@ -64,8 +64,8 @@ from pipeline.values.colormap import ColorMap
 from pipeline.values.spectra import Bands
 
 # A zero normal from a broken mesh would normalise to NaN: take the view axis instead. VTK's
-# fragment template has already normalised normalVCVSOutput (and flipped it on back faces;
-# FACTS.md), so it is only checked: NaN where it was zero fails the test.
+# fragment template has already normalised normalVCVSOutput (and flipped it on back faces,
+# VTK 9.7), so it is only checked: NaN where it was zero fails the test.
 NORMAL_GLSL = """\
 vec3 sp_unit_normal(vec3 n) { return dot(n, n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0); }
 vec3 sp_checked_normal(vec3 n) { return dot(n, n) > 0.0 ? n : vec3(0.0, 0.0, 1.0); }
@@ -153,7 +153,7 @@ def compose(
     a constant direction field from the object's frame to the world; ``mapped_colors`` takes
     ``C_d`` from the colours VTK maps from the actor's scalars (as a colormap material does),
     whatever colour the material names; ``viewer: infinite`` takes one viewing direction, the
-    view axis, for every point (the seeds' infinite viewer); ``spectral`` shades in those bands;
+    view axis, for every point (a viewer at infinity); ``spectral`` shades in those bands;
     ``edges`` draws the actor's own edges (``show_edges``) as VTK does; ``point_colors``: the
     mapped colours come from a point array that VTK interpolates before mapping (its colour
     texture), so that screen space can interpolate that too; ``texture``: an actor's own texture

@@ -1,8 +1,8 @@
-"""The GLSL of fluorescence (SPEC §3b): ``vec3 sp_fluoresce(sp_ShadingPoint s)``, what the surface
+"""The GLSL of fluorescence (docs/README.md#fluorescence): ``vec3 sp_fluoresce(sp_ShadingPoint s)``, what the surface
 re-radiates from every light handed to it, diffusely (``k_d · max(n·l, 0)``, as the diffuse term).
 
 A light's band values are one fixed spectrum ``Ê`` (intensity × colour, the ``sp_L<i>_E`` of every
-band group) times what its sample adds at the point (``att · spot``, SPEC §4). So the sum over
+band group) times what its sample adds at the point (``att · spot``, docs/lights.md). So the sum over
 the bands in, ``Σ_bi D(bo, bi) · Ê(bi)``, is the same at every point: it is summed here, once per
 light (``F = k_d · D · Ê``, a ``const`` array by out group), and the shader scales it by the
 light's ``att · spot · max(n·l, 0)`` at the point: ``L.E`` read in the band where ``Ê`` is

@@ -1,6 +1,6 @@
 """The stage code of one object: how its surface record is filled in the vertex or fragment
 stage, the varyings and attributes that carry it there, and where the result is written
-(the seeds, "Shading interpolation"; SPEC §4).
+(Gouraud 1971, Phong 1975).
 
 The surface stage (:mod:`pipeline.detail`) runs on the filled record before the model:
 ``sp_surface_inputs(s, uv, dpdu, dpdv)`` in the fragment stage (phong, unlit), from the texture

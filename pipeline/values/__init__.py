@@ -2,7 +2,7 @@
 the vectors and strict base model every schema node is built from.
 
 - :mod:`~pipeline.values.colors`: :class:`Color`, sRGB curves, named colours, blackbodies.
-- :mod:`~pipeline.values.spectra`: spectra and spectral bands (SPEC §3b).
+- :mod:`~pipeline.values.spectra`: spectra and spectral bands (docs/README.md#spectral).
 - :mod:`~pipeline.values.fluorescence`: ``material.fluorescence``, the re-radiation matrix, its band and RGB reductions.
 - :mod:`~pipeline.values.colormap`: colour by a data array through a colormap.
 - :mod:`~pipeline.values.fields`: ``StrictModel``, ``Vec3``, ``Direction``, ``ColorField`` and the magnitude limits.

@@ -1,4 +1,4 @@
-"""Colour by data (SPEC §3a): a point or cell array, looked up in a colormap, as ``C_d``.
+"""Colour by data (docs/pipeline-file.md#colormap): a point or cell array, looked up in a colormap, as ``C_d``.
 
 The scalar is interpolated across each face, then mapped: entry ``⌊(s − lo)/(hi − lo)·N⌋``
 clamped to ``[0, N − 1]`` of the colormap sampled at N evenly spaced points (matplotlib's

@@ -1,8 +1,8 @@
 """Colours as users write them (sRGB-encoded) and as shaders use them (linear RGB).
 
-SPEC §2: a colour in a pipeline file is a CSS/matplotlib name, a hex string, an ``[r, g, b]``
+A colour in a pipeline file (docs/README.md#colours) is a CSS/matplotlib name, a hex string, an ``[r, g, b]``
 triple in 0..1 (all sRGB-encoded, as a user picks them) or ``{temperature: K}``, a blackbody
-normalised to luminance 1 (linear by construction). SPEC §3b adds spectra: ``{illuminant:
+normalised to luminance 1 (linear by construction). Spectral forms: ``{illuminant:
 NAME}``, ``{colorchecker: NAME}``, ``{reflectance: {wavelengths, values}}`` and a lamp's
 emission ``{spectrum: {wavelengths, values}}`` (zero beyond its samples); each carries
 its :class:`~pipeline.values.spectra.Spectrum` for spectral renders and stands for its sRGB colour
@@ -69,7 +69,7 @@ class Color:
     linear: tuple[float, float, float]
     encoded: tuple[float, float, float]
     spec: object = field(default=None, compare=False)  # as written in the file (for schema defaults, reports)
-    spectrum: Spectrum | None = field(default=None, compare=False)  # emissions and reflectances (SPEC §3b)
+    spectrum: Spectrum | None = field(default=None, compare=False)  # emissions and reflectances (docs/README.md#spectral)
 
     @classmethod
     def from_encoded(cls, rgb) -> Color:
@@ -230,5 +230,5 @@ TRANSPARENT = Color(linear=(0.0, 0.0, 0.0), encoded=(0.0, 0.0, 0.0), spec="trans
 WHITE = parse_color("white")
 BLACK = parse_color("black")
 #: A material's default ``color`` (C_d): PyVista's default surface colour (``pv.global_theme.color``),
-#: so that an object with every default shows on the default white background (issue 26).
+#: so that an object with every default shows on the default white background.
 SURFACE = parse_color("#add8e6")

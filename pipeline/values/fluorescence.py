@@ -1,4 +1,4 @@
-"""Fluorescence (SPEC §3b): the material field, the re-radiation matrix and its reductions.
+"""Fluorescence (docs/README.md#fluorescence): the material field, the re-radiation matrix and its reductions.
 
 ``material.fluorescence: {absorption, emission, quantum_yield}`` re-radiates absorbed light at
 longer wavelengths (Kasha's rule: the emission's shape does not depend on what excited it):

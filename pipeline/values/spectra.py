@@ -1,4 +1,4 @@
-"""Spectra and spectral bands (SPEC §3b), from colour-science's 1 nm data.
+"""Spectra and spectral bands (docs/README.md#spectral), from colour-science's 1 nm data.
 
 A :class:`Spectrum` is 1 nm samples over :data:`GRID` (300–780 nm): an *emission* (an
 illuminant, a blackbody, a lamp's ``{spectrum: {wavelengths, values}}``) or a *reflectance* (a
@@ -20,7 +20,7 @@ range that leaves out some of its light leaves out that light).
   emission's sRGB colour) uplifted by Mallett & Yuksel (2019), colour-science's
   ``RGB_to_sd_Mallett2019``: three basis spectra weighted by linear sRGB, so the uplift is
   linear (one 3×3 matrix per band group, also in the shader) and its colour under D65 is the
-  RGB colour again (``tests/test_spectra.py`` measures the round trip).
+  RGB colour again (``tests/test_spectral.py`` measures the round trip).
 - A light colour is an emission spectrum normalised as above; any other colour is D65 seen
   through that colour's reflectance, so white light is D65 and every RGB light keeps its
   sRGB colour.
@@ -37,10 +37,10 @@ import numpy as np
 
 from pipeline.values.lazy_colour import colour_science
 
-#: The 1 nm wavelengths of the visible range (SPEC §3b: bands over 380–730 nm by default).
+#: The 1 nm wavelengths of the visible range (bands over 380–730 nm by default).
 WAVELENGTHS = np.arange(380, 731, dtype=np.float64)
 #: The 1 nm wavelengths every spectrum is sampled at: what ``render.spectral.range`` may span
-#: (down to 300 nm, SPEC §3b; up to 780 nm, where D65's data end: band values are relative to D65).
+#: (down to 300 nm; up to 780 nm, where D65's data end: band values are relative to D65).
 GRID = np.arange(300, 781, dtype=np.float64)
 #: Default and bounds of ``render.spectral.range``, nm.
 VISIBLE, RANGE_LIMITS = (380, 730), (300, 780)
@@ -191,7 +191,7 @@ class Bands:
 
         XYZ = Σ_b R_b · (Ŝ_b / D65̂_b) · D65̂_b · (x̄, ȳ, z̄)_b = Σ_b R_b · Ŝ_b · (x̄, ȳ, z̄)_b
 
-    exactly SPEC §3b's sum, while white light is 1 in every band (as white is 1 in R, G, B)
+    exactly the sum docs/README.md#spectral gives, while white light is 1 in every band (as white is 1 in R, G, B)
     and a colour no light spectrum multiplies (unlit, Gooch's tones) is seen under D65, as in RGB.
     D65 has power everywhere in :data:`GRID` (0.034 at 300 nm), so every band has a D65 value.
     """

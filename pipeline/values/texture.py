@@ -1,4 +1,4 @@
-"""Texel images and their float64 lookups (SPEC §3c): the checker, sRGB decoding, the mip
+"""Texel images and their float64 lookups (docs/README.md#textures): the checker, sRGB decoding, the mip
 pyramid, wrap and the nearest / bilinear / mipmap filters.
 
 A :class:`Texels` image holds 8-bit sRGB-encoded texels with row 0 at ``v = 0`` (the bottom of
@@ -25,7 +25,7 @@ import numpy as np
 
 from pipeline.values.colors import Color, srgb_to_linear
 
-#: Texels a side of one checker square (SPEC §3c).
+#: Texels a side of one checker square.
 CHECKER_TEXELS = 64
 
 

@@ -1,4 +1,4 @@
-"""A renderer's own lights (``pyvista.Light`` / ``vtkLight``) as shadepipe lights (SPEC §3, §4), and back.
+"""A renderer's own lights (``pyvista.Light`` / ``vtkLight``) as shadepipe lights (docs/lights.md), and back.
 
 How VTK's lights map (vtkOpenGLPolyDataMapper's lighting code, VTK 9.7):
 
@@ -16,7 +16,7 @@ How VTK's lights map (vtkOpenGLPolyDataMapper's lighting code, VTK 9.7):
   position to the focal point), otherwise ``point``;
 - attenuation ``1/(c + l·r + q·r²)`` maps exactly only when a single term is non-zero:
   ``(c, 0, 0)`` → ``none``, ``(0, l, 0)`` → ``inverse``, ``(0, 0, q)`` → ``inverse_square``,
-  with the intensity divided by that term. Mixed terms have no SPEC falloff: an input error.
+  with the intensity divided by that term. Mixed terms have no shadepipe falloff: an input error.
 """
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ def renderer_lights(renderer: vtkRenderer) -> list[Light]:
     """The switched-on lights of ``renderer`` as shadepipe lights, in the renderer's order.
 
     Camera-frame lights are placed for the renderer's current camera (call once per frame).
-    Raises :class:`PipelineError` naming ``renderer.lights[i]`` for a light with no SPEC
+    Raises :class:`PipelineError` naming ``renderer.lights[i]`` for a light with no shadepipe
     equivalent (mixed attenuation terms, position equal to focal point).
     """
     camera = renderer.GetActiveCamera()
@@ -65,7 +65,7 @@ LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
 def brightest_first(lights: list[Light]) -> list[Light]:
     """``lights`` with the brightest (intensity × luminance of its linear colour) moved to the
     front, the others in order; of equally bright lights, the first. A key-light model's key
-    among a renderer's lights (PyVista's light kit puts its 0.25 headlight first; SPEC §4)."""
+    among a renderer's lights (PyVista's light kit puts its 0.25 headlight first)."""
     if not lights:
         return lights
     power = [light.intensity * float(LUMINANCE @ np.asarray(light.color.linear, dtype=np.float64)) for light in lights]
@@ -130,7 +130,7 @@ def _message(exc: ValueError) -> str:
 
 
 def vtk_light(light: Light, camera_distance: float) -> vtkLight:
-    """The VTK light that lights like ``light`` (SPEC's sRGB-encoded colour, VTK's legacy
+    """The VTK light that lights like ``light`` (shadepipe's sRGB-encoded colour, VTK's legacy
     shading): the inverse of the mapping above, so ``renderer_lights`` reads it back. A
     camera-frame point or spot light is placed for a camera ``camera_distance`` from its
     focal point (VTK scales camera-light positions with that distance). VTK has no spot light
