@@ -1,4 +1,4 @@
-"""Resident memory over many in-process renders: it must stay flat (issue 10).
+"""Resident memory over many in-process renders: it must stay flat.
 
 Renders one small scene ``--renders`` times after a warm-up, loading it afresh every
 ``--reload`` renders as a long-running PyVista user would, and prints the resident set

@@ -1,12 +1,12 @@
 """Apply small deliberate mistakes to a copy of the tree, one at a time, and report which
-tests catch each (issue 11: "every listed mutation must be caught").
+tests catch each (every listed mutation must be caught).
 
 Each mutation is a (file, text, replacement, what it breaks) in the spirit of a reviewer's
 "a 2 % error in k_d would pass": coefficients off by 2 %, a colour decoded wrongly, a vector
 transformed by the wrong matrix. The copy is made with ``git worktree`` (committed code
 only); the accuracy tests run there with ``PYTHONPATH`` pointing at it.
 
-Run: ``python3 benchmarks/mutations.py [--tests tests/test_x.py ...] [--match TEXT]`` (about a
+Run: ``python3 benchmarks/mutations.py [--tests tests/test_hand_values.py ...] [--match TEXT]`` (about a
 minute a mutation).
 """
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Spectral against RGB shading: how far RGB is off (the seeds' "does not work perfectly", as a
+"""Spectral against RGB shading: how far RGB is off (three channels are not a spectrum, as a
 number), and what each band costs.
 
     python benchmarks/spectral_bench.py colorchecker [--bands 31] [--sheet benchmarks/colorchecker_rgb_vs_spectral.png]

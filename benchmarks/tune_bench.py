@@ -1,4 +1,4 @@
-"""``shadepipe tune`` on the cases of issue 24, in one run: what it chooses, that the tuned file
+"""``shadepipe tune`` on its benchmark cases, in one run: what it chooses, that the tuned file
 is within the budget of the truth (measured here, independently of the search), and what it saves.
 
     nice python benchmarks/tune_bench.py [--rounds 3] [--root TREE] [--skip-big]

@@ -1,7 +1,7 @@
-"""The reproducers of issue 26's mesh-file classes, as small files written on demand.
+"""The reproducers of the hostile mesh-file classes, as small files written on demand.
 
 Each case is ``name -> (file name, bytes, what the error says)``, built from a valid file VTK's own writer made, then
-changed the way the issue's hostile file was. ``tests/test_hostile_grids.py`` renders each.
+changed the way a hostile file was. ``tests/test_hostile_grids.py`` renders each.
 """
 from __future__ import annotations
 

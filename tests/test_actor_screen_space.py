@@ -1,4 +1,4 @@
-"""apply_material's ``interpolation_space`` (SPEC §3c): ``screen`` interpolates an actor's mapped
+"""apply_material's ``interpolation_space`` (docs/README.md#textures): ``screen`` interpolates an actor's mapped
 data colours and its own texture's coordinates without the perspective division, as a pipeline
 file does; ``perspective`` stays perspective-correct. The plane of tests/test_textures.py,
 coloured by elevation along y (and textured), against the pipeline file that says the same."""

@@ -1,4 +1,4 @@
-"""apply_material keeps a PyVista actor's own texture (``add_mesh(texture=...)``) as C_d (SPEC §3c)."""
+"""apply_material keeps a PyVista actor's own texture (``add_mesh(texture=...)``) as C_d (docs/README.md#textures)."""
 from __future__ import annotations
 
 import numpy as np

@@ -131,7 +131,7 @@ def test_bad_options_are_one_line(tmp_path, capsys):
 
 
 def test_a_crashing_scene_fails_alone(tmp_path):
-    """A truncated binary PLY crashes VTK's reader (FACTS.md) or is refused: either way only that scene fails."""
+    """A truncated binary PLY crashes VTK 9.7's reader or is refused: either way only that scene fails."""
     pv.Sphere().save(tmp_path / "whole.ply", binary=True)
     data = (tmp_path / "whole.ply").read_bytes()
     (tmp_path / "cut.ply").write_bytes(data[: len(data) // 3])

@@ -1,4 +1,4 @@
-"""Colour by data: the lookup, the pixels it gives, and its errors (SPEC §3a)."""
+"""Colour by data: the lookup, the pixels it gives, and its errors (docs/pipeline-file.md#colormap)."""
 import numpy as np
 import pytest
 import pyvista as pv
@@ -165,6 +165,6 @@ def test_apply_material_keeps_the_actors_scalar_colours(interpolation):
     theirs, ours = shot(False), shot(True)
     assert np.any(theirs > 40)  # lit and coloured
     diff = np.abs(ours - theirs).max(axis=2)
-    # Measured: phong 0 levels; gouraud 1 (VTK lights per fragment even for GOURAUD, FACTS.md; ours per
+    # Measured: phong 0 levels; gouraud 1 (VTK lights per fragment even for GOURAUD; ours per
     # vertex, which on this 60-segment sphere under diffuse light differs by rounding only). Bound 1 and 3.
     assert diff.max() <= (1 if interpolation == "phong" else 3)

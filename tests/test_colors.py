@@ -1,4 +1,4 @@
-"""Colour conventions (SPEC §2) against values computed here from the IEC 61966-2-1 formulas."""
+"""Colour conventions (docs/README.md#colours) against values computed here from the IEC 61966-2-1 formulas."""
 import numpy as np
 import pytest
 

@@ -1,4 +1,4 @@
-"""Users' own data sets: every VTK format, grids and volumes, the data filters (SPEC §3a)."""
+"""Users' own data sets: every VTK format, grids and volumes, the data filters (docs/filters.md)."""
 import numpy as np
 import pytest
 import pyvista as pv
@@ -84,7 +84,7 @@ def test_an_image_volume_needs_a_surface_filter(tmp_path):
 
 def test_contoured_distance_field_is_the_exact_sphere(tmp_path):
     """Measured at 64³: mean 0.18, p99 0.89 (the marching-cubes facets against the exact sphere).
-    Bounds mean 1, p99 4 as the issue sets them: the facets' error shrinks only with the grid."""
+    Bounds mean 1, p99 4: the facets' error shrinks only with the grid."""
     common = {"render": {"size": [200, 160], "background": "black"}, "camera": {"position": [0, 0.4, 3.2], "focal_point": [0, 0, 0]},
               "lights": [{"type": "directional", "direction": [-1, -1, -1]}, {"type": "point", "position": [-2, 1, 2], "intensity": 0.6}]}
     material = {"model": "blinn_phong", "color": "tan", "specular": 0.4, "shininess": 24}

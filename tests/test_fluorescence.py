@@ -1,4 +1,4 @@
-"""Fluorescence (SPEC §3b) against values computed here: colour-science's 1 nm integral of a
+"""Fluorescence (docs/README.md#fluorescence) against values computed here: colour-science's 1 nm integral of a
 re-radiation matrix written out in this file, analytic identities of the reductions, and what
 a user sees (pixels, errors).
 

@@ -1,7 +1,7 @@
 """Property: whatever a pipeline file or mesh file holds, ``shadepipe render`` ends in exit 0
 with a whole image, lit wherever the float64 reference is lit, or in exit 2 with located lines;
-never a traceback, a crash, a hang, a runaway allocation or a partial file (issue 10). And
-whatever the command line and its output paths (issue 27), run in a scratch folder of inputs,
+never a traceback, a crash, a hang, a runaway allocation or a partial file. And
+whatever the command line and its output paths, run in a scratch folder of inputs,
 links to them, FIFOs and other files: exit 0 or 2, and nothing there but a PNG is replaced.
 
 Each example runs the real command in a subprocess, with a timeout and an address-space cap.
@@ -289,7 +289,7 @@ def test_any_mesh_file(kind, corruption):
         scene = folder / "scene.yaml"
         scene.write_text(f"render: {{size: [{SIZE[0]}, {SIZE[1]}]}}\nobjects:\n  - source: {{file: {name}}}\n")
         image = check_outcome(folder, scene, {"scene.yaml", name}, run_render(folder, scene))
-        if image is not None:  # every default shows the object (issue 26): never one flat colour
+        if image is not None:  # every default shows the object: never one flat colour
             assert len(np.unique(image.reshape(-1, image.shape[-1]), axis=0)) > 1, f"a flat image from {kind}, {corruption!r}"
 
 
@@ -368,7 +368,7 @@ def _state(folder: Path) -> dict:
 
 @FUZZ
 @given(argv=command_lines())
-@example(argv=["render", "mesh.yaml", "-o", "mlink.png", "--force"])  # the issue's cases, run every time
+@example(argv=["render", "mesh.yaml", "-o", "mlink.png", "--force"])  # the reported cases, run every time
 @example(argv=["render", "mesh.yaml", "-o", "hard.png", "--force"])
 @example(argv=["lobe", "scene.yaml", "-o", "new.png", "--csv", "fifo.csv", "--force"])
 @example(argv=["batch", "mesh.yaml", "-o", "out/../mlink.png/.."])

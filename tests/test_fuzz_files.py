@@ -1,10 +1,10 @@
-"""Property (issue 26): whatever a VTK XML file (``.vtu .vts .vtr .vti .vtp``), a multiblock
+"""Property: whatever a VTK XML file (``.vtu .vts .vtr .vti .vtp``), a multiblock
 ``.vtm`` with its blocks, an OBJ/OFF or a MERL file holds, ``shadepipe render`` ends in exit 0
 with an image that is not one flat colour, or in exit 2 with located lines; never a signal, a
 traceback, a hang or a partial file.
 
 Valid files come from VTK's own writers (ASCII, raw appended, zlib binary), then are mutated
-the way the issue's hostile files were: counts, offsets, ids, types, header attributes,
+the way hostile files were: counts, offsets, ids, types, header attributes,
 truncations, byte flips. Each example runs the real command in a subprocess under
 ``test_fuzz``'s address-space cap and timeout. The budget is fixed (6 examples and 3 explicit ones, about 3 s
 each; ``SHADEPIPE_FUZZ_EXAMPLES=N`` for more) and the examples derandomised.

@@ -1,4 +1,4 @@
-"""Gooch et al. 1998 as the paper draws it (SPEC §4, issue 21): the paper's key light when a
+"""Gooch et al. 1998 as the paper draws it (docs/models.md#gooch): the paper's key light when a
 file names none, the brightest of a plotter's lights as key, outlines by default in the API,
 tones blended on display values, and metal bands that fade where φ is ill-defined."""
 import numpy as np
@@ -157,7 +157,7 @@ def test_tone_space_is_moot_in_a_display_render(material):
 @pytest.mark.parametrize("cool_warm", [False, True])
 def test_a_gooch_metal_cylinders_cap_facing_the_camera_is_one_tone(interpolation, rotate, cool_warm):
     """The cap's normal lies along the axis, where φ has no direction: it shows the mean stripe
-    (SPEC §4), one tone. The cap's pixels are those whose ray-cast point lies in the cap's
+    (docs/models.md#gooch_metal), one tone. The cap's pixels are those whose ray-cast point lies in the cap's
     plane (object frame y = 0.5). Measured: spread 0 levels in every case; before the fade,
     167–220 levels (salt and pepper) flat facing and Phong oblique. Bound 1."""
     from scipy import ndimage

@@ -1,9 +1,9 @@
-"""SPEC §2/§4 conventions, one pixel at a time, against values computed here by hand.
+"""The conventions of docs/README.md and docs/models.md, one pixel at a time, against values computed here by hand.
 
 A 4x4 plane facing the camera (normal +z), seen head-on; the centre pixel of a 65x65 image
 lies exactly on the origin. Colour 0.6 (sRGB) everywhere. Nothing here uses shadepipe's own
 colour or lighting code: the expected values come from the IEC 61966-2-1 formulas and the
-SPEC's equations written out below.
+models' equations written out below.
 """
 import copy
 import math

@@ -1,5 +1,5 @@
-"""Mesh and pipeline files that once crashed the process, exhausted memory or gave tracebacks
-(issue 10): each is now one located line and exit status 2."""
+"""Mesh and pipeline files that once crashed the process, exhausted memory or gave tracebacks:
+each is now one located line and exit status 2."""
 from __future__ import annotations
 
 import os

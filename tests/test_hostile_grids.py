@@ -1,10 +1,10 @@
-"""Issue 26's mesh-file reproducers: connectivity the readers trust, sizes that lie, files that
+"""The hostile mesh-file reproducers: connectivity the readers trust, sizes that lie, files that
 hang a reader. Each must end in exit 2 with a line naming the scene, the object, the mesh file
 and what in it is wrong; never a signal, a traceback, a hang or an image.
 
 The cases (``tests/_hostile_cases.py``) are small files made by VTK's own writers, then changed.
 They run through the real command in a subprocess under a 3 GiB address-space cap (the cap
-the issue's hostile runs used), one subprocess per format family (XML; the others).
+the hostile files were measured under), one subprocess per format family (XML; the others).
 """
 from __future__ import annotations
 
@@ -24,9 +24,9 @@ from pipeline.scene import trial_read as trial
 from tests._hostile_cases import cases, companions
 from tests.conftest import cli_env
 
-#: The issue's cap; a render of a small scene needs about 1 GiB of address space.
+#: The hostile runs' cap; a render of a small scene needs about 1 GiB of address space.
 MEMORY_CAP = 3 * 2**30
-#: The issue's hang bound; each family takes 2-4 s here (2026-12-17, 2 cores).
+#: The hang bound; each family takes 2-4 s here (2026-12-17, 2 cores).
 TIMEOUT_S = 60
 FAMILIES = {
     "xml": [n for n, (f, _, _) in cases().items() if f.endswith((".vtu", ".vti", ".vtm"))],

@@ -1,5 +1,5 @@
-"""Pipeline files and Python values that once gave tracebacks, ran away or rendered wrong
-(issue 10): each is now a located error, or does what its user meant."""
+"""Pipeline files and Python values that once gave tracebacks, ran away or rendered wrong:
+each is now a located error, or does what its user meant."""
 from __future__ import annotations
 
 import time

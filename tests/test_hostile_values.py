@@ -1,4 +1,4 @@
-"""Issue 26's value reproducers: tracebacks, runaway memory and silent flat images from values
+"""The hostile value reproducers: tracebacks, runaway memory and silent flat images from values
 a user may write. Each ends in exit 2 with a located line, or renders an image that shows the
 object."""
 from __future__ import annotations
@@ -15,7 +15,7 @@ import pyvista as pv
 import pipeline
 from tests.conftest import cli_env
 
-#: The issue's address-space cap.
+#: The hostile runs' address-space cap.
 MEMORY_CAP = 3 * 2**30
 
 
@@ -102,8 +102,8 @@ def test_a_transform_that_shrinks_a_mesh_below_the_bound_is_located_at_the_trans
 
 
 def test_a_structured_grid_with_every_default_shows_light_blue_on_white(tmp_path):
-    """The issue's 6x6x6 grid: a white object on white, head-on, before; the default material
-    colour is now PyVista's #add8e6 (SPEC keeps the white background and the -z camera)."""
+    """The reported 6x6x6 grid: a white object on white, head-on, before; the default material
+    colour is now PyVista's #add8e6 (the background stays white and the -z camera)."""
     pv.ImageData(dimensions=(6, 6, 6)).cast_to_structured_grid().save(tmp_path / "g.vts")
     scene = tmp_path / "s.yaml"
     scene.write_text("render: {size: [40, 30]}\nobjects:\n  - source: {file: g.vts}\n")
@@ -114,7 +114,7 @@ def test_a_structured_grid_with_every_default_shows_light_blue_on_white(tmp_path
 
 
 def test_a_blackbody_of_1e46_kelvin_is_a_located_error():
-    """Was a traceback (colour-science overflowed); the other value reproducers of the issue
+    """Was a traceback (colour-science overflowed); the other value reproducers
     (``algae`` without cmocean, ``-o`` of a 300-byte name) are kept in test_cli_environment."""
     with pytest.raises(pipeline.PipelineError) as error:
         pipeline.load({"lights": [{"type": "directional", "direction": [0, 0, -1], "color": {"temperature": 1e46}}],
@@ -142,7 +142,7 @@ def test_a_frame_the_fitted_objects_do_not_cover_is_an_error(tmp_path):
 
 
 def test_under_a_texture_the_default_colour_is_white():
-    """SPEC §3c: C_d = texel × color, color defaulting to white; the light blue default is for
+    """docs/README.md#textures: C_d = texel × color, color defaulting to white; the light blue default is for
     materials without a texture. (Mistake checked: without the validator the pixels differ.)"""
     def render(material):
         return pipeline.load({"render": {"size": [32, 24]}, "objects": [{"source": {"primitive": "plane"},

@@ -2,7 +2,7 @@
 image cache (tests/image_cache/, PNG), in addition to the reference comparisons elsewhere.
 
 Images are small (240 px wide) and multisampling is off, so a run is deterministic on one
-machine. PNG hashes are not portable (FACTS.md), so pixels are compared with pytest-pyvista's
+machine. PNG hashes are not portable across machines, so pixels are compared with pytest-pyvista's
 error (``pyvista.compare_images``: vtkImageDifference's thresholded error, which ignores
 differences of one 8-bit level). Measured here at 240 px: identical renders 0.0; ±1 level of
 noise on every pixel 0.0; a 3 % change of light intensity 3.5–86; a 3 % change of k_d with a

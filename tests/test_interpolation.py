@@ -1,4 +1,4 @@
-"""Flat, Gouraud and Phong as three real interpolations (the seeds' "Shading interpolation")."""
+"""Flat, Gouraud and Phong as three real interpolations (Gouraud 1971, Phong 1975)."""
 import numpy as np
 import pytest
 from scipy import ndimage

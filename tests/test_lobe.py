@@ -1,4 +1,4 @@
-"""``shadepipe lobe`` and :func:`pipeline.analysis.lobe.lobe` (SPEC §3b): lobes against SPEC §4's
+"""``shadepipe lobe`` and :func:`pipeline.analysis.lobe.lobe` (docs/cli.md#lobe): lobes against docs/models.md's
 formulas written out here (not the models' code), the CSV, the CLI's errors, the PNGs."""
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ def directions(theta_deg) -> tuple[np.ndarray, np.ndarray]:
 
 
 def plane(incident: float, theta_out=THETA) -> tuple[np.ndarray, np.ndarray]:
-    """``l`` (3,) and ``v`` (N, 3) of SPEC §3b, n = z."""
+    """``l`` (3,) and ``v`` (N, 3) of docs/cli.md#lobe, n = z."""
     si, ci = directions(np.array(incident))
     so, co = directions(np.asarray(theta_out))
     return np.array([si, 0.0, ci]), np.stack([-so, np.zeros_like(so), co], axis=1)
@@ -75,7 +75,7 @@ def test_specular_lobes_match_the_formula_and_peak_at_the_mirror(model, formula,
 
 
 def ward(l, v, t, roughness, ks=1.0):
-    """SPEC §4's w (times π) times k_s·max(n·l, 0) (k_d = 0, C_s white), n = z."""
+    """Ward's w (times π, docs/models.md#anisotropic) times k_s·max(n·l, 0) (k_d = 0, C_s white), n = z."""
     n = np.array([0.0, 0.0, 1.0])
     b = np.cross(n, t)
     h = l + v
@@ -145,7 +145,7 @@ def lambert_brdf(tmp_path_factory):
 def test_a_measured_table_of_c_over_pi_gives_the_lambert_lobe(lambert_brdf, incident):
     R = lobe({"model": "measured", "file": str(lambert_brdf)}, incident, THETA)
     expected = decode(COLOR) * np.cos(np.radians(incident))
-    # SPEC §4: 0 where n·v <= 0, i.e. at the grazing ends θo = ±90° (lambert has no such test)
+    # docs/models.md#measured: 0 where n·v <= 0, i.e. at the grazing ends θo = ±90° (lambert has no such test)
     np.testing.assert_allclose(R[1:-1], np.broadcast_to(expected, R[1:-1].shape), rtol=RTOL, atol=0)
     assert not R[[0, -1]].any()
 

@@ -1,4 +1,4 @@
-"""Memory stays flat over many in-process renders (issue 10). 500 renders are in
+"""Memory stays flat over many in-process renders. 500 renders are in
 ``benchmarks/memory_bench.py`` (RESULTS.md: +2.2 MiB); here 100 keep the suite short."""
 import os
 

@@ -1,6 +1,6 @@
-"""MERL lookups against a literal port of BRDFRead.cpp (tests/_brdfs.brdfread_bins): the
+"""MERL lookups against a literal port of BRDFRead.cpp (``brdfread_bins`` in tests/_brdfs.py): the
 float64 reference, the lobe and the GLSL pick the port's (θ_h, θ_d, φ_d) bins, φ_d = π in
-the plane of incidence included (bin 179, SPEC §4; the old ``mod π`` put it in bin 0).
+the plane of incidence included (bin 179, docs/models.md#measured; the old ``mod π`` put it in bin 0).
 
 The port is exact where its arithmetic is: both directions given at φ = 0 (sin 0 = 0). Given
 one at φ = π it meets ``sin(π) = 1.2e-16`` and in the plane of incidence lands in the other

@@ -1,5 +1,5 @@
 """The float64 references of gooch, gooch_metal, anisotropic and measured against values worked
-out by hand from SPEC §4 (written out here, not computed by the code under test)."""
+out by hand from docs/models.md (written out here, not computed by the code under test)."""
 import math
 
 import numpy as np
@@ -61,7 +61,7 @@ def band(theta_deg, seed=0, **extra):
 
 
 def test_gooch_metal_stripes():
-    s = np.random.default_rng(7).uniform(0, 0.5, 20)  # SPEC's recipe, written out
+    s = np.random.default_rng(7).uniform(0, 0.5, 20)  # docs/models.md's recipe, written out
     np.testing.assert_allclose(band(0, seed=7), C[0], atol=1e-12)  # φ = 0: the white stripe
     np.testing.assert_allclose(band(3 * 18, seed=7), s[3] * C[0], atol=1e-12)  # stripe k at φ = 2πk/20
     np.testing.assert_allclose(band(-2 * 18, seed=7), s[18] * C[0], atol=1e-12)  # periodic: −2 ≡ 18

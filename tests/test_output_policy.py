@@ -1,4 +1,4 @@
-"""One output policy for every verb (issue 27): no output replaces an input of the scene (by
+"""One output policy for every verb (README.md, "Command line"): no output replaces an input of the scene (by
 path, through a link, by inode), a special file, or a file of another kind; each refusal is
 one line, exit 2, before anything renders, and leaves every file as it was."""
 from __future__ import annotations

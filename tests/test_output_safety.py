@@ -1,4 +1,4 @@
-"""What ``shadepipe render`` may write (issue 10): only PNGs, never over an input or a file
+"""What ``shadepipe render`` may write: only PNGs, never over an input or a file
 that is not a PNG (unless --force), with ordinary permissions, nothing half-written."""
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 
 One actor in one plotter: VTK's pixels, then shadepipe's phong (``color_space: display``,
 VTK's legacy behaviour) with the same lights read from the plotter, then VTK's again after
-``remove_material``. VTK's general lighting path is SPEC §4's Phong (tests/test_vtk_peer.py),
+``remove_material``. VTK's general lighting path is docs/models.md's phong (tests/test_vtk_peer.py),
 so the two agree to one 8-bit level (measured on llvmpipe: identical pixels in every case but
 the positional spot, which differs by 1 level on under 0.01 % of pixels).
 
@@ -27,7 +27,7 @@ LAMBERT = {"model": "lambert", "color": "tan", "ambient": 0}
 
 def plotter(lighting=None) -> pv.Plotter:
     pl = pv.Plotter(off_screen=True, window_size=SIZE, lighting=lighting)
-    pl.ren_win.SetMultiSamples(0)  # pixels are compared (FACTS.md)
+    pl.ren_win.SetMultiSamples(0)  # pixels are compared (PyVista's default is 4 or 8 samples)
     pl.set_background("black")
     return pl
 
@@ -48,7 +48,7 @@ def vtk_lit_sphere(pl: pv.Plotter, material: dict) -> pv.Actor:
 
 
 def shot(pl: pv.Plotter) -> np.ndarray:
-    pl.ren_win.Render()  # screenshot() alone may return the previous frame (FACTS.md)
+    pl.ren_win.Render()  # screenshot() alone may return the previous frame
     return pl.screenshot(return_img=True).astype(int)
 
 

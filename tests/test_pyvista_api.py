@@ -96,7 +96,7 @@ def test_a_scenes_plotter_takes_a_users_second_mesh_text_and_scalar_bar():
     """The user's add_mesh reads the scene's lights from its plotter (Scene.plotter adds them as
     VTK lights), so the two-object picture equals the two-object file; text and a scalar bar
     added on top change only their own corners. Among a plotter's lights a gooch object's key
-    is the brightest (SPEC §4), here the fill: the file says so by linking it first."""
+    is the brightest (docs/models.md#gooch), here the fill: the file says so by linking it first."""
     first, second = OBJECTS[1], dict(OBJECTS[0], lights=["fill", "key"])
     both = scene([first, second]).render().astype(int)
     pl = scene([first]).plotter()

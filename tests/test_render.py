@@ -59,7 +59,7 @@ def test_lambert_matches_float64_ray_cast(sphere_scene):
     mask = interior(ref.object_index >= 0)
     de = delta_e(gpu, ref.pixels)[mask]
     assert mask.sum() > 3000
-    # the pipeline issue's bound; the per-model matrix in test_lighting_reference holds 0.5
+    # the bound; the per-model matrix in test_lighting_reference holds 0.5
     assert de.mean() <= REFERENCE_MEAN, de.mean()
     assert np.percentile(de, 99) <= REFERENCE_P99
 

@@ -1,4 +1,4 @@
-"""Spectral shading (SPEC §3b) against colour-science computed here, independently of
+"""Spectral shading (docs/README.md#spectral) against colour-science computed here, independently of
 pipeline.values.spectra: its 1 nm integrals, its own Mallett 2019 uplift, its sRGB conversions.
 
 Measured on this machine (llvmpipe):
@@ -135,7 +135,7 @@ def test_the_chart_at_31_bands_matches_colour_sciences_1nm_integral(illuminant):
 
 
 def test_rgb_and_spectral_agree_under_d65_and_differ_under_fl2():
-    """The seeds' "separate RGB functions does not work perfectly", as numbers: measured max
+    """Shading in three RGB channels is not a spectrum's sum, as numbers: measured max
     ΔE00 0.65 under D65 (band averages and 8-bit rounding), 10.7 under FL2 (orange)."""
     worst = {}
     for illuminant in ("D65", "FL2"):

@@ -1,4 +1,4 @@
-"""Textures in spectral renders (SPEC §3b, §3c): the texel is uplifted like any RGB colour and
+"""Textures in spectral renders (docs/README.md#textures): the texel is uplifted like any RGB colour and
 multiplies the material colour's bands, ``C_d(λ) = uplift(texel) × color(λ)``, per pixel (flat
 and Gouraud: the shades of texels R, G and B per face or vertex, combined per pixel).
 
@@ -36,7 +36,7 @@ def spectral_checker(interpolation: str = "phong") -> dict:
 def by_hand(encoded: list[float]) -> np.ndarray:
     """The linear sRGB of a square of texel ``encoded``: Σ_b to_srgb_b · uplift_b(texel) · ρ_b."""
     bands = spectra.Bands(BANDS)
-    texel = np.round(np.asarray(encoded, dtype=np.float64) * 255) / 255  # an 8-bit texel (SPEC §3c)
+    texel = np.round(np.asarray(encoded, dtype=np.float64) * 255) / 255  # an 8-bit texel
     texel = np.where(texel <= 0.04045, texel / 12.92, ((texel + 0.055) / 1.055) ** 2.4)  # sRGB decode
     uplift = bands.average(bands.take(spectra.uplift_basis())) @ texel
     patch = bands.average(bands.take(spectra.colorchecker(PATCH).values))

@@ -1,4 +1,4 @@
-"""Normal and bump maps (SPEC §3c) against normals written out here: a constant tangent-space
+"""Normal and bump maps (docs/README.md#textures) against normals written out here: a constant tangent-space
 normal map is the analytically tilted normal, a height ramp ``h = k·u`` the tilted plane."""
 from __future__ import annotations
 
@@ -53,7 +53,7 @@ def _centre(image: np.ndarray) -> np.ndarray:
 def test_a_constant_normal_map_is_the_analytically_tilted_normal(tmp_path):
     m = TEXEL / 255 * 2 - 1  # tangent space: x along +u (+x), y along +v (+y), z along n (+z)
     image, _ = lit_plane(tmp_path, {"normal_map": {"file": _write_normal_map(tmp_path)}})
-    # measured: 0 levels off (float32 against float64); within a level, as SPEC asks. Deliberate
+    # measured: 0 levels off (float32 against float64); within a level. Deliberate
     # mistakes (their values computed the same way): y flipped (DirectX convention) is 53 levels
     # off, sRGB-decoding the texels 111
     assert np.abs(_centre(image) - expected_level(m)).max() <= 1
@@ -86,7 +86,7 @@ HEAD_ON = np.array([0.0, 0.0, -1.0])  # along the view: every rule below gives a
 
 def _frame_level(dpdu, dpdv, n, m) -> float:
     """The lit level (lambert, light :data:`HEAD_ON`) of tangent-space normal ``m`` in the frame
-    built from ``dpdu``, ``dpdv`` and ``n`` as SPEC §3c builds it: t = dpdu orthogonalised
+    built from ``dpdu``, ``dpdv`` and ``n`` as docs/README.md#textures builds it: t = dpdu orthogonalised
     against n, b = w·(n × t)."""
     n = n / np.linalg.norm(n)
     t = dpdu - n * np.dot(n, dpdu)

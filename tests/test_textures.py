@@ -1,6 +1,6 @@
-"""Textures as C_d (SPEC §3c), against values computed here: the analytic checker seen through a
+"""Textures as C_d (docs/README.md#textures), against values computed here: the analytic checker seen through a
 pinhole camera (ray–plane, uv, square parity), texels decoded and multiplied by hand, the
-bilinear ramp and the mip level's mean written out; and the seed's depth distortion."""
+bilinear ramp and the mip level's mean written out; and screen-space distortion."""
 from __future__ import annotations
 
 import numpy as np
@@ -86,7 +86,7 @@ def wrong_squares(image: np.ndarray) -> float:
 def test_a_checker_plane_in_perspective_shows_the_analytic_squares(interpolation):
     image = pipeline.load(checker_scene(interpolation)).render()
     # measured: 0.0 wrong away from edges for all three (nearest texel, 64 texels a square, so a
-    # square's colour is exact there); the bound is SPEC's. Deliberate mistakes that fail it:
+    # square's colour is exact there); the bound is 0.5 %. Deliberate mistakes that fail it:
     # uv swapped in the shader (sp_surface_inputs(s, sp_uv.yx)): 54 %; interpolation_space screen: 39 %.
     assert wrong_squares(image) < 0.005
     # the squares' colours are the decoded texels shaded (R = C_d) and encoded again: the file's greys
@@ -96,7 +96,7 @@ def test_a_checker_plane_in_perspective_shows_the_analytic_squares(interpolation
 
 
 def test_screen_space_interpolation_on_two_triangles_distorts_the_checker():
-    """The seed's "halfway in screen space ≠ halfway in world space": uv interpolated without
+    """Halfway in screen space is not halfway in world space: uv interpolated without
     perspective division across the plane's two triangles puts squares where they are not."""
     perspective = pipeline.load(checker_scene()).render()
     screen = pipeline.load(checker_scene(space="screen")).render()
@@ -299,7 +299,7 @@ def test_compare_measures_the_filters_and_screen_space_against_the_exact_texture
     cfg["objects"][0]["material"]["texture"]["checker"]["squares"] = [16, 16]  # minified at the far end
     errors = {(e.space, e.filter): e.mean for e in texture_trade(load_config(cfg)).errors}
     # measured (mean ΔE00): perspective nearest 9.1, linear 8.8, mipmap 3.1; screen 25-32. The
-    # seed's trade: screen space is far off whatever the filter, and mipmapping cuts the
+    # trade: screen space is far off whatever the filter, and mipmapping cuts the
     # minified checker's aliasing to a third
     assert all(errors[("screen", f)] > 2 * errors[("perspective", f)] for f in ("nearest", "linear", "mipmap"))
     assert errors[("perspective", "mipmap")] < 0.7 * errors[("perspective", "nearest")]

@@ -4,7 +4,7 @@ shadepipe's Lambert and Phong under directional, point and spot lights give VTK'
 VTK's built-in fragment lighting (vtkOpenGLPolyDataMapper) sums, per light,
 ``df = max(n·l, 0)`` and ``sign(df)·max(r·v, 1e-5)^p`` with VTK's attenuation
 ``1/(c + l r + q r²)`` and cone ``dot ≥ cos(angle) → dot^exponent``: the same formulas as
-SPEC §4, so the same mesh under the same camera must render the same, give or take rounding.
+docs/models.md, so the same mesh under the same camera must render the same, give or take rounding.
 """
 import numpy as np
 import pytest
