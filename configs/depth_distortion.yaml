@@ -1,5 +1,5 @@
-# The seed's depth distortion: "interpolating in screen space [is] different than in world ...
-# bad for texture". Two checkerboard floors, each one square of two triangles, seen in
+# Depth distortion: interpolating in screen space is not interpolating in world space, and it
+# shows on a texture. Two checkerboard floors, each one square of two triangles, seen in
 # perspective: on the left the texture coordinates are interpolated linearly on the screen
 # (halfway in screen space), on the right perspective-correctly (halfway in world space). The
 # squares bend along the left floor's diagonal and bunch up at its far end.

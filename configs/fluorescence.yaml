@@ -1,4 +1,4 @@
-# Fluorescence (the seeds' "inter-frequency interactions"): top row, a highlighter-like paint
+# Fluorescence (docs/README.md#fluorescence): top row, a highlighter-like paint
 # that absorbs violet and UV (320–480 nm, most at 420) and re-emits 60 % of it as
 # yellow-green (500–620 nm); bottom row, a plain paint of the same daylight colour (#e4ea3a is
 # the fluorescent paint's colour lit head-on by D65, computed at 1 nm). Left to right: under

@@ -1,7 +1,7 @@
 # Gooch et al. 1998, Figure 10: a metal part (a capped cylinder, tilted so a cap faces the viewer)
 # a) Phong-shaded, b) metal-shaded without edge lines, c) with edge lines, d) metal with the
 # cool-to-warm shift. The bands run along the axis (the milling direction); the cap, whose
-# normal lies along the axis, shows the mean stripe, one tone (SPEC §4). One camera-frame key
+# normal lies along the axis, shows the mean stripe, one tone (docs/models.md#gooch_metal). One camera-frame key
 # light from the right, up and in front, so the white stripe (the one facing the light) is in view.
 version: 1
 render: {size: [880, 320], background: white}

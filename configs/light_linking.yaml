@@ -1,4 +1,4 @@
-# The seeds' "Only light certain objects": a warm light reaches the cube alone, a cool one
+# Light linking (objects[].lights): a warm light reaches the cube alone, a cool one
 # the sphere alone, the white key light both.
 version: 1
 render: {size: [640, 360], background: "#202020"}

@@ -1,4 +1,4 @@
-# The seeds' "Metal vs Plastic": the same gold sphere with a white (plastic) highlight
+# Metal vs plastic: the same gold sphere with a white (plastic) highlight
 # and with a highlight in its own colour (metal: true sets specular_color to color).
 version: 1
 render: {size: [640, 320], background: "#e8e8ec"}

@@ -1,4 +1,4 @@
-# The seeds' negative lights: the right sphere has a second, negative light that darkens its
+# Negative lights: the right sphere has a second, negative light that darkens its
 # lower-right side (subtracting before the final clamp); the left one has the key light alone.
 version: 1
 render: {size: [640, 320], background: white}

@@ -1,4 +1,4 @@
-# The seeds' "Falloff": one point light above each floor tile, with falloff none, 1/r and 1/r²
+# Falloff (docs/lights.md#point): one point light above each floor tile, with falloff none, 1/r and 1/r²
 # (left to right). Light linking gives each tile its own light.
 version: 1
 render: {size: [900, 320], background: black}

@@ -1,4 +1,4 @@
-# The seeds' specular exponent series: Phong highlights for n = 1, 2, 4 ... 256.
+# The specular exponent series (Phong 1975): Phong highlights for n = 1, 2, 4 ... 256.
 version: 1
 render: {size: [900, 300], background: white}
 camera: {position: [0, 0, 40], focal_point: [0, 0, 0], view_angle: 10.5}

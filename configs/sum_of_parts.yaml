@@ -1,4 +1,4 @@
-# The seeds' "Summing the Parts": ambient + diffuse + specular = the full model, left to right.
+# Summing the parts: ambient + diffuse + specular = the full model, left to right.
 version: 1
 render: {size: [960, 280], background: "#101014"}
 camera: {position: [0, 0, 15], focal_point: [0, 0, 0], view_angle: 12}
