@@ -149,14 +149,13 @@ def lights() -> str:
 
 
 def filters_page() -> str:
-    import filters
-
+    datasets = ", ".join(name for name, kind in FILTERS.items() if kind.accepts_datasets)
     out = '<a id="filterstep"></a>\n# Filters: `objects[].filters`\n\n' + (
         "A list run in order, each entry a mapping with one key, the filter's name (`- clean: {}`; a bare name "
-        "works too). Filters that take any dataset (contour, threshold, extract_surface) run on a grid or volume "
+        f"works too). Filters that take any dataset ({datasets}) run on a grid or volume "
         "itself, before the object's transform; the rest run on the surface, in world space, after it.\n\n")
-    for name, params in FILTERS.items():
-        out += section(params.__name__, name, docstring(getattr(filters, name)).split("\n\n")[0])
+    for name, kind in FILTERS.items():
+        out += section(kind.params.__name__, name, docstring(kind.run).split("\n\n")[0])
     for name, title in TEXTURE_MAPS.items():
         out += section(name, title)
     return out
@@ -193,7 +192,7 @@ PAGES = {"pipeline-file.md": pipeline_file, "models.md": models, "lights.md": li
          "cli.md": cli_page, "python.md": python_page}
 PAGE_OF.update({m.Params.__name__: "models.md" for m in MODELS.values()})
 PAGE_OF.update({light.__name__: "lights.md" for light in LIGHT_TYPES.values()})
-PAGE_OF.update({p.__name__: "filters.md" for p in FILTERS.values()} | {"FilterStep": "filters.md"})
+PAGE_OF.update({k.params.__name__: "filters.md" for k in FILTERS.values()} | {"FilterStep": "filters.md"})
 #: Nested field groups, each documented on the page of the fields that hold them.
 SURFACE_DETAIL = {"TextureConfig": "texture", "CheckerConfig": "texture.checker", "NormalMapConfig": "normal_map",
                   "BumpConfig": "bump", "NoiseConfig": "bump.noise"}

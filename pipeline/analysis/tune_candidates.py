@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pipeline.config.filter_steps import DATASET_FILTERS
 from pipeline.config.schema import ObjectConfig
 from pipeline.lighting import get_model
 from pipeline.values.spectra import BAND_RANGE
@@ -63,7 +62,7 @@ def has_resolution(obj: ObjectConfig) -> bool:
 
 def decimatable(obj: ObjectConfig) -> bool:
     """A mesh file whose surface is the file's own (no contour or threshold makes it)."""
-    return hasattr(obj.source, "file") and not (obj.filters and obj.filters[0].name in DATASET_FILTERS)
+    return hasattr(obj.source, "file") and not (obj.filters and obj.filters[0].kind.accepts_datasets)
 
 
 def ladder(obj: ObjectConfig, faces: int) -> list[Candidate]:

@@ -1,7 +1,8 @@
 """The pipeline-file contract: the schema, whose unions come from the model and light
-registries, and loading with located error messages (file, line, field path).
+registries and whose filter steps from the filter registry (filter_steps.py), and loading with
+located error messages (file, line, field path).
 
-May import: pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.lights.
+May import: filters, pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.lights.
 """
 from pipeline.config.load import LoadedConfig, load_config
 from pipeline.config.schema import PipelineConfig

@@ -1,14 +1,25 @@
-"""The ``filters:`` steps of an object (SPEC §3, §3a): each filter's parameters, and the
-one-key step that names it.
+"""The ``filters:`` steps of an object (docs/filters.md): each filter's parameters, the
+registry :data:`FILTERS` that holds everything the pipeline asks of a filter, and the one-key
+step built from it.
+
+A new filter is one function in ``filters/`` and one line in :data:`FILTERS` (its parameters
+model beside the others); code outside the package adds one with :func:`register_filter`.
 """
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Annotated, Any, Literal, get_args
 
-from pydantic import Field, model_validator
+from pydantic import BaseModel, Field, model_validator
+from pydantic.fields import FieldInfo
 
+import filters
 from pipeline.errors import short
 from pipeline.values.fields import StrictModel, Vec3
+
+if TYPE_CHECKING:
+    import pyvista as pv
 
 
 class CleanParams(StrictModel):
@@ -92,28 +103,38 @@ class TextureMapParams(StrictModel):
         return self
 
 
-FILTERS: dict[str, type[StrictModel]] = {
-    "clean": CleanParams, "normals": NormalsParams, "curvature": CurvatureParams, "contour": ContourParams,
-    "threshold": ThresholdParams, "extract_surface": ExtractSurfaceParams, "smooth": SmoothParams,
-    "elevation": ElevationParams, "texture_map": TextureMapParams, "decimate": DecimateParams,
+@dataclass(frozen=True)
+class FilterKind:
+    """One kind of filter: everything the pipeline asks of it."""
+
+    #: The step's parameters (``- name: {...}``), validated and documented as the schema.
+    params: type[StrictModel]
+    #: ``run(data, **params)`` → a new dataset; a ``ValueError`` when it refuses its input.
+    run: Callable[..., pv.DataSet]
+    #: Takes any dataset, so it may run on a grid or volume before that is a surface.
+    accepts_datasets: bool = False
+    #: Afterwards a primitive's mesh is no longer that primitive's exact surface (moved or cut),
+    #: so the float64 reference shades the mesh instead of ray-casting the primitive.
+    changes_shape: bool = False
+
+
+#: The filters a pipeline file may name, in the order the schema and docs list them.
+FILTERS: dict[str, FilterKind] = {
+    "clean": FilterKind(CleanParams, filters.clean),
+    "normals": FilterKind(NormalsParams, filters.normals),
+    "curvature": FilterKind(CurvatureParams, filters.curvature),
+    "contour": FilterKind(ContourParams, filters.contour, accepts_datasets=True, changes_shape=True),
+    "threshold": FilterKind(ThresholdParams, filters.threshold, accepts_datasets=True, changes_shape=True),
+    "extract_surface": FilterKind(ExtractSurfaceParams, filters.extract_surface, accepts_datasets=True),
+    "smooth": FilterKind(SmoothParams, filters.smooth, changes_shape=True),
+    "elevation": FilterKind(ElevationParams, filters.elevation),
+    "texture_map": FilterKind(TextureMapParams, filters.texture_map),
+    "decimate": FilterKind(DecimateParams, filters.decimate),
 }
-#: Filters that take any dataset (volumes, grids) and so may come before it is a surface.
-DATASET_FILTERS = ("contour", "threshold", "extract_surface")
 
 
 class FilterStep(StrictModel):
     """One ``filters:`` entry: a mapping with exactly one key, the filter's name."""
-
-    clean: CleanParams | None = None
-    normals: NormalsParams | None = None
-    curvature: CurvatureParams | None = None
-    contour: ContourParams | None = None
-    threshold: ThresholdParams | None = None
-    extract_surface: ExtractSurfaceParams | None = None
-    smooth: SmoothParams | None = None
-    elevation: ElevationParams | None = None
-    texture_map: TextureMapParams | None = None
-    decimate: DecimateParams | None = None
 
     @model_validator(mode="before")
     @classmethod
@@ -134,3 +155,46 @@ class FilterStep(StrictModel):
     @property
     def params(self) -> StrictModel:
         return getattr(self, self.name)
+
+    @property
+    def kind(self) -> FilterKind:
+        return FILTERS[self.name]
+
+
+def register_filter(name: str, kind: FilterKind) -> None:
+    """Add the filter ``name`` from outside the package (a plugin, a test) and rebuild the
+    schema (:func:`rebuild_filter_steps`): pipeline files may name it from then on, and
+    ``shadepipe schema`` lists it. ``ValueError`` if the name is taken."""
+    if name in FILTERS:
+        raise ValueError(f"a filter named {short(name)} is already registered")
+    FILTERS[name] = kind
+    rebuild_filter_steps()
+
+
+def rebuild_filter_steps() -> None:
+    """Give :class:`FilterStep` one optional field per entry of :data:`FILTERS`, then rebuild it
+    and every model that holds it (``ObjectConfig``, ``PipelineConfig``): call after changing
+    :data:`FILTERS` by hand (pydantic builds a model's validator once, when it is defined)."""
+    FilterStep.model_fields.clear()
+    FilterStep.model_fields.update(
+        {name: FieldInfo.from_annotated_attribute(kind.params | None, None) for name, kind in FILTERS.items()})
+    _rebuild(FilterStep)
+
+
+def _rebuild(model: type[BaseModel]) -> None:
+    """Rebuild ``model``, then, in turn, every model with a field that holds it."""
+    model.model_rebuild(force=True)
+    for holder in _models(StrictModel):
+        if holder is not model and any(_mentions(f.annotation, model) for f in holder.model_fields.values()):
+            _rebuild(holder)
+
+
+def _models(base: type[BaseModel]) -> list[type[BaseModel]]:
+    return [m for sub in base.__subclasses__() for m in (sub, *_models(sub))]
+
+
+def _mentions(annotation: Any, model: type[BaseModel]) -> bool:
+    return annotation is model or any(_mentions(arg, model) for arg in get_args(annotation))
+
+
+rebuild_filter_steps()

@@ -26,10 +26,6 @@ from pipeline.scene.scene import Scene, SceneObject
 from pipeline.detail.inputs import UV_ARRAY
 from pipeline.values.colors import encode_output
 
-#: Filters after which a primitive's mesh is no longer that primitive's surface (moved or cut).
-SHAPE_FILTERS = ("contour", "threshold", "smooth")
-
-
 @dataclass
 class ReferenceImage:
     """A reference render: 8-bit pixels, the unclamped shaded values, and which pixels hit what."""
@@ -44,7 +40,7 @@ class ReferenceImage:
 def has_exact(obj: SceneObject) -> bool:
     """Whether ``obj`` is a primitive, not reshaped by its filters, whose surface and direction
     field the ray-caster knows exactly."""
-    if not isinstance(obj.config.source, PRIMITIVES) or any(step.name in SHAPE_FILTERS for step in obj.config.filters):
+    if not isinstance(obj.config.source, PRIMITIVES) or any(step.kind.changes_shape for step in obj.config.filters):
         return False
     if UV_ARRAY in obj.mesh.point_data and not has_exact_uv(obj):  # a surface stage reads texture coordinates
         return False

@@ -9,7 +9,7 @@ import numpy as np
 import pyvista as pv
 
 import filters
-from pipeline.config.filter_steps import DATASET_FILTERS, FilterStep
+from pipeline.config.filter_steps import FilterStep
 from pipeline.config.schema import Material
 from pipeline.files.checks import memory_left
 from pipeline.lighting import get_model
@@ -90,7 +90,7 @@ def shading_mesh(
     if not isinstance(data, pv.PolyData):
         check_dataset(data)
     while not isinstance(data, pv.PolyData):  # a grid or volume: its first filters make the surface
-        if pending and pending[0][1].name in DATASET_FILTERS:
+        if pending and pending[0][1].kind.accepts_datasets:
             data = run_filter(*pending.pop(0), data)
         elif is_volume(data):
             raise SourceError(
@@ -141,7 +141,7 @@ def run_filter(j: int, step: FilterStep, data: pv.DataSet) -> pv.DataSet:
     one); a refusal or an empty result is a :class:`FilterError` naming the entry.
     """
     try:
-        out = getattr(filters, step.name)(data, **step.params.model_dump())
+        out = step.kind.run(data, **step.params.model_dump())
         if isinstance(data, pv.PolyData) and not isinstance(out, pv.PolyData):
             out = prepared_surface(outer_surface(out))
     except (ValueError, SourceError) as exc:  # the filter refusing its input
