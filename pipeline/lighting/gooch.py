@@ -43,6 +43,7 @@ from pipeline.lighting.specular import (
     specular_uniforms,
 )
 from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
+from pipeline.lighting.srgb_glsl import SRGB_DECODE_GLSL
 from pipeline.lighting.texture_params import SurfaceDetail
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE, WHITE, linear_to_srgb, shading_triple, srgb_to_linear
@@ -88,7 +89,7 @@ vec3 sp_tone(vec3 C, float n_dot_l) {
 #: ``sp_tone_encode`` / ``sp_tone_decode``: into and out of the tone space, the sRGB curve
 #: (IEC 61966-2-1) while ``sp_tone_display`` is 1 (tone_space display in a linear render),
 #: the identity while it is 0; negative values (none arise from colours and tones) count as 0.
-TONE_SPACE_GLSL = """\
+TONE_SPACE_GLSL = SRGB_DECODE_GLSL + """\
 vec3 sp_tone_encode(vec3 c) {
   if (sp_tone_display == 0.0) return c;
   vec3 x = max(c, vec3(0.0));
@@ -96,8 +97,7 @@ vec3 sp_tone_encode(vec3 c) {
 }
 vec3 sp_tone_decode(vec3 c) {
   if (sp_tone_display == 0.0) return c;
-  vec3 x = max(c, vec3(0.0));
-  return mix(pow((x + 0.055) / 1.055, vec3(2.4)), x / 12.92, vec3(lessThanEqual(x, vec3(0.04045))));
+  return sp_decode_srgb(max(c, vec3(0.0)));
 }
 """
 

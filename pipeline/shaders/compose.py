@@ -47,17 +47,13 @@ from pipeline.lighting import get_model
 from pipeline.lighting.base import ModelShader
 from pipeline.lighting.frame import FRAME_GLSL
 from pipeline.lighting.shading_point import shading_point_glsl
+from pipeline.lighting.srgb_glsl import SRGB_DECODE_GLSL
 from pipeline.lights import Light
 from pipeline.lights.base import light_color, vec3
 from pipeline.shaders.bands import banded, shade_bands
 from pipeline.shaders.composed import ComposedShader
 from pipeline.shaders.fluorescence import fluorescence_glsl, has_fluorescence
-from pipeline.shaders.snippets import (
-    SAFE_POW_GLSL,
-    SRGB_DECODE_GLSL,
-    SRGB_ENCODE_EXTENSION,
-    SRGB_ENCODE_GLSL,
-)
+from pipeline.shaders.snippets import SAFE_POW_GLSL, SRGB_ENCODE_EXTENSION, SRGB_ENCODE_GLSL
 from pipeline.shaders.stages import StageCode
 from pipeline.detail.inputs import TextureInput, surface_inputs
 from pipeline.values.colormap import ColorMap

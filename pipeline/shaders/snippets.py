@@ -1,5 +1,5 @@
 """GLSL the composer emits around the models' and lights' units: the safe ``pow``, the exact
-sRGB encode and the decode of mapped colours, and GLSL float literals."""
+sRGB encode, and GLSL float literals (the decode is :mod:`pipeline.lighting.srgb_glsl`)."""
 from __future__ import annotations
 
 import numpy as np
@@ -81,16 +81,3 @@ vec3 sp_encode_srgb(vec3 c) {{
 }}
 """
 )
-
-# IEC 61966-2-1 sRGB decoding of mapped colours and edge colours (VTK hands them over encoded,
-# as its colormaps and properties store them); guarded, as both may need it in one stage.
-SRGB_DECODE_GLSL = """\
-#ifndef SP_DECODE_SRGB
-#define SP_DECODE_SRGB
-vec3 sp_decode_srgb(vec3 c) {
-  vec3 lo = c / 12.92;
-  vec3 hi = pow((c + 0.055) / 1.055, vec3(2.4));
-  return mix(hi, lo, vec3(lessThanEqual(c, vec3(0.04045))));
-}
-#endif
-"""

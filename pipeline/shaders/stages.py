@@ -14,9 +14,9 @@ import numpy as np
 
 from pipeline.lighting.facing import flips_back_faces, fragment_normal_glsl
 from pipeline.lighting.frame import FRAME_LINES
+from pipeline.lighting.srgb_glsl import SRGB_DECODE_GLSL
 from pipeline.lights.base import vec3
 from pipeline.shaders.composed import CENTROID, DPDU, DPDV, TANGENT, UV, ComposedShader, VertexAttribute
-from pipeline.shaders.snippets import SRGB_DECODE_GLSL
 from pipeline.detail.inputs import SurfaceInputs
 from pipeline.detail.texture_glsl import stage_glsl, stage_tables, texture_glsl
 
