@@ -20,10 +20,10 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
-from scipy import ndimage
 from vtkmodules.vtkRenderingCore import vtkActor2D
 
 from pipeline.config import LoadedConfig
+from pipeline.config.schema import ObjectConfig
 from pipeline.errors import PipelineError, Problem
 from pipeline.files.outputs import write_bytes
 from pipeline.vtk_side.gl_checks import gl_renderer
@@ -96,7 +96,7 @@ def variant_config(loaded: LoadedConfig, interpolation: str | None, resolution: 
     return LoadedConfig(config, loaded.source, loaded.base_dir, loaded.lines)
 
 
-def has_resolution(obj) -> bool:
+def has_resolution(obj: ObjectConfig) -> bool:
     """Whether an object's source is a primitive with a ``resolution`` (a mesh file has none)."""
     return "resolution" in type(obj.source).model_fields
 
@@ -176,6 +176,7 @@ def errors(scene: Scene) -> tuple[list[ObjectError], np.ndarray]:
         delta_e,
         render_reference,
     )
+    from pipeline.reference.metric import interior, summary
 
     image, overlay = measure(scene)
     ref = render_reference(scene, viewer="local")  # an infinite viewer's error shows against the local truth
@@ -183,12 +184,11 @@ def errors(scene: Scene) -> tuple[list[ObjectError], np.ndarray]:
     de_map = np.full(de.shape, np.nan)
     objects = []
     for k, obj in enumerate(scene.objects):
-        mask = ndimage.binary_erosion(ref.object_index == k, iterations=2) & ~overlay
+        mask = interior(ref.object_index, k, overlay)
         values = de[mask]
         de_map[mask] = values
-        stats = (float(values.mean()), float(np.percentile(values, 95)), float(values.max())) if values.size else (0.0,) * 3
         method = ref.methods[k]
-        objects.append(ObjectError(obj.label, int(values.size), *stats, method, REFERENCES[method]))
+        objects.append(ObjectError(obj.label, int(values.size), *summary(values), method, REFERENCES[method]))
     return objects, de_map
 
 

@@ -16,7 +16,6 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 from pydantic import BaseModel
-from scipy import ndimage
 
 from pipeline.analysis.compare import measure, timings
 from pipeline.config import LoadedConfig
@@ -95,6 +94,7 @@ def with_bands(loaded: LoadedConfig, bands: int | None) -> LoadedConfig:
 def rgb_against_spectral(loaded: LoadedConfig) -> tuple[SpectralDifference, np.ndarray]:
     """The report and its per-pixel ΔE00 map (NaN off the objects)."""
     from pipeline.reference import delta_e
+    from pipeline.reference.metric import interior, summary
 
     spectral = loaded.config.render.spectral
     bands = spectral.bands if spectral is not None else DEFAULT_BANDS
@@ -112,10 +112,10 @@ def rgb_against_spectral(loaded: LoadedConfig) -> tuple[SpectralDifference, np.n
     de_map = np.full(de.shape, np.nan)
     objects = []
     for k, label in enumerate(obj.label for obj in rgb_scene.objects):
-        mask = ndimage.binary_erosion(owner == k, iterations=2) & ~overlay
+        mask = interior(owner, k, overlay)
         values = de[mask]
         de_map[mask] = values
-        stats = (float(values.mean()), float(np.percentile(values, 95)), float(values.max())) if values.size else (0.0,) * 3
+        stats = summary(values)
         row = {"label": label, "pixels": int(values.size), "mean": stats[0], "p95": stats[1], "max": stats[2]}
         if de_naive is not None and values.size:
             row |= {"naive_mean": float(de_naive[mask].mean()), "naive_p95": float(np.percentile(de_naive[mask], 95))}

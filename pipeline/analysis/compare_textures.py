@@ -13,7 +13,6 @@ import json
 from dataclasses import asdict, dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from pipeline.analysis.compare import measure
 from pipeline.config import LoadedConfig
@@ -89,6 +88,7 @@ def exact_texture(loaded: LoadedConfig) -> tuple[np.ndarray, np.ndarray]:
 def texture_trade(loaded: LoadedConfig) -> TextureTrade:
     """Every textured object's ΔE00 against the exact texture, per interpolation space and filter."""
     from pipeline.reference import delta_e
+    from pipeline.reference.metric import interior, summary
 
     exact, owner = exact_texture(loaded)
     errors = []
@@ -98,8 +98,6 @@ def texture_trade(loaded: LoadedConfig) -> TextureTrade:
             image, overlay = measure(scene)
             de = delta_e(image[..., :3], exact)
             for i in textured(loaded):
-                mask = ndimage.binary_erosion(owner == i, iterations=2) & ~overlay
-                values = de[mask]
-                stats = (float(values.mean()), float(np.percentile(values, 95)), float(values.max())) if values.size else (0.0,) * 3
-                errors.append(TextureError(scene.objects[i].label, space, filter_, int(values.size), *stats))
+                values = de[interior(owner, i, overlay)]
+                errors.append(TextureError(scene.objects[i].label, space, filter_, int(values.size), *summary(values)))
     return TextureTrade(errors)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from pipeline.analysis.compare import has_resolution
 from pipeline.config.schema import ObjectConfig
 from pipeline.lighting import get_model
 from pipeline.values.spectra import BAND_RANGE
@@ -54,10 +55,6 @@ def halvings(top: int, lowest: int) -> list[int]:
     if len(rungs) == 1 and top > lowest:
         rungs.append(lowest)
     return sorted(set(rungs))
-
-
-def has_resolution(obj: ObjectConfig) -> bool:
-    return "resolution" in type(obj.source).model_fields
 
 
 def decimatable(obj: ObjectConfig) -> bool:

@@ -3,7 +3,6 @@ input's camera, and the ΔE00 statistics over an object's interior pixels."""
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
 from pipeline.analysis.compare_spectral import has_spectra, with_bands
 from pipeline.analysis.tune_candidates import BAND_LADDER
@@ -30,12 +29,10 @@ class PinnedScene(Scene):
 def object_stats(image: np.ndarray, overlay: np.ndarray, truth, k: int) -> tuple[float, float, float]:
     """ΔE00 mean, p95, max of ``image`` against the truth over object ``k``'s interior pixels."""
     from pipeline.reference import delta_e
+    from pipeline.reference.metric import interior, summary
 
-    mask = ndimage.binary_erosion(truth.object_index == k, iterations=2) & ~overlay
-    if not mask.any():
-        return 0.0, 0.0, 0.0
-    values = delta_e(image[mask][None, :, :3], truth.pixels[mask][None])[0]
-    return float(values.mean()), float(np.percentile(values, 95)), float(values.max())
+    mask = interior(truth.object_index, k, overlay)
+    return summary(delta_e(image[mask][None, :, :3], truth.pixels[mask][None])[0] if mask.any() else np.zeros(0))
 
 
 def with_objects(loaded: LoadedConfig, objects: list) -> LoadedConfig:

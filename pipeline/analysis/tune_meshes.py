@@ -10,13 +10,14 @@ from pathlib import Path
 import pyvista as pv
 
 import filters
+from pipeline.analysis.file_names import file_stem
 from pipeline.config.schema import ObjectConfig
 from pipeline.scene.sources import load_source, prepared_surface, outer_surface
 
 
 def mesh_name(label: str, faces: int) -> str:
     """``<object>-<faces>.vtp``, the object's label with only letters, digits, - and _."""
-    return "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in label)[:100] + f"-{faces}.vtp"
+    return f"{file_stem(label)}-{faces}.vtp"
 
 
 def decimated_meshes(obj: ObjectConfig, label: str, base_dir: Path, counts: list[int], folder: Path) -> dict[int, str]:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
+from pipeline.analysis.file_names import file_stem
 from pipeline.analysis.tune import TuneResult, Trial, camera_fields
 from pipeline.analysis.tune_yaml import SetValue, edited
 from pipeline.config.lines import load_yaml_with_lines
@@ -121,4 +122,4 @@ def trade_plot_png(path: Path, result: TuneResult, index: int, inputs=()) -> Non
 
 def plot_name(label: str) -> str:
     """``trade_<object>.png``: the object's name (or ``objects_3_``) with only letters, digits, - and _."""
-    return "trade_" + "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in label)[:100] + ".png"
+    return f"trade_{file_stem(label)}.png"

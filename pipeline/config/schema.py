@@ -18,7 +18,7 @@ from pipeline.lighting import MODELS
 from pipeline.lights import LIGHT_TYPES, DirectionalLight
 from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, Positive, StrictModel, Vec3
-from pipeline.values.spectra import BAND_RANGE, RANGE_LIMITS, VISIBLE
+from pipeline.values.spectra import BAND_RANGE, RANGE_LIMITS, VISIBLE, grid_rows
 
 #: Models whose objects draw silhouette and crease edges by default (technical illustration).
 OUTLINED_MODELS = tuple(name for name, model in MODELS.items() if model.outlines)
@@ -208,7 +208,7 @@ class PipelineConfig(StrictModel):
                 continue
             if self.render.color_space != "linear":
                 raise ValueError(f"objects[{i}].material.fluorescence shades in linear light: it needs render.color_space: linear")
-            if not fl.emission.values[lo - RANGE_LIMITS[0]:hi - RANGE_LIMITS[0] + 1].any():
+            if not fl.emission.values[grid_rows(lo, hi)].any():
                 raise ValueError(f"objects[{i}].material.fluorescence.emission has no power in the rendered range {lo}–{hi} nm")
         return self
 

@@ -19,12 +19,12 @@ from pipeline.lighting.shading_point import ShadingPoint, dot
 from pipeline.values import spectra
 from pipeline.values.colors import WHITE
 from pipeline.values.fluorescence import reduced
-from pipeline.values.spectra import GRID
+from pipeline.values.spectra import grid_rows
 
 
 def _light_1nm(color, lo: int, hi: int) -> np.ndarray:
     """A light colour's spectrum at 1 nm over ``lo``–``hi``, per unit intensity."""
-    take = slice(lo - int(GRID[0]), hi - int(GRID[0]) + 1)
+    take = grid_rows(lo, hi)
     y_bar = spectra.observer()[take, 1]
     d65 = spectra.illuminant("D65").values[take]
     d65 = d65 / (d65 @ y_bar)
@@ -44,7 +44,7 @@ def _light_1nm(color, lo: int, hi: int) -> np.ndarray:
 
 def _reradiated_srgb(fl, light_1nm: np.ndarray, lo: int, hi: int) -> np.ndarray:
     """Linear sRGB of what ``fl`` re-radiates from ``light_1nm``: the double sum, written out."""
-    take = slice(lo - int(GRID[0]), hi - int(GRID[0]) + 1)
+    take = grid_rows(lo, hi)
     a, e = fl.absorption.values[take], fl.emission.values[take]
     e_hat = e / e.sum()
     absorbed = fl.quantum_yield * a * light_1nm

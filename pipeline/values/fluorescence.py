@@ -41,7 +41,7 @@ from pydantic import Field, PlainSerializer, PlainValidator, WithJsonSchema, mod
 from pipeline.values import spectra
 from pipeline.values.colors import Color, sampled_spectrum
 from pipeline.values.fields import StrictModel
-from pipeline.values.spectra import GRID, RANGE_LIMITS, Bands, Spectrum
+from pipeline.values.spectra import GRID, RANGE_LIMITS, Bands, Spectrum, grid_rows
 
 #: Slack of the ``k_d·C_d + a ≤ 1`` check: Mallett's basis sums to 1 within 1e-5 (measured).
 CONSERVATION_SLACK = 1e-4
@@ -118,7 +118,7 @@ def reflectance_1nm(color: Color) -> np.ndarray:
 
 def reradiation(fl: FluorescenceParams, lo: int, hi: int) -> np.ndarray:
     """D(λo, λi) at 1 nm over ``lo``–``hi``, ``(N, N)`` (rows: out, columns: in)."""
-    take = slice(lo - int(GRID[0]), hi - int(GRID[0]) + 1)
+    take = grid_rows(lo, hi)
     a, e = fl.absorption.values[take], fl.emission.values[take]
     total = e.sum()
     if total <= 0:

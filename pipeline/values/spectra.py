@@ -53,6 +53,11 @@ OBSERVER = "CIE 1931 2 Degree Standard Observer"
 COLORCHECKER = "ColorChecker N Ohta"
 
 
+def grid_rows(lo: int, hi: int) -> slice:
+    """The rows of samples at :data:`GRID` from ``lo`` to ``hi`` nm, both included."""
+    return slice(lo - int(GRID[0]), hi - int(GRID[0]) + 1)
+
+
 @dataclass(frozen=True, eq=False)
 class Spectrum:
     """1 nm samples at :data:`WAVELENGTHS` of an emission or a reflectance."""
@@ -207,7 +212,7 @@ class Bands:
 
     def take(self, values_grid: np.ndarray) -> np.ndarray:
         """The rows of samples at :data:`GRID` ``(481, ...)`` that fall in the range."""
-        return np.asarray(values_grid)[self.lo - int(GRID[0]):self.hi - int(GRID[0]) + 1]
+        return np.asarray(values_grid)[grid_rows(self.lo, self.hi)]
 
     @cached_property
     def members(self) -> np.ndarray:

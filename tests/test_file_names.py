@@ -1,0 +1,14 @@
+"""Object labels as tune writes them into file names: its trade plots and decimated meshes."""
+from pipeline.analysis.file_names import file_stem
+from pipeline.analysis.tune_meshes import mesh_name
+from pipeline.analysis.tune_report import plot_name
+
+
+def test_a_label_keeps_letters_digits_dash_and_underscore_only():
+    assert file_stem("../ball 2:x*?-ok_é") == "___ball_2_x__-ok_é"
+    assert file_stem("a" * 150) == "a" * 100
+
+
+def test_tunes_plots_and_meshes_share_the_stem():
+    assert plot_name("objects[3]") == "trade_objects_3_.png"
+    assert mesh_name("my/bunny", 1200) == "my_bunny-1200.vtp"
