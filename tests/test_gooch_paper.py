@@ -62,7 +62,7 @@ def test_apply_material_takes_the_brightest_plotter_light_as_key():
     """PyVista's light kit puts its 0.25 headlight first; the key (0.75) is the brightest and
     gives the gooch sphere the same pixels as that light alone (measured: 0 levels; cool pixels
     3.5 %, from above and a little to the side; the headlight as key gave 0 %)."""
-    from pipeline.vtk_side.vtk_lights import renderer_lights
+    from pipeline.lights.vtk_lights import renderer_lights
 
     pl = light_kit_plotter()
     actor = pl.add_mesh(pv.Sphere(radius=1, theta_resolution=96, phi_resolution=96), smooth_shading=True)
@@ -82,7 +82,7 @@ def test_apply_material_takes_the_brightest_plotter_light_as_key():
 
 
 def test_equally_bright_lights_take_the_first():
-    from pipeline.vtk_side.vtk_lights import brightest_first
+    from pipeline.lights.vtk_lights import brightest_first
 
     lights = pipeline.load(spec({"model": "lambert"}, [
         {"name": "a", "type": "directional", "direction": [1, 0, 0]},

@@ -235,12 +235,12 @@ ROUND_TRIP = [
 @pytest.mark.parametrize("spec", ROUND_TRIP, ids=lambda s: f"{s['type']}-{s.get('frame', 'world')}")
 def test_a_scene_light_given_to_vtk_reads_back_as_itself(spec):
     from pipeline.lights import LIGHT_TYPES
-    from pipeline.vtk_side.vtk_lights import renderer_lights, vtk_light
+    from pipeline.lights.vtk_lights import renderer_lights
 
     light = LIGHT_TYPES[spec["type"]].model_validate(spec)
     pl = plotter()
     pl.camera_position = [(0, 1, 6), (0, 0, 0), (0, 1, 0)]
-    pl.renderer.AddLight(vtk_light(light, pl.camera.distance))
+    pl.renderer.AddLight(light.to_vtk(pl.camera.distance))  # VTK's light alone: read back from VTK
     (back,) = renderer_lights(pl.renderer)
     pl.close()
     assert (back.kind, back.frame, getattr(back, "falloff", None)) == (light.kind, light.frame, getattr(light, "falloff", None))

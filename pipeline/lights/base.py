@@ -15,7 +15,10 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field
 
+from vtkmodules.vtkRenderingCore import vtkLight
+
 from pipeline.lighting.shading_point import LightSample
+from pipeline.lights.vtk_frame import VtkReading
 from pipeline.values.colors import WHITE
 from pipeline.values.fields import MAX_INTENSITY, ColorField, StrictModel
 
@@ -64,6 +67,11 @@ class Light(StrictModel):
         :meth:`view_uniforms` set, and nothing else of the composer's but :attr:`reads`."""
         raise NotImplementedError
 
+    def glsl_key(self) -> tuple:
+        """What :meth:`glsl` depends on besides the index: lights with equal keys differ only in
+        uniform values. The kind, and the fields that change the GLSL (none here)."""
+        return (self.kind,)
+
     def static_uniforms(self, i: int, color_space: str) -> dict:
         """Uniforms that do not depend on the camera."""
         return {f"sp_L{i}_E": self.radiance(color_space)}
@@ -75,6 +83,25 @@ class Light(StrictModel):
     def sample(self, p: np.ndarray, color_space: str, camera_to_world: np.ndarray) -> LightSample:
         """Float64 sample at world points ``p`` ``(N, 3)``."""
         raise NotImplementedError
+
+    def to_vtk(self, camera_distance: float) -> vtkLight:
+        """The ``vtkLight`` that lights like this light (its sRGB-encoded colour, as VTK's legacy
+        shading takes it), placed for a camera ``camera_distance`` from its focal point (VTK
+        scales camera-light positions with that distance): the inverse of :meth:`from_vtk`."""
+        raise NotImplementedError
+
+    @classmethod
+    def from_vtk(cls, light: vtkLight, reading: VtkReading) -> Light | None:
+        """The light of this type that lights like ``light`` (what every VTK light holds already
+        read into ``reading``), or None when ``light`` is not of this kind. Raises ``ValueError``
+        when it is, but holds values this type cannot express."""
+        raise NotImplementedError
+
+    def moved_by_camera(self, scale: float) -> Light:
+        """This light after the camera's distance to its focal point changed by the factor
+        ``scale``: VTK's camera-light frame is in units of that distance, so a camera-frame
+        light's position scales with it; a direction stays."""
+        return self
 
 
 def light_color(color, color_space) -> np.ndarray:

@@ -7,6 +7,7 @@ import numpy as np
 
 from pipeline.lighting.shading_point import LightSample
 from pipeline.lights.base import Light, vec3
+from pipeline.lights.vtk_frame import VtkFrame
 from pipeline.values.fields import Direction
 
 
@@ -24,3 +25,18 @@ class DirectionalLight(Light):
     def sample(self, p, color_space, camera_to_world):
         l = np.broadcast_to(-self.in_world(camera_to_world, direction=self.direction), p.shape)
         return LightSample(l, np.broadcast_to(self.radiance(color_space), p.shape))
+
+    def to_vtk(self, camera_distance):
+        """VTK's directional light: not positional, travelling from its position to its focal point."""
+        frame = VtkFrame(self.frame, camera_distance)
+        out = frame.new_light(self.color, self.intensity)
+        out.SetPositional(False)
+        out.SetPosition(*frame.to_vtk(-np.asarray(self.direction) * camera_distance))
+        out.SetFocalPoint(*frame.to_vtk(np.zeros(3)))
+        return out
+
+    @classmethod
+    def from_vtk(cls, light, reading):
+        if light.GetPositional():
+            return None
+        return cls.model_validate(reading.fields() | {"type": cls.kind, "direction": list(reading.axis)})

@@ -14,7 +14,8 @@ from pydantic import Field
 
 from pipeline.lighting.shading_point import LightSample
 from pipeline.lights.base import vec3
-from pipeline.lights.point import PointLight
+from pipeline.lights.point import VTK_SPOT_LIMIT_DEG, PointLight
+from pipeline.lights.vtk_frame import VtkFrame
 from pipeline.values.fields import MAX_MAGNITUDE, Direction
 
 
@@ -50,3 +51,24 @@ class SpotLight(PointLight):
         inside = cosine >= math.cos(math.radians(self.cone_angle))
         spot = np.where(inside, np.power(np.maximum(cosine, 0.0), self.exponent), 0.0)
         return LightSample(l, np.asarray(self.radiance(color_space)) * self._reference_attenuation(r) * spot)
+
+    def to_vtk(self, camera_distance):
+        """VTK's spot light: positional, its axis from the position to the focal point. VTK has no
+        spot with a cone of 90° or more: it draws one as a point light (the exponent unused), and
+        such a light reads back as a point light unless it is the one shadepipe made."""
+        frame = VtkFrame(self.frame, camera_distance)
+        out = self._positional_vtk_light(frame)
+        axis = np.asarray(self.direction) / np.linalg.norm(self.direction)
+        out.SetFocalPoint(*frame.to_vtk(np.asarray(self.position) + axis * camera_distance))
+        out.SetConeAngle(self.cone_angle)
+        out.SetExponent(self.exponent)
+        return out
+
+    @classmethod
+    def from_vtk(cls, light, reading):
+        if not light.GetPositional() or light.GetConeAngle() >= VTK_SPOT_LIMIT_DEG:
+            return None
+        return cls.model_validate(cls._positional_fields(light, reading) | {
+            "type": cls.kind, "direction": list(reading.axis), "cone_angle": float(light.GetConeAngle()),
+            "exponent": float(light.GetExponent()),
+        })

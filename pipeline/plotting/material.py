@@ -26,7 +26,7 @@ from pipeline.plotting.actors import (
     set_per_vertex_interpolation,
     use_poly_data_mapper,
 )
-from pipeline.vtk_side.vtk_lights import brightest_first, lights_layout, renderer_lights
+from pipeline.lights.vtk_lights import brightest_first, lights_layout, renderer_lights
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.scene.mesh import (
     FilterError,

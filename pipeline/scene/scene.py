@@ -20,8 +20,8 @@ from pipeline.errors import PipelineError, Problem, short
 from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.lights.base import light_color
+from pipeline.lights.vtk_lights import scene_vtk_lights
 from pipeline.vtk_side.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
-from pipeline.vtk_side.vtk_lights import scene_vtk_lights
 from pipeline.vtk_side.pixels import covered_pixels, window_pixels
 from pipeline.scene.camera import Camera, apply_camera, fit_camera
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
