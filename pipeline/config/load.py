@@ -15,6 +15,7 @@ import pydantic
 import yaml
 
 from pipeline.config.lines import MAX_DEPTH, RefusedYAML, line_of, load_yaml_with_lines
+from pipeline.config.registered import Registered
 from pipeline.config.schema import PipelineConfig, light_link_problems
 from pipeline.config.sources import SOURCE_TAGS
 from pipeline.errors import PipelineError, Problem, short
@@ -235,7 +236,8 @@ def _has(container, key) -> bool:
 
 def _strip(tp):
     while typing.get_origin(tp) is typing.Annotated:
-        tp = typing.get_args(tp)[0]
+        registered = next((m for m in tp.__metadata__ if isinstance(m, Registered)), None)
+        tp = registered.union() if registered is not None else typing.get_args(tp)[0]
     return tp
 
 

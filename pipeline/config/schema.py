@@ -12,10 +12,11 @@ from pydantic import Field, Strict, field_validator, model_validator
 from pydantic.json_schema import GenerateJsonSchema
 
 from pipeline.config.filter_steps import FilterStep
+from pipeline.config.registered import Registered
 from pipeline.config.sources import Source
 from pipeline.errors import short
 from pipeline.lighting import MODELS
-from pipeline.lights import LIGHT_TYPES, DirectionalLight
+from pipeline.lights import LIGHT_TYPES, DirectionalLight, Light
 from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, Positive, StrictModel, Vec3
 from pipeline.values.spectra import BAND_RANGE, RANGE_LIMITS, VISIBLE
@@ -107,8 +108,8 @@ class AmbientConfig(StrictModel):
     intensity: float = Field(0.0, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False)
 
 
-#: A light, tagged by ``type`` (the registry :data:`pipeline.lights.LIGHT_TYPES`).
-LightConfig = Annotated[Union[tuple(LIGHT_TYPES.values())], Field(discriminator="type")]
+#: A light, tagged by ``type`` (the registry :data:`pipeline.lights.LIGHT_TYPES`, read when a file is validated).
+LightConfig = Annotated[Light, Registered(LIGHT_TYPES, "type")]
 
 
 #: Most lights and objects a scene may have. On llvmpipe a sphere under 128, 256, 1000 lights took 3.5,
