@@ -1,5 +1,7 @@
 """A scene's lights as ``vtkLight``s, and a renderer's ``vtkLight``s (``pyvista.Light`` included) as
-shadepipe lights, through each light type's ``to_vtk`` and ``from_vtk``.
+shadepipe lights, through each light type's ``to_vtk`` and ``from_vtk`` (how VTK's frames and
+colours map: :mod:`pipeline.lights.vtk_frame`; its kinds, attenuation and cones: the types'
+``from_vtk``).
 
 A VTK light that shadepipe made (:func:`vtk_light`, :func:`scene_vtk_lights`) keeps the light
 it was made from beside it, and reads back as that light while nothing shadepipe set on it has
@@ -73,7 +75,7 @@ def renderer_lights(renderer: vtkRenderer) -> list[Light]:
         if not light.GetSwitch() or light.GetIntensity() == 0.0:
             continue
         try:
-            lights.append(shadepipe_light(light, distance))
+            lights.append(_light_of(light, distance))
         except ValueError as exc:
             problems.append(Problem("apply_material", f"renderer.lights[{i}]", _message(exc)))
     if problems:
@@ -81,7 +83,7 @@ def renderer_lights(renderer: vtkRenderer) -> list[Light]:
     return lights
 
 
-def shadepipe_light(light: vtkLight, camera_distance: float) -> Light:
+def _light_of(light: vtkLight, camera_distance: float) -> Light:
     """The shadepipe light that lights like ``light`` under a camera ``camera_distance`` from
     its focal point: the kept one (see the module's docstring), else the first light type that
     reads it. Raises ``ValueError`` when none does, with the first type's reason."""
@@ -104,7 +106,7 @@ def shadepipe_light(light: vtkLight, camera_distance: float) -> Light:
 def brightest_first(lights: list[Light]) -> list[Light]:
     """``lights`` with the brightest (intensity × luminance of its linear colour) moved to the
     front, the others in order; of equally bright lights, the first. A key-light model's key
-    among a renderer's lights (PyVista's light kit puts its 0.25 headlight first; SPEC §4)."""
+    among a renderer's lights (PyVista's light kit puts its 0.25 headlight first)."""
     if not lights:
         return lights
     power = [light.intensity * float(LUMINANCE @ np.asarray(light.color.linear, dtype=np.float64)) for light in lights]
