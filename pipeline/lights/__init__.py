@@ -1,4 +1,4 @@
-"""Light types (SPEC §3, §4), one module each: schema, GLSL of one sample and the key that decides
+"""Light types (docs/lights.md), one module each: schema, GLSL of one sample and the key that decides
 it, float64 reference, and its VTK light and the way back from one (:mod:`~pipeline.lights.base`
 says what each provides). ``vtk_frame`` holds what every VTK light shares, ``vtk_lights`` a
 scene's lights as VTK lights and a renderer's read back.
