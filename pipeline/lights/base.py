@@ -14,7 +14,6 @@ from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import Field
-
 from vtkmodules.vtkRenderingCore import vtkLight
 
 from pipeline.lighting.shading_point import LightSample
