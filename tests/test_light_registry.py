@@ -114,6 +114,21 @@ def test_a_light_the_user_changes_after_plotter_is_read_from_vtk_again(change):
     assert np.abs(got - want).max() <= 1
 
 
+def test_a_blackbody_light_the_user_only_moves_keeps_its_colour():
+    """bunny.yaml's warm fill (3000 K: outside sRGB's 0..1) turned after plotter(): its colour is
+    the file's, not refused as a VTK colour, and it lights as the turned file light does."""
+    data = one_sphere("bunny")
+    pl = added(pipeline.load(data), pv.Sphere(), LAMBERT)
+    before = shot(pl)
+    pl.renderer.GetLights().GetItemAsObject(1).SetPosition(0.0, 1.0, 1.0)  # towards the origin
+    data["lights"][1]["direction"] = [0, -1, -1]
+    got = shot(pl)
+    pl.close()
+    want = as_object(data)
+    assert np.abs(got - before).max() > 20
+    assert np.abs(got - want).max() <= 1
+
+
 def test_a_camera_frame_light_is_placed_for_the_current_camera_as_vtk_places_it():
     """VTK's camera-light frame is in units of the camera's distance: after a dolly, the kept
     light sits where VTK's own light reads back from, and keeps its colour."""

@@ -75,10 +75,11 @@ class VtkReading:
         return {"color": self.color, "intensity": self.intensity, "frame": self.frame}
 
 
-def read_vtk_light(light: vtkLight, camera_distance: float) -> VtkReading:
-    """``light`` for a camera ``camera_distance`` from its focal point. Raises ``ValueError``
-    for a light with no direction (position equal to focal point) and for a colour that is no
-    sRGB colour (components outside 0..1)."""
+def read_vtk_light(light: vtkLight, camera_distance: float, color: Color | None = None) -> VtkReading:
+    """``light`` for a camera ``camera_distance`` from its focal point, with ``color`` (None: the
+    VTK light's own, as an sRGB colour). Raises ``ValueError`` for a light with no direction
+    (position equal to focal point) and for a VTK colour that is no sRGB colour (components
+    outside 0..1)."""
     if light.LightTypeIsHeadlight():
         # at the camera (the view-space origin), looking at the focal point (along −z)
         position, focal_point, frame = np.zeros(3), np.array([0.0, 0.0, -camera_distance]), "camera"
@@ -93,7 +94,7 @@ def read_vtk_light(light: vtkLight, camera_distance: float) -> VtkReading:
         frame = "world"
     if not np.any(focal_point - position):
         raise ValueError("position equals focal point, so the light has no direction")
-    return VtkReading(frame, position, focal_point, _color(light.GetDiffuseColor()), float(light.GetIntensity()))
+    return VtkReading(frame, position, focal_point, color or _color(light.GetDiffuseColor()), float(light.GetIntensity()))
 
 
 @lru_cache(maxsize=256)

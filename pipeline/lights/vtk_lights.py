@@ -9,7 +9,7 @@ changed: so an illuminant, blackbody or spectral colour, a name, and a spot's co
 more (which VTK draws as a point light) survive the trip. Any other VTK light, or one changed
 since (moved, recoloured), is read from VTK: the first light type in
 :data:`~pipeline.lights.LIGHT_TYPES` whose ``from_vtk`` takes it, its colour the VTK light's
-sRGB colour. Switched-off lights and lights of intensity 0 give nothing and are skipped.
+sRGB colour (the kept colour when only the light's place or kind changed). Switched-off lights and lights of intensity 0 give nothing and are skipped.
 """
 from __future__ import annotations
 
@@ -88,9 +88,12 @@ def _light_of(light: vtkLight, camera_distance: float) -> Light:
     its focal point: the kept one (see the module's docstring), else the first light type that
     reads it. Raises ``ValueError`` when none does, with the first type's reason."""
     made: _Made | None = getattr(light, "_shadepipe_light", None)
-    if made is not None and made.settings == _settings(light):
+    settings = _settings(light)
+    if made is not None and made.settings == settings:
         return made.light.moved_by_camera(camera_distance / made.camera_distance)
-    reading = read_vtk_light(light, camera_distance)
+    # moved or turned but not recoloured: the kept colour (an illuminant, a blackbody) stays
+    kept_color = made.light.color if made is not None and made.settings[COLOR_SETTING] == settings[COLOR_SETTING] else None
+    reading = read_vtk_light(light, camera_distance, kept_color)
     reasons = []
     for light_type in LIGHT_TYPES.values():
         try:
@@ -119,6 +122,10 @@ def lights_layout(lights: list[Light]) -> tuple:
     lights with the same layout differ only in uniform values, so a change of layout alone
     needs a new shader."""
     return tuple(light.glsl_key() for light in lights)
+
+
+#: Where the diffuse colour sits in :func:`_settings`.
+COLOR_SETTING = 2
 
 
 def _settings(light: vtkLight) -> tuple:
