@@ -23,9 +23,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from pipeline.config import load_config
+from pipeline.config.material import parse_material
 from pipeline.errors import PipelineError, Problem, short
-from pipeline.lighting import MODELS, get_model
+from pipeline.lighting import get_model
 from pipeline.lighting.frame import shading_frame
 from pipeline.lighting.shading_point import LightSample, ShadingPoint, unit
 from pipeline.values.colormap import ColorMap, map_scalars
@@ -42,13 +42,7 @@ _SOURCE = "lobe"
 def material_params(material: Mapping | StrictModel) -> StrictModel:
     """A validated material: as given when already one (``config.objects[i].material``), else
     a pipeline file's ``material:`` mapping validated, problems named ``lobe material.…``."""
-    if isinstance(material, tuple(model.Params for model in MODELS.values())):
-        return material
-    try:
-        config = load_config({"objects": [{"source": {"primitive": "sphere"}, "material": material}]}).config
-    except PipelineError as exc:
-        raise PipelineError([Problem(_SOURCE, p.path.removeprefix("objects[0]."), p.message) for p in exc.problems]) from None
-    return config.objects[0].material
+    return parse_material(material, _SOURCE)
 
 
 def diffuse_rgb(params: StrictModel) -> np.ndarray:

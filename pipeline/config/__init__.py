@@ -1,5 +1,6 @@
 """The pipeline-file contract: the schema, whose unions come from the model and light
-registries, and loading with located error messages (file, line, field path).
+registries, and loading with located error messages (file, line, field path); a material
+given from Python, and the settings beside it, validated on their own (``material.py``).
 
 May import: pipeline.errors, pipeline.files, pipeline.values, pipeline.lighting, pipeline.lights.
 """

@@ -117,17 +117,20 @@ def _validate(data: Any, lines: dict, source: str, base_dir: Path) -> LoadedConf
     try:
         config = PipelineConfig.model_validate(data, context={"base_dir": base_dir})
     except pydantic.ValidationError as exc:
-        raise PipelineError(_problems(exc, data, lines, source) + links) from None
+        raise PipelineError(problems_of(exc, data, source, lines) + links) from None
     if links:
         raise PipelineError(links)
     return LoadedConfig(config, source, base_dir, lines)
 
 
-def _problems(exc: pydantic.ValidationError, data: Any, lines: dict, source: str) -> list[Problem]:
+def problems_of(exc: pydantic.ValidationError, data: Any, source: str, lines: dict | None = None,
+                root: Any = PipelineConfig, at: tuple = ()) -> list[Problem]:
+    """``exc``'s errors of ``data`` validated as ``root`` (a model or a union of models), each at
+    the field path ``at`` + its own, with the union tags the user never wrote dropped."""
     problems = []
     for err in exc.errors():
-        loc = _user_loc(err["loc"])
-        problems.append(Problem(source, format_path(loc), _message(err, loc, data), line_of(lines, loc)))
+        loc = _user_loc(at + tuple(err["loc"]))
+        problems.append(Problem(source, format_path(loc), _message(err, loc, data, root, len(at)), line_of(lines or {}, loc)))
     return problems
 
 
@@ -168,12 +171,12 @@ def format_path(loc: tuple) -> str:
     return text
 
 
-def _message(err: dict, loc: tuple, data: Any) -> str:
+def _message(err: dict, loc: tuple, data: Any, root: Any = PipelineConfig, depth: int = 0) -> str:
     kind, ctx, value = err["type"], err.get("ctx", {}), err.get("input")
     if kind == "missing":
         return "required field is missing"
     if kind == "extra_forbidden":
-        allowed = _allowed_keys(loc[:-1], data)
+        allowed = _allowed_keys(loc[depth:-1], data, root)  # ``data`` sits at loc[:depth]
         return f"unknown key {short(loc[-1])}" + (f"; expected one of: {', '.join(allowed)}" if allowed else "")
     if kind in ("greater_than_equal", "greater_than", "less_than_equal", "less_than"):
         op = {"greater_than_equal": ">=", "greater_than": ">", "less_than_equal": "<=", "less_than": "<"}[kind]
@@ -190,7 +193,7 @@ def _message(err: dict, loc: tuple, data: Any) -> str:
     if kind == "finite_number":
         return f"must be a finite number, got {short(value)}"
     if kind == "model_type":  # pydantic names the class; a user wrote a mapping's place
-        allowed = _allowed_keys(loc, data)
+        allowed = _allowed_keys(loc[depth:], data, root)
         return "must be a mapping" + (f" of {', '.join(allowed)}" if allowed else "") + f", got {short(value)}"
     message = err["msg"].replace("Input should be", "must be")
     if value is not None and not isinstance(value, (dict, list)):
@@ -214,10 +217,10 @@ def _tag_message(kind: str, ctx: dict, loc: tuple) -> str:
     return f"expected one of {ctx.get('expected_tags')}"
 
 
-def _allowed_keys(loc: tuple, data: Any) -> list[str]:
-    """The keys the schema accepts at ``loc``, following the file's own union tags."""
-    node: Any = PipelineConfig
+def _allowed_keys(loc: tuple, data: Any, root: Any = PipelineConfig) -> list[str]:
+    """The keys ``root`` accepts at ``loc`` of ``data``, following its own union tags."""
     value = data
+    node: Any = _resolve_union(root, value)
     for part in loc:
         value = value[part] if isinstance(value, (dict, list)) and _has(value, part) else None
         node = _field_type(node, part) if isinstance(part, str) else _item_type(node)
