@@ -1,0 +1,53 @@
+"""Following an actor after its material is applied, at the start of every render: its
+renderer's lights (new values, or a new shader when their layout changes), PyVista's
+``show_edges`` switched later, and its removal from the renderer (which removes the material)."""
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+from vtkmodules.vtkRenderingCore import vtkRenderer
+
+from pipeline.lighting import get_model
+from pipeline.plotting.actors import ensure_normals_passed
+from pipeline.plotting.bind import AppliedMaterial
+from pipeline.plotting.shading import ActorShading
+from pipeline.shaders.compose import handed_lights
+from pipeline.vtk_side.vtk_lights import lights_layout
+
+
+@dataclass
+class Follower:
+    """The render observer of one applied material."""
+
+    applied: AppliedMaterial
+    shading: ActorShading
+
+    def on_render(self, renderer: vtkRenderer) -> None:
+        """Before ``renderer`` draws: remove the material of an actor no longer in it, re-compose
+        when ``show_edges`` switched, follow the renderer's lights."""
+        actor, binding = self.shading.actor, self.applied.binding
+        if not renderer.HasViewProp(actor):  # removed from the renderer (Plotter.remove_actor): so is the material
+            if self.applied.shown:
+                self.applied.undo()
+            return
+        self.applied.shown = True
+        if binding.shader.edges != self.shading.shows_edges():  # show_edges switched: VTK's edge uniforms come or go
+            binding.install(self.shading.compose(self.shading.lights(renderer)))
+        if self.shading.own_lights:
+            self._follow_lights(renderer)
+
+    def _follow_lights(self, renderer: vtkRenderer) -> None:
+        binding, model = self.applied.binding, get_model(self.shading.material.model)
+        key = model.lights == "key"
+        self.applied.added_lights += ensure_normals_passed(renderer)
+        now = self.shading.lights(renderer)
+        handed = handed_lights(model, now) if now or not key else ()
+        if lights_layout(handed) == lights_layout(binding.shader.lights):
+            binding.set_lights(handed, self.shading.settings.color_space)
+        elif handed or not key:  # another number or kind of light: a new shader
+            binding.install(self.shading.compose(now))
+        else:  # a key-light model, every light switched off: dark, as VTK draws a scene without lights
+            binding.install(self.shading.dark())
+            warnings.warn(f"apply_material: {self.shading.material.model} shades from a key light, and the renderer has no "
+                          "light on: the actor is drawn black until one is", RuntimeWarning, stacklevel=1)
