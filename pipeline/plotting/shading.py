@@ -59,7 +59,7 @@ class ActorShading:
             raise argument_error("actor", str(exc)) from None
         material = settings.material
         if texture is not None and "color" in type(material).model_fields and "color" not in material.model_fields_set:
-            material = material.model_copy(update={"color": WHITE})  # the texture as it is (SPEC §3c), as under texture:
+            material = material.model_copy(update={"color": WHITE})  # the texture as it is, as under a material's texture:
         # VTK looks point scalars up in its colour texture at interpolated coordinates (PyVista's
         # interpolate_before_map): screen space must interpolate those too
         point_colors = shows_scalars and cell_array is None and bool(mapper.GetInterpolateScalarsBeforeMapping())
