@@ -27,6 +27,7 @@ from pipeline.config.schema import (
     EdgesConfig,
     LightConfig,
     Material,
+    bounded,
     light_link_problems,
 )
 from pipeline.errors import PipelineError, Problem
@@ -88,9 +89,7 @@ class MaterialSettings(StrictModel):
     @field_validator("lights", mode="before")
     @classmethod
     def _bounded(cls, value):
-        if isinstance(value, (list, tuple)) and len(value) > MAX_LIGHTS:
-            raise ValueError(f"{len(value)} lights; at most {MAX_LIGHTS} (a scene past that takes minutes to draw)")
-        return value
+        return bounded(value, "lights", MAX_LIGHTS)
 
     @model_validator(mode="before")
     @classmethod

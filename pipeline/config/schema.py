@@ -119,6 +119,13 @@ LightConfig = Annotated[Light, Registered(LIGHT_TYPES, "type")]
 MAX_LIGHTS, MAX_OBJECTS = 128, 3000
 
 
+def bounded(value, what: str, limit: int):
+    """``value`` as given; ``ValueError`` when it is a list of more than ``limit`` ``what``."""
+    if isinstance(value, (list, tuple)) and len(value) > limit:
+        raise ValueError(f"{len(value)} {what}; at most {limit} (a scene past that takes minutes to draw)")
+    return value
+
+
 class TransformConfig(StrictModel):
     scale: Vec3 = (1.0, 1.0, 1.0)
     rotate: Vec3 = Field((0.0, 0.0, 0.0), description="degrees about x, then y, then z")
@@ -216,10 +223,7 @@ class PipelineConfig(StrictModel):
     @field_validator("lights", "objects", mode="before")
     @classmethod
     def _bounded(cls, value, info):
-        limit = MAX_LIGHTS if info.field_name == "lights" else MAX_OBJECTS
-        if isinstance(value, (list, tuple)) and len(value) > limit:
-            raise ValueError(f"{len(value)} {info.field_name}; at most {limit} (a scene past that takes minutes to draw)")
-        return value
+        return bounded(value, info.field_name, MAX_LIGHTS if info.field_name == "lights" else MAX_OBJECTS)
 
 
 def light_link_problems(data: dict) -> list[tuple[tuple, str]]:

@@ -7,6 +7,8 @@ or flat shading duplicated them), so split creases do not show up as open border
 """
 from __future__ import annotations
 
+from typing import Protocol
+
 import numpy as np
 import pyvista as pv
 from vtkmodules.vtkFiltersHybrid import vtkPolyDataSilhouette
@@ -17,13 +19,21 @@ from vtkmodules.vtkRenderingCore import (
     vtkPolyDataMapper,
 )
 
-from pipeline.config.filter_steps import NormalsParams
-from pipeline.config.schema import EdgesConfig, ObjectConfig
+from pipeline.config.filter_steps import FilterStep, NormalsParams
+from pipeline.config.schema import EdgesConfig
 
 #: Polygon offset (factor × depth slope, units) of a surface that carries edge lines, and the
 #: lines' own offset: together they keep lines lying on the surface in front of it.
 SURFACE_OFFSET = (2.0, 2.0)
 LINE_OFFSET = (-2.0, -2.0)
+
+
+class Outlined(Protocol):
+    """What edges are drawn from: a pipeline file's object, or the settings of
+    :func:`pipeline.add_mesh` (:class:`pipeline.config.material.MaterialSettings`)."""
+
+    edges: EdgesConfig
+    filters: list[FilterStep]
 
 
 def welded(mesh: pv.PolyData) -> pv.PolyData:
@@ -32,7 +42,7 @@ def welded(mesh: pv.PolyData) -> pv.PolyData:
     return bare.clean(tolerance=0.0, absolute=True, lines_to_points=False, polys_to_lines=False, strips_to_polys=False)
 
 
-def crease_angle(obj: ObjectConfig) -> float:
+def crease_angle(obj: Outlined) -> float:
     """The object's own crease angle (its last ``normals`` filter), else that filter's default."""
     for step in reversed(obj.filters):
         if step.name == "normals":
@@ -54,7 +64,7 @@ def _line_actor(mapper: vtkPolyDataMapper, edges: EdgesConfig) -> vtkActor:
     return actor
 
 
-def edge_actors(obj: ObjectConfig, mesh: pv.PolyData, camera: vtkCamera) -> list[vtkActor]:
+def edge_actors(obj: Outlined, mesh: pv.PolyData, camera: vtkCamera) -> list[vtkActor]:
     """Line actors for the object's ``edges`` (none when both kinds are off)."""
     edges = obj.edges
     if not (edges.silhouette or edges.crease):
