@@ -108,7 +108,7 @@ def band_path(light: dict, dye: dict, bands: int) -> np.ndarray:
     """What the shader computes, in float64: reflected band values plus the band matrix times
     the light's band values, through the bands' sRGB matrix."""
     import pipeline
-    from pipeline.values.fluorescence import band_matrix
+    from pipeline.lighting.fluorescence import band_matrix
     from pipeline.values.spectra import Bands
 
     scene = pipeline.load(plane(light, dye, bands))

@@ -6,7 +6,7 @@ the file's own and the other one (RGB without ``render.spectral``; spectral with
 bands, or :data:`DEFAULT_BANDS`), and per object the report gives ΔE00 mean / p95 / max
 between them, and the steady frame time of each: how far RGB is off for these lights and
 materials, and what the spectrum costs. A scene with fluorescence is also rendered in RGB with
-the naive reduction (:mod:`pipeline.values.fluorescence`), and its ΔE00 against the spectral
+the naive reduction (:mod:`pipeline.lighting.fluorescence`), and its ΔE00 against the spectral
 render stands beside the file's own (``naive mean``, ``naive p95``).
 """
 from __future__ import annotations

@@ -30,7 +30,7 @@ from pipeline.lighting.frame import shading_frame
 from pipeline.lighting.shading_point import LightSample, ShadingPoint, unit
 from pipeline.values.colormap import ColorMap, map_scalars
 from pipeline.values.fields import StrictModel
-from pipeline.values.fluorescence import reduced
+from pipeline.lighting.fluorescence import reduced
 
 NORMAL = np.array([0.0, 0.0, 1.0])
 #: The tangent when the material's comes from a mesh: the plane of incidence's axis.

@@ -34,7 +34,7 @@ from pipeline.errors import PipelineError, Problem
 from pipeline.lighting import MODELS, get_model
 from pipeline.lights import Light
 from pipeline.values.fields import StrictModel
-from pipeline.values.fluorescence import reradiation
+from pipeline.lighting.fluorescence import reradiation
 from pipeline.values.spectra import VISIBLE
 
 #: The material union, as ``objects[].material`` validates it.

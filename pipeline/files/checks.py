@@ -9,12 +9,10 @@ themselves, bounded by its real size, and raise :class:`FileCheckError` saying w
 from __future__ import annotations
 
 import os
-import re
 import resource
 import stat
 from pathlib import Path
 
-import numpy as np
 
 #: Largest pipeline file read (a scene description; meshes live in their own files).
 MAX_PIPELINE_FILE_BYTES = 4 * 2**20

@@ -8,7 +8,7 @@ seen through its reflectance), re-radiated by the double sum
 
 then ``k_d · max(n·l, 0)`` times its XYZ ``Σ_λo F(λo)·(x̄, ȳ, z̄)(λo)`` in linear sRGB. So the
 GPU's bands and this differ only by band averaging. RGB scenes: the reduced 3×3 matrix of the
-material (:func:`pipeline.values.fluorescence.reduced`, the RGB model's own parameter) times
+material (:func:`pipeline.lighting.fluorescence.reduced`, the RGB model's own parameter) times
 each light's RGB irradiance.
 """
 from __future__ import annotations
@@ -18,7 +18,7 @@ import numpy as np
 from pipeline.lighting.shading_point import ShadingPoint, dot
 from pipeline.values import spectra
 from pipeline.values.colors import WHITE
-from pipeline.values.fluorescence import reduced
+from pipeline.lighting.fluorescence import reduced
 from pipeline.values.spectra import grid_rows
 
 

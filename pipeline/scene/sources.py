@@ -96,7 +96,6 @@ def read_mesh(path: Path) -> pv.DataSet:
         raise SourceError(f"mesh file not found: {path}") from None
     except FileCheckError as exc:
         raise SourceError(f"cannot read mesh file {path}: {exc}") from None
-    suffix = path.suffix.lower()
     with captured_vtk_messages() as vtk_messages:
         try:
             trial_read(path, _read_raw)

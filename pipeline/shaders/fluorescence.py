@@ -19,7 +19,7 @@ import numpy as np
 
 from pipeline.shaders.bands import glsl_mat3, glsl_vec3
 from pipeline.shaders.snippets import glsl_float
-from pipeline.values.fluorescence import band_matrix, reduced
+from pipeline.lighting.fluorescence import band_matrix, reduced
 from pipeline.values.spectra import Bands
 
 

@@ -3,7 +3,7 @@ the vectors and strict base model every schema node is built from.
 
 - :mod:`~pipeline.values.colors`: :class:`Color`, sRGB curves, named colours, blackbodies.
 - :mod:`~pipeline.values.spectra`: spectra and spectral bands (docs/README.md#spectral).
-- :mod:`~pipeline.values.fluorescence`: ``material.fluorescence``, the re-radiation matrix, its band and RGB reductions.
+- :mod:`~pipeline.values.fluorescence`: the field ``material.fluorescence`` (its matrices are shaded in :mod:`pipeline.lighting.fluorescence`).
 - :mod:`~pipeline.values.colormap`: colour by a data array through a colormap.
 - :mod:`~pipeline.values.fields`: ``StrictModel``, ``Vec3``, ``Direction``, ``ColorField`` and the magnitude limits.
 - :mod:`~pipeline.values.lazy_colour`: colour-science, imported on first use.
