@@ -23,8 +23,10 @@ import pipeline  # noqa: E402  (selects the off-screen window before VTK loads)
 from pipeline import cli  # noqa: E402
 from pipeline.config.filter_steps import FILTERS  # noqa: E402
 from pipeline.config.schema import json_schema  # noqa: E402
+from pipeline.detail.registry import SURFACE_INPUTS  # noqa: E402
 from pipeline.lighting import MODELS  # noqa: E402
 from pipeline.lights import LIGHT_TYPES  # noqa: E402
+from pipeline.values.fields import StrictModel  # noqa: E402
 
 HEADER = "<!-- Written by docs/generate.py from the code; edit the code, then run it. -->\n\n"
 SCHEMA = json_schema()
@@ -132,7 +134,7 @@ def models() -> str:
         out += f'<a id="{params.lower()}"></a>\n## {name}\n\n' + docstring(sys.modules[type(model).__module__]) + "\n\n"
         out += f"Shaded from: {dict(each='every linked light', key='the key light', none='no light')[model.lights]}; "
         out += f"interpolations: {', '.join(model.interpolations)}.\n\n" + table(params) + "\n"
-    out += "## Surface detail: `texture`, `normal_map`, `bump`\n\n" + (
+    out += f"## Surface detail: {', '.join(f'`{kind.field}`' for kind in SURFACE_INPUTS)}\n\n" + (
         "Fields of every model that reads `C_d`; how they shade is in [README.md](README.md#textures).\n\n")
     for name, title in SURFACE_DETAIL.items():
         out += section(name, title)
@@ -194,9 +196,21 @@ PAGES = {"pipeline-file.md": pipeline_file, "models.md": models, "lights.md": li
 PAGE_OF.update({m.Params.__name__: "models.md" for m in MODELS.values()})
 PAGE_OF.update({light.__name__: "lights.md" for light in LIGHT_TYPES.values()})
 PAGE_OF.update({p.__name__: "filters.md" for p in FILTERS.values()} | {"FilterStep": "filters.md"})
-#: Nested field groups, each documented on the page of the fields that hold them.
-SURFACE_DETAIL = {"TextureConfig": "texture", "CheckerConfig": "texture.checker", "NormalMapConfig": "normal_map",
-                  "BumpConfig": "bump", "NoiseConfig": "bump.noise"}
+
+
+def schema_groups(config, title: str) -> dict[str, str]:
+    """``config``'s schema and those of its nested field groups, by name, with their titles."""
+    groups = {config.__name__: title}
+    for name, info in config.model_fields.items():
+        for nested in getattr(info.annotation, "__args__", (info.annotation,)):
+            if isinstance(nested, type) and issubclass(nested, StrictModel):
+                groups |= schema_groups(nested, f"{title}.{name}")
+    return groups
+
+
+#: Nested field groups, each documented on the page of the fields that hold them: each surface
+#: input's (pipeline.detail.registry), and the texture_map filter's.
+SURFACE_DETAIL = {name: title for kind in SURFACE_INPUTS for name, title in schema_groups(kind.Config, kind.field).items()}
 TEXTURE_MAPS = {"PlaneMapParams": "texture_map.plane", "SphereMapParams": "texture_map.sphere",
                 "CylinderMapParams": "texture_map.cylinder"}
 PAGE_OF.update({name: "models.md" for name in SURFACE_DETAIL} | {name: "filters.md" for name in TEXTURE_MAPS})

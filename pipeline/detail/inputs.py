@@ -1,120 +1,95 @@
-"""What an object's material declares for the surface stage, checked once against its model,
-interpolation and colour space (SPEC §3c).
+"""One object's surface stage: the inputs its material declares (in registry order), made once
+per object, checked against its model, interpolation and colour space, and joined into one
+GLSL function and one float64 pass over the record.
 
-Inputs, in the order they run: a texture as ``C_d = texel × color`` for every model that reads
-``C_d``; a normal map or a bump map, which perturb ``n`` in the frame ``(t, b, n)`` built once
-here from the mesh's ``∂p/∂u`` and ``∂p/∂v`` (MikkTSpace-style: ``t`` is ``∂p/∂u``
-orthogonalised against ``n``, ``b = w·(n × t)`` with ``w`` the sign of ``(∂p/∂u × ∂p/∂v)·n``,
-so mirrored texture coordinates keep their handedness). Normal and bump maps are evaluated per
-fragment only (phong); a model that reads no normals (unlit) takes neither. Under
-phong the texel is looked up per fragment before the model runs; under flat and Gouraud the
-model shades per face or vertex and the texel multiplies per fragment, as VTK does, which is
-the texel's ``C_d`` shaded exactly when the model is affine in ``C_d``
-(:meth:`~pipeline.lighting.base.LightingModel.color_affine`); a model that is not says so.
-In a spectral render the texel is uplifted and multiplies the colour's bands, ``C_d(λ) =
-uplift(texel) × color(λ)`` (:func:`pipeline.shaders.bands.shade_bands`); flat and Gouraud,
-whose colour is summed over the bands per face or vertex, shade the texels R, G and B there and
-combine them per fragment, the result being linear in the texel.
+Each kind is a :class:`~pipeline.detail.kind.SurfaceInput` of
+:data:`~pipeline.detail.registry.SURFACE_INPUTS`; the checks take the object's lighting model as
+an argument (this package sits below :mod:`pipeline.lighting`, whose parameters take the
+schema of :mod:`pipeline.detail.schema`).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pipeline.lighting import get_model
-from pipeline.values.colormap import ColorMap
-from pipeline.values.texture import Texels
+from pipeline.detail.kind import StagePoints, SurfaceInput, VertexData
+from pipeline.detail.registry import SURFACE_INPUTS
 
 #: The mesh point array that carries texture coordinates to the shader (float32, two components).
 UV_ARRAY = "UV"
-
-
-class SurfaceInputError(ValueError):
-    """A surface input the object cannot have; ``field`` is its path under ``material``."""
-
-    def __init__(self, field: str, message: str):
-        self.field = field
-        super().__init__(message)
-
-
-@dataclass(frozen=True, eq=False)
-class TextureInput:
-    """A texture that gives ``C_d``: its image and how it is looked up."""
-
-    texels: Texels
-    wrap: str  # repeat | clamp
-    filter: str  # nearest | linear | mipmap
-
-
-@dataclass(frozen=True, eq=False)
-class NormalMapInput:
-    """Tangent-space normals ``2·texel − 1`` (bilinear, linear data), ``x`` and ``y`` times ``strength``."""
-
-    texels: Texels
-    strength: float
-
-
-@dataclass(frozen=True, eq=False)
-class BumpInput:
-    """Heights ``scale · texel/255`` (bilinear, channel 0), whose u and v derivatives tilt ``n`` (Blinn 1978)."""
-
-    texels: Texels
-    scale: float
 
 
 @dataclass(frozen=True, eq=False)
 class SurfaceInputs:
     """The surface stage of one object: what fills or perturbs its record before the lights."""
 
-    texture: TextureInput | None = None
-    normal_map: NormalMapInput | None = None
-    bump: BumpInput | None = None
+    inputs: tuple[SurfaceInput, ...] = ()
+
+    def __iter__(self):
+        return iter(self.inputs)
+
+    def get(self, field: str) -> SurfaceInput | None:
+        """The input of material field ``field``, or None."""
+        return next((i for i in self.inputs if i.field == field), None)
+
+    @property
+    def texture(self):
+        """The :class:`~pipeline.detail.texture.TextureInput` that gives ``C_d``, or None (flat and
+        Gouraud shading multiply its texel per fragment, spectral shading uplifts it)."""
+        return self.get("texture")
+
+    @property
+    def empty(self) -> bool:
+        return not self.inputs
 
     @property
     def needs_uv(self) -> bool:
         """Whether the stage reads texture coordinates."""
-        return not self.empty
+        return any("uv" in i.needs for i in self.inputs)
 
     @property
     def needs_frame(self) -> bool:
         """Whether the stage reads the mesh's ``∂p/∂u``, ``∂p/∂v``."""
-        return self.normal_map is not None or self.bump is not None
+        return any("frame" in i.needs for i in self.inputs)
 
     @property
-    def empty(self) -> bool:
-        return self.texture is None and not self.needs_frame
+    def vertex_data(self) -> tuple[VertexData, ...]:
+        """The per-vertex data the stage hands the vertex shader."""
+        return tuple(d for i in self.inputs for d in i.vertex_data)
+
+    def check(self, model, material, interpolation: str, color_space: str, mapped_colors: bool = False) -> None:
+        """Raise :class:`~pipeline.detail.kind.SurfaceInputError` naming the field when an object of
+        ``model`` (a :class:`~pipeline.lighting.base.LightingModel`) shaded with ``interpolation`` in
+        ``color_space`` cannot take an input (``mapped_colors``: its ``C_d`` comes from colours mapped
+        from data)."""
+        for i in self.inputs:
+            i.check(model, material, interpolation, color_space, mapped_colors)
+
+    def glsl(self, color_space: str) -> str:
+        """The inputs' GLSL and ``void sp_surface_inputs(inout sp_ShadingPoint s, vec2 uv, vec3
+        dpdu, vec3 dpdv)``, which runs their lines in order."""
+        parts = [i.glsl(color_space) for i in self.inputs]
+        body = "".join(lines for _, lines in parts)
+        return "".join(code for code, _ in parts) + (
+            "void sp_surface_inputs(inout sp_ShadingPoint s, vec2 uv, vec3 dpdu, vec3 dpdv) {\n" + body + "}\n")
+
+    def tables(self, color_space: str) -> dict:
+        """The float tables :meth:`glsl` reads, by sampler name."""
+        return {name: table for i in self.inputs for name, table in i.tables(color_space).items()}
+
+    def apply(self, s, color_space: str, at: StagePoints):
+        """The float64 twin: the record ``s`` after every input, in order."""
+        for i in self.inputs:
+            s = i.apply(s, color_space, at)
+        return s
 
 
-def surface_inputs(material, interpolation: str, color_space: str, spectral: bool = False,
-                   mapped_colors: bool = False, texture: TextureInput | None = None) -> SurfaceInputs:
-    """The surface stage ``material`` declares, for an object shaded with ``interpolation`` in
-    ``color_space`` (``linear`` or ``display``; ``spectral``: in bands; ``mapped_colors``: its
-    ``C_d`` comes from colours mapped from data); ``texture``: an actor's own texture, in place
-    of the material's (``apply_material``).
-    Raises :class:`SurfaceInputError` naming the field when the combination cannot be shaded."""
-    model = get_model(material.model)
-    normals = _normal_inputs(model, material, interpolation)
-    config = getattr(material, "texture", None)
-    if config is None and texture is None:
-        return SurfaceInputs(None, *normals)
-    if "color" not in model.needs(material):
-        raise SurfaceInputError("texture", f"{model.name} does not read the diffuse colour C_d, which a texture gives")
-    if mapped_colors or isinstance(model.diffuse_color(material), ColorMap):
-        raise SurfaceInputError("texture", "a texture and colours mapped from a data array both give C_d: use one of them")
-    if interpolation != "phong" and not model.color_affine(material, color_space):
-        raise SurfaceInputError(
-            "texture", f"{model.name} blends its tones on sRGB-encoded C_d, so a texel cannot multiply a colour shaded per "
-            f"{'face' if interpolation == 'flat' else 'vertex'}: use interpolation: phong, or tone_space: linear")
-    return SurfaceInputs(texture or TextureInput(config.texels(), config.wrap, config.filter), *normals)
-
-
-def _normal_inputs(model, material, interpolation: str) -> tuple[NormalMapInput | None, BumpInput | None]:
-    normal_map, bump = getattr(material, "normal_map", None), getattr(material, "bump", None)
-    for name, given in (("normal_map", normal_map), ("bump", bump)):
-        if given is None:
-            continue
-        if model.lights == "none":
-            raise SurfaceInputError(name, f"{model.name} reads no normals, which a {name} perturbs")
-        if interpolation != "phong":
-            raise SurfaceInputError(name, f"a {name} perturbs the normal per pixel: use interpolation: phong, not {interpolation}")
-    return (None if normal_map is None else NormalMapInput(normal_map.texels(), normal_map.strength),
-            None if bump is None else BumpInput(bump.texels(), bump.scale))
+def declared_inputs(material, override: SurfaceInput | None = None) -> SurfaceInputs:
+    """The surface stage ``material`` declares, its images read; ``override``: an input in place
+    of the material's own of that field (an actor's own texture, ``apply_material``)."""
+    made = []
+    for kind in SURFACE_INPUTS:
+        if override is not None and override.field == kind.field:
+            made.append(override)
+        elif getattr(material, kind.field, None) is not None:
+            made.append(kind.from_config(getattr(material, kind.field)))
+    return SurfaceInputs(tuple(made))

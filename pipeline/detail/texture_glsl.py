@@ -1,9 +1,9 @@
-"""The GLSL of the surface stage: texture lookups (``vec3 <table>_texel(vec2 uv)``), the tables
-they read, and ``sp_surface_inputs``, which fills and perturbs the record.
+"""The GLSL of texture lookups (``vec3 sp_map_texel(vec2 uv)``, a normal or height table's
+bilinear and gradient) and the float tables they read.
 
-The texels go up as a float table (GL_RGB32F, read with ``texelFetch``, bit-exact; FACTS.md)
+The texels go up as a float table (GL_RGB32F, read with ``texelFetch``, bit-exact)
 in the shading colour space, the mip levels side by side; the wrap and the nearest / bilinear /
-trilinear filters are written out here, with the arithmetic of :mod:`pipeline.values.texture`,
+trilinear filters are written out here, with the arithmetic of :mod:`pipeline.detail.filtering`,
 so that the float64 reference does the same lookups. Not ``vtkTexture``'s sampler: GL's
 filtering is in fixed point on llvmpipe and picks mip levels by its own approximation, which a
 reference could only match to a tolerance, and it would take sRGB decoding out of our hands.
@@ -12,12 +12,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.lighting.base import ShaderTexture
-from pipeline.detail.inputs import SurfaceInputs, TextureInput
-from pipeline.values.texture import Texels
+from pipeline.detail.texels import Texels
 
-#: The samplers of the colour texture's, normal map's and height map's tables.
-TABLE, NORMAL_TABLE, HEIGHT_TABLE = "sp_map", "sp_nmap", "sp_hmap"
+#: The sampler of the colour texture's table.
+TABLE = "sp_map"
 
 _WRAP_GLSL = {
     "repeat": """\
@@ -91,78 +89,36 @@ vec2 sp_map_gradient(ivec3 level, vec2 uv) {
 """
 
 
-def _levels_glsl(prefix: str, shape: tuple[int, int]) -> str:
-    h, w = shape
-    return f"const ivec3 {prefix}_levels[1] = ivec3[1](ivec3(0, {w}, {h}));\n"
-
-
-def data_table(name: str, texels: Texels) -> ShaderTexture:
+def data_table(texels: Texels) -> np.ndarray:
     """A normal or height map's table: ``texel / 255``, no mip levels."""
-    return ShaderTexture(name, texels.linear_data().astype(np.float32))
+    return texels.linear_data().astype(np.float32)
 
 
-def stage_glsl(inputs: SurfaceInputs, color_space: str) -> str:
-    """The lookups of ``inputs`` and ``void sp_surface_inputs(inout sp_ShadingPoint s, vec2 uv,
-    vec3 dpdu, vec3 dpdv)``: ``C_d`` times the texel, then ``n`` perturbed in the frame (a
-    vertex whose frame is degenerate keeps its normal)."""
-    code, body = "", ""
-    if inputs.texture is not None:
-        code += texture_glsl(inputs.texture, color_space)
-        body += "  s.Cd *= sp_map_texel(uv);\n"
-    if inputs.normal_map is not None:
-        n = inputs.normal_map
-        code += _levels_glsl(NORMAL_TABLE, n.texels.data.shape[:2]) + _lookup(NORMAL_TABLE, "repeat")
-        body += f"""\
-  vec3 sp_t = dpdu - s.n * dot(s.n, dpdu);
-  if (dot(sp_t, sp_t) > 0.0) {{  // MikkTSpace-style frame: t from dp/du, b = w (n x t)
-    sp_t = normalize(sp_t);
-    float sp_w = dot(cross(dpdu, dpdv), s.n) < 0.0 ? -1.0 : 1.0;
-    vec3 sp_m = 2.0 * sp_nmap_bilinear(sp_nmap_levels[0], uv) - 1.0;
-    sp_m.xy *= {n.strength!r};
-    s.n = sp_unit_normal(sp_m.x * sp_t + sp_m.y * (sp_w * cross(s.n, sp_t)) + sp_m.z * s.n);
-  }}
-"""
-    if inputs.bump is not None:
-        code += _levels_glsl(HEIGHT_TABLE, inputs.bump.texels.data.shape[:2]) + _lookup(HEIGHT_TABLE, "repeat", gradient=True)
-        body += f"""\
-  vec2 sp_dh = {inputs.bump.scale!r} * sp_hmap_gradient(sp_hmap_levels[0], uv);
-  float sp_D = dot(s.n, cross(dpdu, dpdv));  // Blinn 1978: n' ~ (p_u x p_v) + h_u (n x p_v) + h_v (p_u x n)
-  if (sp_D != 0.0) {{
-    s.n = sp_unit_normal(abs(sp_D) * s.n + sign(sp_D) * (sp_dh.x * cross(s.n, dpdv) + sp_dh.y * cross(dpdu, s.n)));
-  }}
-"""
-    return code + "void sp_surface_inputs(inout sp_ShadingPoint s, vec2 uv, vec3 dpdu, vec3 dpdv) {\n" + body + "}\n"
+def data_lookup_glsl(prefix: str, shape: tuple[int, int], gradient: bool = False) -> str:
+    """The level, fetch and bilinear (and with ``gradient``, the height gradient) functions of
+    the data table ``prefix`` (the colour texture's, renamed), wrap ``repeat``."""
+    h, w = shape
+    code = _WRAP_GLSL["repeat"] + _FETCH_GLSL + (_GRADIENT_GLSL if gradient else "")
+    return f"const ivec3 {prefix}_levels[1] = ivec3[1](ivec3(0, {w}, {h}));\n" + code.replace("sp_map", prefix)
 
 
-def _lookup(prefix: str, wrap: str, gradient: bool = False) -> str:
-    """The fetch and bilinear functions of table ``prefix`` (the colour texture's, renamed)."""
-    code = _WRAP_GLSL[wrap] + _FETCH_GLSL + (_GRADIENT_GLSL if gradient else "")
-    return code.replace("sp_map", prefix)
+def texel_levels(texels: Texels, filter_: str, color_space: str) -> list[np.ndarray]:
+    """The levels a lookup with ``filter_`` reads: every mip level, or level 0 alone."""
+    return texels.levels(color_space) if filter_ == "mipmap" else [texels.values(color_space)]
 
 
-def stage_tables(inputs: SurfaceInputs, color_space: str) -> tuple[ShaderTexture, ...]:
-    """The tables :func:`stage_glsl` reads."""
-    tables = () if inputs.texture is None else (texel_table(inputs.texture, color_space),)
-    if inputs.normal_map is not None:
-        tables += (data_table(NORMAL_TABLE, inputs.normal_map.texels),)
-    if inputs.bump is not None:
-        tables += (data_table(HEIGHT_TABLE, inputs.bump.texels),)
-    return tables
-
-
-def texel_table(texture: TextureInput, color_space: str) -> ShaderTexture:
-    """The table the lookup reads: level 0 alone, or every mip level side by side (row 0 at v = 0)."""
-    levels = texture.texels.levels(color_space) if texture.filter == "mipmap" else [texture.texels.values(color_space)]
+def texel_table(texels: Texels, filter_: str, color_space: str) -> np.ndarray:
+    """The table the lookup reads: its levels side by side (row 0 at v = 0)."""
+    levels = texel_levels(texels, filter_, color_space)
     table = np.zeros((levels[0].shape[0], sum(level.shape[1] for level in levels), 3), dtype=np.float32)
     for (offset, w, h), level in zip(_layout(levels), levels):
         table[:h, offset:offset + w] = level
-    return ShaderTexture(TABLE, table)
+    return table
 
 
-def texture_glsl(texture: TextureInput, color_space: str) -> str:
-    """``vec3 sp_map_texel(vec2 uv)`` for ``texture`` (the sampler is declared with the model's tables)."""
-    levels = texture.texels.levels(color_space) if texture.filter == "mipmap" else [texture.texels.values(color_space)]
-    layout = _layout(levels)
+def texel_glsl(texels: Texels, wrap: str, filter_: str, color_space: str) -> str:
+    """``vec3 sp_map_texel(vec2 uv)`` (the sampler is declared with the model's tables)."""
+    layout = _layout(texel_levels(texels, filter_, color_space))
     entries = ", ".join(f"ivec3({o}, {w}, {h})" for o, w, h in layout)
     table = f"#define SP_MAP_LEVELS {len(layout)}\nconst ivec3 sp_map_levels[{len(layout)}] = ivec3[{len(layout)}]({entries});\n"
-    return table + _WRAP_GLSL[texture.wrap] + _FETCH_GLSL + _FILTER_GLSL[texture.filter]
+    return table + _WRAP_GLSL[wrap] + _FETCH_GLSL + _FILTER_GLSL[filter_]

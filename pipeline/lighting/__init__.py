@@ -2,7 +2,7 @@
 with the records they read (:mod:`~pipeline.lighting.shading_point`) and the contract they keep
 (:mod:`~pipeline.lighting.base`).
 
-May import: pipeline.errors, pipeline.files, pipeline.values.
+May import: pipeline.errors, pipeline.files, pipeline.values, pipeline.detail.
 """
 from __future__ import annotations
 

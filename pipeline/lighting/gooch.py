@@ -43,7 +43,7 @@ from pipeline.lighting.specular import (
     specular_uniforms,
 )
 from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
-from pipeline.lighting.texture_params import SurfaceDetail
+from pipeline.detail.schema import SurfaceDetail
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE, WHITE, linear_to_srgb, shading_triple, srgb_to_linear
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField

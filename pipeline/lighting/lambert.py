@@ -23,7 +23,7 @@ from pydantic import Field
 
 from pipeline.lighting.base import LightingModel, ModelShader
 from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
-from pipeline.lighting.texture_params import SurfaceDetail
+from pipeline.detail.schema import SurfaceDetail
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE
 from pipeline.values.fields import MAX_MAGNITUDE

@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Literal
 
 from pipeline.lighting.base import LightingModel, ModelShader
-from pipeline.lighting.texture_params import SurfaceDetail
+from pipeline.detail.schema import SurfaceDetail
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE
 

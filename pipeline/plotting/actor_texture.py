@@ -10,8 +10,8 @@ from vtkmodules.vtkRenderingCore import vtkActor
 
 from pipeline.plotting.actors import mesh_of
 from pipeline.shaders.composed import UV
-from pipeline.detail.inputs import TextureInput
-from pipeline.values.texture import Texels
+from pipeline.detail.texels import Texels
+from pipeline.detail.texture import TextureInput
 
 
 def actor_texture(actor: vtkActor) -> TextureInput | None:

@@ -39,7 +39,7 @@ from pipeline.scene.sources import SourceError
 from pipeline.shaders.binding import FEATURE, ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import compose, handed_lights
 from pipeline.shaders.composed import CENTROID, TANGENT, UV
-from pipeline.detail.inputs import SurfaceInputError
+from pipeline.detail.kind import SurfaceInputError
 from pipeline.values.colors import BLACK, WHITE
 
 _SOURCE = "apply_material"

@@ -58,7 +58,7 @@ def smooth_mesh(scene: Scene, obj: SceneObject) -> pv.PolyData:
     smooth, so the reference is the surface the vertex normals describe, not the facets."""
     if obj.config.interpolation != "flat":
         return obj.mesh
-    return build_mesh(obj.config.model_copy(update={"interpolation": "phong"}), scene.loaded.base_dir)[0]
+    return build_mesh(obj.config.model_copy(update={"interpolation": "phong"}), scene.loaded.base_dir, obj.inputs)[0]
 
 
 def _buffer_mesh(obj: SceneObject, mesh: pv.PolyData, with_scalars: bool, with_tangents: bool,

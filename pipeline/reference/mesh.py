@@ -22,13 +22,13 @@ from pipeline.lighting import get_model
 from pipeline.lighting.facing import flipped, flips_back_faces
 from pipeline.lighting.shading_point import ShadingPoint
 from pipeline.reference.rays import camera_rays
-from pipeline.reference.record import shading_point, stage_inputs
+from pipeline.reference.record import shading_point
 from pipeline.reference.shade import shade
 from pipeline.reference.tangents import exact_tangents
 from pipeline.scene.camera import Camera
 from pipeline.scene.scene import Scene, SceneObject
 from pipeline.detail.inputs import UV_ARRAY
-from pipeline.detail.lookup import pixel_steps, texel_colors
+from pipeline.detail.steps import pixel_steps
 from pipeline.values.colormap import map_scalars, scalars
 from pipeline.values.colors import encode_output
 
@@ -149,7 +149,7 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         values = scalars(np.asarray(obj.mesh.point_data[obj.color_map.array]), obj.color_map.component)
         values = values[triangles[:, 0]] if obj.config.interpolation == "flat" else values
     s = shading_point(obj, scene.color_space, p, n, v, tangent, values)
-    texture = stage_inputs(obj, scene.color_space).texture
+    texture = obj.inputs.texture
     hit = r.face >= 0
     faces = r.face[hit]
     use_back = flipped(~r.front[hit], two_sided)
@@ -160,7 +160,7 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
         uv_image = np.full(r.face.shape + (2,), np.nan)
         uv_image[hit] = np.einsum("ik,ikc->ic", weights, np.asarray(obj.mesh.point_data[UV_ARRAY], np.float64)[triangles[faces]])
         dx, dy = pixel_steps(uv_image)
-        texel = texel_colors(texture, scene.color_space, uv_image[hit], (dx[hit], dy[hit]))
+        texel = texture.texel_colors(scene.color_space, uv_image[hit], (dx[hit], dy[hit]))
         if scene.bands is None:
             values = rest + (values - rest) * texel
         else:  # C_d's bands are the texel's uplift times the colour's: shade texels R, G, B, combine linearly

@@ -18,12 +18,13 @@ from pipeline.lighting.facing import shaded_normals
 from pipeline.reference.gbuffer import render_gbuffer
 from pipeline.reference.intersect import PRIMITIVES, intersect
 from pipeline.reference.rays import camera_rays
-from pipeline.reference.record import shading_point, stage_inputs
+from pipeline.reference.record import shading_point
 from pipeline.reference.shade import shade
 from pipeline.reference.tangents import exact_tangents
 from pipeline.reference.texcoords import has_exact_uv, plane_frame, plane_uv, steps_at
 from pipeline.scene.scene import Scene, SceneObject
 from pipeline.detail.inputs import UV_ARRAY
+from pipeline.detail.kind import StagePoints
 from pipeline.values.colors import encode_output
 
 #: Filters after which a primitive's mesh is no longer that primitive's surface (moved or cut).
@@ -47,6 +48,8 @@ def has_exact(obj: SceneObject) -> bool:
     if not isinstance(obj.config.source, PRIMITIVES) or any(step.name in SHAPE_FILTERS for step in obj.config.filters):
         return False
     if UV_ARRAY in obj.mesh.point_data and not has_exact_uv(obj):  # a surface stage reads texture coordinates
+        return False
+    if obj.inputs.vertex_data:  # known on the mesh only
         return False
     try:
         exact_tangents(obj, np.zeros((1, 3)), np.array([[0.0, 0.0, 1.0]]))
@@ -95,7 +98,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None, viewer: 
             p = gb.points.reshape(-1, 3)[sel]
             tangents = None if gb.tangents is None else gb.tangents.reshape(-1, 3)[sel]
             values = None if gb.scalars is None else gb.scalars.reshape(-1)[sel]
-        if stage_inputs(obj, scene.color_space).needs_uv:  # exact on a plane, else from the mesh's G-buffer
+        if obj.inputs.needs_uv:  # exact on a plane, else from the mesh's G-buffer
             on = gb.object_index.reshape(-1) == obj.index if methods[k] == "gbuffer" else None
             uv_all = plane_uv(obj, origins, dirs) if on is None else np.where(on[:, None], gb.uv.reshape(-1, 2), np.nan)
             uv, steps = uv_all[sel], steps_at(uv_all.reshape(h, w, 2), sel)
@@ -108,8 +111,9 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None, viewer: 
         n = shaded_normals(normals[sel], np.einsum("ij,ij->i", normals[sel], v) < 0, obj.config.two_sided)
         if methods[k] == "exact" or "Tangent" not in obj.mesh.point_data:  # a constant vector field, or none
             tangents = exact_tangents(obj, p, n)
-        shaded[sel] = shade(scene, obj, shading_point(obj, scene.color_space, p, n, v, tangents, values, uv, steps, frame,
-                                                 spectral=scene.bands is not None), cam)
+        at = StagePoints(uv, steps, frame)
+        shaded[sel] = shade(scene, obj, shading_point(obj, scene.color_space, p, n, v, tangents, values, at,
+                                                      spectral=scene.bands is not None), cam)
     pixels = np.empty((len(dirs), 3), dtype=np.uint8)
     pixels[:] = scene.config.render.background.pixel()
     hit = best_obj >= 0

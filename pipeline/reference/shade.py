@@ -12,7 +12,6 @@ import numpy as np
 from pipeline.lighting import get_model
 from pipeline.lighting.shading_point import ShadingPoint
 from pipeline.reference.fluoresce import fluorescence
-from pipeline.reference.record import stage_inputs
 from pipeline.scene.camera import Camera
 from pipeline.scene.scene import Scene, SceneObject
 from pipeline.shaders.compose import handed_lights
@@ -29,7 +28,7 @@ def shade(scene: Scene, obj: SceneObject, s: ShadingPoint, cam: Camera) -> np.nd
     if bands is None:
         return _shade_in(scene, obj, s, cam, scene.color_space) + fluoresced
     total = np.zeros_like(s.n)
-    textured = stage_inputs(obj, scene.color_space).texture is not None
+    textured = obj.inputs.texture is not None
     for group in bands.groups:
         cd = None if s.Cd is None else _group_color(obj, s.Cd, group, textured)
         values = _shade_in(scene, obj, replace(s, Cd=cd), cam, group)

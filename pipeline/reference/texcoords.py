@@ -7,7 +7,7 @@ import numpy as np
 
 from pipeline.config import sources as schema
 from pipeline.scene.scene import SceneObject
-from pipeline.detail.lookup import pixel_steps
+from pipeline.detail.steps import pixel_steps
 
 
 def has_exact_uv(obj: SceneObject) -> bool:

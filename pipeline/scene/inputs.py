@@ -1,6 +1,6 @@
 """The files a scene reads, which no output may replace: its pipeline file, the
-meshes its sources name (inside a package too), its measured tables and its texture, normal
-and height images.
+meshes its sources name (inside a package too), its measured tables and the files its surface
+inputs read (each kind says which: :meth:`pipeline.detail.kind.SurfaceInput.files`).
 
 Found from the file's data as written, validated or not, so a batch knows the inputs of a
 scene that will fail as well; what cannot be resolved is left out (nothing reads it either).
@@ -13,6 +13,7 @@ from typing import Any
 
 from pipeline.config.lines import load_yaml_with_lines
 from pipeline.config.load import LoadedConfig
+from pipeline.detail.registry import SURFACE_INPUTS
 from pipeline.files.checks import MAX_PIPELINE_FILE_BYTES, read_bounded
 from pipeline.scene.sources import SourceError, package_file
 
@@ -35,15 +36,20 @@ def data_inputs(data: Any, base_dir: Path) -> list[Path]:
                 pass
         if isinstance(material, dict) and isinstance(material.get("file"), str):
             found.append(Path(os.path.abspath(base_dir / material["file"])))
-        for name in _IMAGE_FIELDS if isinstance(material, dict) else ():
-            image = material.get(name)
-            if isinstance(image, dict) and isinstance(image.get("file"), str):
-                found.append(Path(os.path.abspath(base_dir / image["file"])))
+        if isinstance(material, dict):
+            found += surface_input_files(material.get, base_dir)
     return found
 
 
-#: Material fields that name an image file (``{file: ...}``).
-_IMAGE_FIELDS = ("texture", "normal_map", "bump")
+def surface_input_files(field_of, base_dir: Path) -> list[Path]:
+    """The files the surface inputs of a material read, resolved; ``field_of(name)``: the
+    material's field ``name`` (as written, or validated: then already absolute)."""
+    found = []
+    for kind in SURFACE_INPUTS:
+        value = field_of(kind.field)
+        if value is not None:
+            found += [Path(os.path.abspath(base_dir / f)) for f in kind.files(value)]
+    return found
 
 
 def file_inputs(file: str | os.PathLike) -> list[Path]:
@@ -70,8 +76,5 @@ def loaded_inputs(loaded: LoadedConfig) -> list[Path]:
         table = getattr(obj.material, "file", None)
         if isinstance(table, str):
             found.append(Path(os.path.abspath(loaded.base_dir / table)))
-        for name in _IMAGE_FIELDS:
-            image = getattr(getattr(obj.material, name, None), "file", None)
-            if isinstance(image, str):
-                found.append(Path(image))  # already absolute (the schema resolved it)
+        found += surface_input_files(lambda name, material=obj.material: getattr(material, name, None), loaded.base_dir)
     return found

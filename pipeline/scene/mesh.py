@@ -13,7 +13,7 @@ from pipeline.config.filter_steps import DATASET_FILTERS, FilterStep
 from pipeline.config.schema import Material
 from pipeline.files.checks import memory_left
 from pipeline.lighting import get_model
-from pipeline.detail.inputs import UV_ARRAY
+from pipeline.detail.inputs import UV_ARRAY, SurfaceInputs, declared_inputs
 from pipeline.scene.sources import (
     SourceError,
     check_coordinates,
@@ -65,10 +65,12 @@ def shading_mesh(
     material: Material,
     interpolation: str,
     matrix: np.ndarray | None = None,
+    inputs: SurfaceInputs | None = None,
 ) -> tuple[pv.PolyData, tuple[float, float] | None]:
     """``data`` (a surface, grid or volume, as read or built) → its surface → ``matrix`` (the
     object-to-world transform, normals by its inverse transpose; None: none) → the filters → what
-    shading needs. ``data`` itself is left as it was.
+    shading needs (``inputs``: the object's surface stage, else the one ``material`` declares).
+    ``data`` itself is left as it was.
 
     Returns the mesh and, when the material colours by an array, that array's scalar range (its
     ``range``, else its min/max before flat shading averages values per face).
@@ -111,7 +113,7 @@ def shading_mesh(
     for j, step in pending:
         mesh = run_filter(j, step, mesh)
     mesh = with_tangent_field(mesh, material)
-    mesh = with_texture_coordinates(mesh, material)
+    mesh = with_surface_inputs(mesh, declared_inputs(material) if inputs is None else inputs)
     cmap = color_map_of(material)
     scalar_range = None
     if cmap is not None:
@@ -158,36 +160,48 @@ def color_map_of(material: Material) -> ColorMap | None:
     return color if isinstance(color, ColorMap) else None
 
 
-def with_texture_coordinates(mesh: pv.PolyData, material: Material) -> pv.PolyData:
-    """``mesh`` with its texture coordinates as ``point_data["UV"]`` (float32, active), when the
-    material's surface stage reads them, and with the frame of normal and bump maps
-    (``dPdu``, ``dPdv``: :func:`filters.texture_derivatives`); a mesh without coordinates, or
-    whose coordinates are degenerate on every face, is a :class:`MaterialInputError` that says
-    how to get them."""
-    fields = [name for name in ("texture", "normal_map", "bump") if getattr(material, name, None) is not None]
-    if not fields:
-        return mesh
-    uv = mesh.active_texture_coordinates
-    if uv is None:
-        arrays = ", ".join(mesh.point_data.keys()) or "none"
-        raise MaterialInputError(fields[0], f"a {fields[0]} needs texture coordinates, and this mesh has none (point arrays: "
-                                 f"{arrays}): add a filter step such as texture_map: {{plane: {{}}}} (or sphere: {{}}, "
-                                 "cylinder: {}), or read a mesh that has them (OBJ vt, PLY u v, VTK/VTP TCoords)")
-    uv = np.asarray(uv, dtype=np.float64)
-    if uv.ndim != 2 or uv.shape[1] < 2 or not np.isfinite(uv[:, :2]).all():
-        raise MaterialInputError(fields[0], "the mesh's texture coordinates are not finite (u, v) pairs")
-    if np.abs(uv[:, :2]).max(initial=0.0) > 1e6:
-        raise MaterialInputError(fields[0], "the mesh's texture coordinates exceed 1e6 (float32 would not resolve a texel)")
-    out = mesh.copy(deep=False)
-    out.point_data[UV_ARRAY] = uv[:, :2].astype(np.float32)
-    out.point_data.active_texture_coordinates_name = UV_ARRAY
-    frame = [name for name in fields if name != "texture"]
+def with_surface_inputs(mesh: pv.PolyData, inputs: SurfaceInputs) -> pv.PolyData:
+    """``mesh`` with what its surface stage reads: texture coordinates as ``point_data["UV"]``
+    (float32, active), the frame of normal and bump maps (``dPdu``, ``dPdv``:
+    :func:`filters.texture_derivatives`) and the inputs' own per-vertex data; a mesh without
+    coordinates, or whose coordinates are degenerate on every face, is a
+    :class:`MaterialInputError` that says how to get them."""
+    fields = [i.field for i in inputs if "uv" in i.needs]
+    out = mesh
+    if fields:
+        out = with_texture_coordinates(mesh, fields[0])
+    frame = [i.field for i in inputs if "frame" in i.needs]
     if frame:
         try:
             out = filters.texture_derivatives(out)
         except ValueError as exc:
             raise MaterialInputError(frame[0], f"{exc}: a {frame[0]} needs a tangent frame from them; give the mesh "
                                      "texture coordinates that vary, e.g. by a texture_map filter step") from None
+    arrays = {name: values for i in inputs for name, values in i.point_arrays(out).items()}
+    if arrays:
+        out = out.copy(deep=False)
+        for name, values in arrays.items():
+            out.point_data[name] = np.asarray(values, dtype=np.float32)
+    return out
+
+
+def with_texture_coordinates(mesh: pv.PolyData, field: str) -> pv.PolyData:
+    """``mesh`` with its texture coordinates as ``point_data["UV"]`` (float32, active), which
+    material ``field`` reads; a :class:`MaterialInputError` at that field when it has none."""
+    uv = mesh.active_texture_coordinates
+    if uv is None:
+        arrays = ", ".join(mesh.point_data.keys()) or "none"
+        raise MaterialInputError(field, f"a {field} needs texture coordinates, and this mesh has none (point arrays: "
+                                 f"{arrays}): add a filter step such as texture_map: {{plane: {{}}}} (or sphere: {{}}, "
+                                 "cylinder: {}), or read a mesh that has them (OBJ vt, PLY u v, VTK/VTP TCoords)")
+    uv = np.asarray(uv, dtype=np.float64)
+    if uv.ndim != 2 or uv.shape[1] < 2 or not np.isfinite(uv[:, :2]).all():
+        raise MaterialInputError(field, "the mesh's texture coordinates are not finite (u, v) pairs")
+    if np.abs(uv[:, :2]).max(initial=0.0) > 1e6:
+        raise MaterialInputError(field, "the mesh's texture coordinates exceed 1e6 (float32 would not resolve a texel)")
+    out = mesh.copy(deep=False)
+    out.point_data[UV_ARRAY] = uv[:, :2].astype(np.float32)
+    out.point_data.active_texture_coordinates_name = UV_ARRAY
     return out
 
 

@@ -37,7 +37,8 @@ from pipeline.scene.transforms import is_identity, object_matrix
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import compose
 from pipeline.shaders.composed import ComposedShader
-from pipeline.detail.inputs import SurfaceInputError, surface_inputs
+from pipeline.detail.inputs import SurfaceInputs, declared_inputs
+from pipeline.detail.kind import SurfaceInputError
 from pipeline.values.colormap import ColorMap
 from pipeline.values.colors import TRANSPARENT
 from pipeline.values.spectra import Bands
@@ -45,7 +46,8 @@ from pipeline.values.spectra import Bands
 
 @dataclass
 class SceneObject:
-    """One object of a scene: its config, its world-space mesh and the lights that reach it."""
+    """One object of a scene: its config, its world-space mesh, the lights that reach it and its
+    surface stage (made once, read by the mesh preparation, the composer and the references)."""
 
     index: int
     config: ObjectConfig
@@ -53,6 +55,7 @@ class SceneObject:
     lights: list[Light]
     matrix: np.ndarray  # object-to-world, already applied to ``mesh``
     scalar_range: tuple[float, float] | None = None  # of the colour-by-data array, before flat's averaging
+    inputs: SurfaceInputs = SurfaceInputs()  # the surface stage: texture, normal or bump map, ...
 
     @property
     def label(self) -> str:
@@ -119,7 +122,7 @@ class Scene:
         point_colors = obj.color_map is not None and obj.color_map.array in obj.mesh.point_data
         return compose(c.material, obj.lights, self.config.ambient, c.two_sided, self.color_space, c.interpolation,
                        c.interpolation_space, obj.matrix, viewer=self.config.camera.viewer, spectral=self.bands,
-                       point_colors=point_colors)
+                       point_colors=point_colors, inputs=obj.inputs)
 
     def plotter(self, size: tuple[int, int] | None = None, off_screen: bool = True, into: pv.Plotter | None = None) -> pv.Plotter:
         """A ``pyvista.Plotter`` holding the scene, rendered once, ready to show or screenshot
@@ -224,8 +227,9 @@ def load(spec: str | Path | dict | LoadedConfig) -> Scene:
     problems = []
     objects = []
     for i, obj_cfg in enumerate(cfg.objects):
+        inputs = declared_inputs(obj_cfg.material)
         try:
-            mesh, scalar_range = build_mesh(obj_cfg, loaded.base_dir)
+            mesh, scalar_range = build_mesh(obj_cfg, loaded.base_dir, inputs)
         except SourceError as exc:
             problems.append(loaded.problem(("objects", i, "source"), str(exc)))
             continue
@@ -243,7 +247,7 @@ def load(spec: str | Path | dict | LoadedConfig) -> Scene:
                                            "(its source, filters and interpolation); use a coarser mesh or resolution"))
             continue
         try:
-            surface_inputs(obj_cfg.material, obj_cfg.interpolation, cfg.render.color_space, cfg.render.spectral is not None)
+            inputs.check(get_model(obj_cfg.material.model), obj_cfg.material, obj_cfg.interpolation, cfg.render.color_space)
         except SurfaceInputError as exc:
             problems.append(loaded.problem(("objects", i, "material", exc.field), str(exc)))
             continue
@@ -253,7 +257,7 @@ def load(spec: str | Path | dict | LoadedConfig) -> Scene:
             message = f"{obj_cfg.material.model} shades from a key light (the first linked light), and no light reaches this object"
             problems.append(loaded.problem(where, message))
             continue
-        objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform), scalar_range))
+        objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform), scalar_range, inputs))
     if problems:
         raise PipelineError(problems)
     return Scene(loaded, objects)
@@ -277,11 +281,12 @@ def linked_lights(lights: list[Light], names: list[str] | None) -> list[Light]:
     return [by_name[name] for name in names]
 
 
-def build_mesh(obj: ObjectConfig, base_dir: Path) -> tuple[pv.PolyData, tuple[float, float] | None]:
-    """The object's source loaded and made the mesh its shader reads, in world space
-    (:func:`~pipeline.scene.mesh.shading_mesh`); with the colormap's scalar range, if any."""
+def build_mesh(obj: ObjectConfig, base_dir: Path, inputs: SurfaceInputs) -> tuple[pv.PolyData, tuple[float, float] | None]:
+    """The object's source loaded and made the mesh its shader and its surface stage ``inputs``
+    read, in world space (:func:`~pipeline.scene.mesh.shading_mesh`); with the colormap's scalar
+    range, if any."""
     matrix = None if is_identity(obj.transform) else object_matrix(obj.transform)
-    return shading_mesh(load_source(obj.source, base_dir), obj.filters, obj.material, obj.interpolation, matrix)
+    return shading_mesh(load_source(obj.source, base_dir), obj.filters, obj.material, obj.interpolation, matrix, inputs)
 
 
 def map_colors(mapper: vtkPolyDataMapper, cmap: ColorMap, mesh: pv.PolyData, scalar_range, interpolate_before_map: bool) -> None:

@@ -59,7 +59,8 @@ from pipeline.shaders.snippets import (
     SRGB_ENCODE_GLSL,
 )
 from pipeline.shaders.stages import StageCode
-from pipeline.detail.inputs import TextureInput, surface_inputs
+from pipeline.detail.inputs import SurfaceInputs, declared_inputs
+from pipeline.detail.texture import TextureInput
 from pipeline.values.colormap import ColorMap
 from pipeline.values.spectra import Bands
 
@@ -146,6 +147,7 @@ def compose(
     edges: bool = False,
     point_colors: bool = False,
     texture: TextureInput | None = None,
+    inputs: SurfaceInputs | None = None,
 ) -> ComposedShader:
     """Compose the shaders of an object with ``material``, lit by ``lights`` (already linked, key light first).
 
@@ -157,10 +159,11 @@ def compose(
     ``edges`` draws the actor's own edges (``show_edges``) as VTK does; ``point_colors``: the
     mapped colours come from a point array that VTK interpolates before mapping (its colour
     texture), so that screen space can interpolate that too; ``texture``: an actor's own texture
-    as ``C_d`` (in place of the material's), VTK's own use of it switched off.
+    as ``C_d`` (in place of the material's), VTK's own use of it switched off; ``inputs``: the
+    object's surface stage made once (:attr:`pipeline.scene.scene.SceneObject.inputs`), else made here.
     Raises ``ValueError`` when the model cannot be shaded so (an interpolation it does not
     allow, no key light, a surface input it cannot take:
-    :class:`~pipeline.detail.inputs.SurfaceInputError`).
+    :class:`~pipeline.detail.kind.SurfaceInputError`).
     """
     model = get_model(material.model)
     if interpolation not in model.interpolations:
@@ -169,7 +172,8 @@ def compose(
     lights = handed_lights(model, lights)
     needs = model.needs(material)
     mapped = "color" in needs and (mapped_colors or isinstance(model.diffuse_color(material), ColorMap))
-    inputs = surface_inputs(material, interpolation, color_space, spectral is not None, mapped, texture)
+    inputs = declared_inputs(material, texture) if inputs is None else inputs
+    inputs.check(model, material, interpolation, color_space, mapped)
     unit = model.shader(material, color_space, ambient_on)
     reads = unit.reads.union(*(light.reads for light in lights)) | ({"sp_unit"} if "tangent" in needs else set())
 

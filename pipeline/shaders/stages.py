@@ -4,21 +4,21 @@ stage, the varyings and attributes that carry it there, and where the result is 
 
 The surface stage (:mod:`pipeline.detail`) runs on the filled record before the model:
 ``sp_surface_inputs(s, uv, dpdu, dpdv)`` in the fragment stage (phong, unlit), from the texture
-coordinates and the surface's derivatives by them (varyings). Shading per vertex or face,
-the model runs twice, with the material's ``C_d`` and with none, and the fragment stage takes
+coordinates, the surface's derivatives by them and the inputs' own per-vertex data (varyings).
+Shading per vertex or face, the model runs twice, with the material's ``C_d`` and with none, and the fragment stage takes
 ``rest + (full − rest) × texel``: the texel multiplies the ``C_d`` part of the shaded colour per
 fragment (VTK's textured Gouraud), exact for a model affine in ``C_d``."""
 from __future__ import annotations
 
 import numpy as np
 
+from pipeline.lighting.base import ShaderTexture
 from pipeline.lighting.facing import flips_back_faces, fragment_normal_glsl
 from pipeline.lighting.frame import FRAME_LINES
 from pipeline.lights.base import vec3
 from pipeline.shaders.composed import CENTROID, DPDU, DPDV, TANGENT, UV, ComposedShader, VertexAttribute
 from pipeline.shaders.snippets import SRGB_DECODE_GLSL
 from pipeline.detail.inputs import SurfaceInputs
-from pipeline.detail.texture_glsl import stage_glsl, stage_tables, texture_glsl
 
 _QUALIFIER = {"perspective": "smooth", "screen": "noperspective"}
 
@@ -33,10 +33,10 @@ class StageCode:
         self.inputs = inputs
         # the surface stage's tables and GLSL (fragment, after sp_ShadingPoint's declaration); shading
         # per vertex, only the texture's lookup (vec3 sp_map_texel(vec2 uv)) in the fragment stage
-        tables = stage_tables(inputs, color_space)
+        tables = tuple(ShaderTexture(name, data) for name, data in inputs.tables(color_space).items())
         self.textures = unit.textures + tables
-        self.stage_code = "" if inputs.empty else stage_glsl(inputs, color_space)
-        self.texel_code = "" if inputs.texture is None else texture_glsl(inputs.texture, color_space)
+        self.stage_code = "" if inputs.empty else inputs.glsl(color_space)
+        self.texel_code = "" if inputs.texture is None else inputs.texture.lookup_glsl(color_space)
         self.model_samplers = "".join(f"uniform sampler2D {t.name};\n" for t in unit.textures)
         self.map_sampler = "".join(f"uniform sampler2D {t.name};\n" for t in tables)
         self.samplers = self.model_samplers + self.map_sampler
@@ -76,7 +76,12 @@ class StageCode:
     def attributes(self) -> tuple[VertexAttribute, ...]:
         flat = (CENTROID,) if self.interpolation == "flat" else ()
         frame = (DPDU, DPDV) if self.inputs.needs_frame else ()
-        return flat + ((TANGENT,) if self.tangent_attribute else ()) + ((UV,) if self.inputs.needs_uv else ()) + frame
+        own = tuple(VertexAttribute(f"{d.glsl_name}MC", d.array, d.components) for d in self.inputs.vertex_data)
+        return flat + ((TANGENT,) if self.tangent_attribute else ()) + ((UV,) if self.inputs.needs_uv else ()) + frame + own
+
+    def _uv(self) -> str:
+        """The texture coordinates the surface stage is handed (zero when no input reads them)."""
+        return "sp_uv.xy" if self.inputs.needs_uv else "vec2(0.0)"
 
     def _attribute_decs(self) -> str:
         return "".join(f"in vec{a.components} {a.glsl_name};\n" for a in self.attributes())
@@ -91,6 +96,10 @@ class StageCode:
         if self.inputs.needs_frame:  # tangent vectors move by the model-view matrix itself (normals by its inverse transpose)
             names += [(self.qualifier, "sp_dpdu"), (self.qualifier, "sp_dpdv")]
             lines += "".join(f"  sp_{a} = (MCVCMatrix * vec4({attr.glsl_name}, 0.0)).xyz;\n" for a, attr in (("dpdu", DPDU), ("dpdv", DPDV)))
+        for d in self.inputs.vertex_data:  # the inputs' own per-vertex data, as vec3 (unused components zero)
+            names.append((self.qualifier, d.glsl_name))
+            padded = ", ".join([f"{d.glsl_name}MC"] + ["0.0"] * (3 - d.components))
+            lines += f"  {d.glsl_name} = vec3({padded});\n"
         if self.color_tcoords:
             names.append(("noperspective", "sp_ctc"))
             lines += "  sp_ctc = vec3(colorTCoord, 0.0);\n"
@@ -100,7 +109,7 @@ class StageCode:
         """No normals, positions or lights: only the colour, and the surface stage's coordinates."""
         names, vertex_impl = self._coordinate_varyings()
         varyings = self._varyings(names, common["edges"]) if names else {"vertex": "", "fragment": ""}
-        stage = "  sp_surface_inputs(s, sp_uv.xy, vec3(0.0), vec3(0.0));\n" if self.stage_code else ""  # unlit: no frame
+        stage = f"  sp_surface_inputs(s, {self._uv()}, vec3(0.0), vec3(0.0));\n" if self.stage_code else ""  # unlit: no frame
         return ComposedShader(
             fragment_dec=varyings["fragment"] + self.samplers + shade + self.stage_code + out_dec,
             fragment_impl=header + "  sp_ShadingPoint s;\n" + self.color_line + stage + f"  vec3 sp_color = {self.entry}(s);\n" + out_impl,
@@ -170,7 +179,7 @@ class StageCode:
         impl = (
             header
             + self._surface(n, p, self._view("cameraParallel"), self._tangent_expression(False), unit=self.space != "screen")
-            + (f"  sp_surface_inputs(s, sp_uv.xy, {frame});\n" if self.stage_code else "")
+            + (f"  sp_surface_inputs(s, {self._uv()}, {frame});\n" if self.stage_code else "")
             + self.frame
             + f"  vec3 sp_color = {self.entry}(s);\n"
             + out_impl

@@ -1,0 +1,16 @@
+"""Row-wise vector arithmetic of the float64 twins, over ``(N, 3)`` arrays (the same as
+:mod:`pipeline.lighting.shading_point`'s, which sits above this package)."""
+from __future__ import annotations
+
+import numpy as np
+
+
+def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise dot product of ``(N, 3)`` arrays, shape ``(N, 1)``."""
+    return np.einsum("ij,ij->i", a, b)[:, None]
+
+
+def unit(a: np.ndarray) -> np.ndarray:
+    """Rows of ``a`` scaled to unit length; zero rows stay zero."""
+    length = np.linalg.norm(a, axis=1, keepdims=True)
+    return np.divide(a, length, out=np.zeros_like(a), where=length > 0)
