@@ -26,8 +26,8 @@ import numpy as np
 from pipeline.config import load_config
 from pipeline.errors import PipelineError, Problem, short
 from pipeline.lighting import MODELS, get_model
-from pipeline.lighting.frame import shading_frame
-from pipeline.lighting.shading_point import LightSample, ShadingPoint, unit
+from pipeline.lighting.evaluate import evaluate, surface_record
+from pipeline.lighting.shading_point import LightSample
 from pipeline.values.colormap import ColorMap, map_scalars
 from pipeline.values.fields import StrictModel
 from pipeline.values.fluorescence import reduced
@@ -60,9 +60,10 @@ def diffuse_rgb(params: StrictModel) -> np.ndarray:
 
 
 def tangent_vector(params: StrictModel) -> np.ndarray:
-    """The unit tangent the lobe uses: the material's vector, else :data:`PLANE_AXIS`."""
+    """The tangent the lobe uses: the material's vector (the surface record makes it unit), else
+    :data:`PLANE_AXIS`."""
     field = get_model(params.model).tangent(params)
-    return unit(np.asarray([field.vector], dtype=np.float64))[0] if field.kind == "vector" else PLANE_AXIS
+    return np.asarray(field.vector, dtype=np.float64) if field.kind == "vector" else PLANE_AXIS
 
 
 def assumptions(params: StrictModel) -> list[str]:
@@ -91,12 +92,10 @@ def reflectance(params: StrictModel, l: np.ndarray, v: np.ndarray) -> np.ndarray
     needs = model.needs(params)
     v = np.asarray(v, dtype=np.float64)
     rows = lambda a: np.broadcast_to(a, v.shape).copy()
-    s = ShadingPoint(rows(NORMAL), np.zeros_like(v), v, Cd=rows(diffuse_rgb(params)) if "color" in needs else None,
-                t=rows(tangent_vector(params)) if "tangent" in needs else None)
-    s = shading_frame(s) if "frame" in needs else s
-    result = model.reference_base(params, COLOR_SPACE, np.zeros(3), s)  # no ambient: only unlit's C_d remains
-    if model.lights != "none":
-        result = result + model.reference_light(params, COLOR_SPACE, s, LightSample(rows(l), np.ones_like(v)))
+    s = surface_record(model, params, rows(NORMAL), np.zeros_like(v), v, rows(diffuse_rgb(params)) if "color" in needs else None,
+                       rows(tangent_vector(params)) if "tangent" in needs else None)
+    # no ambient: only unlit's C_d remains of the base
+    result = evaluate(model, params, s, [LightSample(rows(l), np.ones_like(v))], COLOR_SPACE, np.zeros(3))
     fluorescence = getattr(params, "fluorescence", None)
     if fluorescence is not None:  # diffuse: the same for every viewer
         result = result + params.diffuse * max(float(l @ NORMAL), 0.0) * (reduced(fluorescence) @ np.ones(3))

@@ -1,6 +1,7 @@
 """Lighting models, one module each (parameters + GLSL + float64 reference), by ``model:`` name,
-with the records they read (:mod:`~pipeline.lighting.shading_point`) and the contract they keep
-(:mod:`~pipeline.lighting.base`).
+with the records they read (:mod:`~pipeline.lighting.shading_point`), the contract they keep
+(:mod:`~pipeline.lighting.base`) and the one float64 loop that evaluates them
+(:mod:`~pipeline.lighting.evaluate`).
 
 May import: pipeline.errors, pipeline.files, pipeline.values, pipeline.detail.
 """

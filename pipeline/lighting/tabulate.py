@@ -20,8 +20,8 @@ from pipeline.lighting.anisotropic import Anisotropic, AnisotropicParams
 from pipeline.lighting.blinn_phong import BlinnPhong, BlinnPhongParams
 from pipeline.lighting.lambert import Lambert, LambertParams
 from pipeline.lighting.phong import Phong, PhongParams
-from pipeline.lighting.frame import shading_frame
-from pipeline.lighting.shading_point import LightSample, ShadingPoint
+from pipeline.lighting.evaluate import evaluate, surface_record
+from pipeline.lighting.shading_point import LightSample
 from pipeline.values.colors import Color
 
 #: The models whose materials can be tabulated, by name.
@@ -51,9 +51,8 @@ def tabulated(params) -> np.ndarray:
 
     def brdf(n: np.ndarray, l: np.ndarray, v: np.ndarray) -> np.ndarray:
         t = np.broadcast_to([1.0, 0.0, 0.0], n.shape)  # isotropic: any tangent serves
-        s = ShadingPoint(n, np.zeros_like(n), v, Cd=np.broadcast_to(cd, n.shape), t=t)
-        s = shading_frame(s) if "frame" in model.needs(params) else s
-        radiance = model.reference_light(params, "linear", s, LightSample(l, np.ones_like(n)))
+        s = surface_record(model, params, n, np.zeros_like(n), v, np.broadcast_to(cd, n.shape), t)
+        radiance = evaluate(model, params, s, [LightSample(l, np.ones_like(n))], "linear", np.zeros(3))  # no ambient
         cosine = np.pi * l[:, 2:3]
         return np.divide(radiance, cosine, out=np.zeros_like(radiance), where=cosine > 0)
 

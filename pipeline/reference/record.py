@@ -10,8 +10,8 @@ from dataclasses import replace
 import numpy as np
 
 from pipeline.lighting import get_model
-from pipeline.lighting.frame import shading_frame
-from pipeline.lighting.shading_point import ShadingPoint, unit
+from pipeline.lighting.evaluate import surface_record
+from pipeline.lighting.shading_point import ShadingPoint
 from pipeline.scene.scene import SceneObject
 from pipeline.detail.kind import StagePoints
 from pipeline.values.colormap import map_scalars, scalars
@@ -40,12 +40,11 @@ def shading_point(obj: SceneObject, color_space: str, p: np.ndarray, n: np.ndarr
         cd = np.ones_like(p)
     elif "color" in needs:
         cd = np.broadcast_to(model.diffuse_color(params).values(color_space), p.shape).copy()
-    tw = np.linalg.norm(t, axis=1, keepdims=True) if t is not None and "tangent_weight" in needs else None
-    s = ShadingPoint(n, p, v, Cd=cd, t=unit(t) if t is not None and "tangent" in needs else None, tw=tw)
+    stage = None
     if at is not None and not obj.inputs.empty:
         vertex = {d.array: point_values_on_mesh(obj, d.array, p) for d in obj.inputs.vertex_data}
-        s = obj.inputs.apply(s, color_space, replace(at, vertex=vertex))
-    return shading_frame(s) if "frame" in needs else s
+        stage = lambda s: obj.inputs.apply(s, color_space, replace(at, vertex=vertex))  # noqa: E731
+    return surface_record(model, params, n, p, v, cd, t, stage)
 
 
 def scalars_on_mesh(obj: SceneObject, p: np.ndarray) -> np.ndarray:

@@ -1,5 +1,5 @@
 """Float64 shading of a surface record with an object's model: its base plus the light term of
-each light handed to it, exactly the composed shader's sum, in the scene's colour space or, in
+each light handed to it (:func:`pipeline.lighting.evaluate.evaluate`), exactly the composed shader's sum, in the scene's colour space or, in
 a spectral scene, band group by band group summed into linear sRGB; fluorescence is added at
 1 nm by :mod:`pipeline.reference.fluoresce`.
 """
@@ -10,6 +10,7 @@ from dataclasses import replace
 import numpy as np
 
 from pipeline.lighting import get_model
+from pipeline.lighting.evaluate import evaluate
 from pipeline.lighting.shading_point import ShadingPoint
 from pipeline.reference.fluoresce import fluorescence
 from pipeline.scene.camera import Camera
@@ -50,9 +51,6 @@ def _shade_in(scene: Scene, obj: SceneObject, s: ShadingPoint, cam: Camera, cs) 
     """:func:`shade` in one colour space or spectral band group ``cs``."""
     params = obj.config.material
     model = get_model(params.model)
-    ambient = scene.ambient_rgb(cs)
-    result = model.reference_base(params, cs, ambient, s)  # zero where the model has no base
     camera_to_world = np.linalg.inv(cam.view_matrix())
-    for light in handed_lights(model, obj.lights):
-        result = result + model.reference_light(params, cs, s, light.sample(s.p, cs, camera_to_world))
-    return np.broadcast_to(result, s.n.shape).copy()
+    samples = (light.sample(s.p, cs, camera_to_world) for light in handed_lights(model, obj.lights))
+    return evaluate(model, params, s, samples, cs, scene.ambient_rgb(cs))
