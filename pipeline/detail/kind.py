@@ -21,11 +21,6 @@ import numpy as np
 
 from pipeline.values.fields import StrictModel
 
-#: What a kind may read besides the record: texture coordinates, the surface's derivatives by
-#: them (the frame of normal and bump maps), per-vertex data of its own (:class:`VertexData`).
-NEEDS = frozenset({"uv", "frame"})
-
-
 class SurfaceInputError(ValueError):
     """A surface input the object cannot have; ``field`` is its path under ``material``."""
 
@@ -65,9 +60,10 @@ class SurfaceInput(ABC):
     field: ClassVar[str]
     Config: ClassVar[type[StrictModel]]
     description: ClassVar[str]
-    #: Which of :data:`NEEDS` it reads.
+    #: What it reads besides the record: ``uv`` (texture coordinates), ``frame`` (the surface's
+    #: derivatives by them, for normal and bump maps).
     needs: ClassVar[frozenset[str]] = frozenset({"uv"})
-    #: Per-vertex data it hands the shader.
+    #: Per-vertex data of its own, which the CPU computes and hands the shader.
     vertex_data: ClassVar[tuple[VertexData, ...]] = ()
     #: The record members it replaces (``n``), rather than scales; two kinds that replace the
     #: same member exclude each other.
