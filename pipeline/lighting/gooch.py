@@ -34,6 +34,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
+from pipeline.detail.schema import SurfaceDetail
 from pipeline.lighting.base import LightingModel, ModelShader
 from pipeline.lighting.blinn_phong import BLINN_LOBE_GLSL, blinn_lobe
 from pipeline.lighting.specular import (
@@ -44,7 +45,6 @@ from pipeline.lighting.specular import (
 )
 from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
 from pipeline.lighting.srgb_glsl import SRGB_DECODE_GLSL
-from pipeline.lighting.texture_params import SurfaceDetail
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE, WHITE, linear_to_srgb, shading_triple, srgb_to_linear
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField

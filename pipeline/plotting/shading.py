@@ -10,7 +10,8 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 
 from pipeline.config.material import MaterialSettings
 from pipeline.config.schema import Material
-from pipeline.detail.inputs import SurfaceInputError, TextureInput
+from pipeline.detail.kind import SurfaceInputError
+from pipeline.detail.texture import TextureInput
 from pipeline.lighting import get_model
 from pipeline.lights import Light
 from pipeline.lights.vtk_lights import brightest_first, renderer_lights
