@@ -54,7 +54,7 @@ def diffuse_rgb(params: StrictModel) -> np.ndarray:
 
 
 def tangent_vector(params: StrictModel) -> np.ndarray:
-    """The tangent the lobe uses: the material's vector (the surface record makes it unit), else
+    """The tangent the lobe uses: the material's vector (the shading point makes it unit), else
     :data:`PLANE_AXIS`."""
     field = get_model(params.model).tangent(params)
     return np.asarray(field.vector, dtype=np.float64) if field.kind == "vector" else PLANE_AXIS

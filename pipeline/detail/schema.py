@@ -34,6 +34,6 @@ class _DetailRules(StrictModel):
 
 SurfaceDetail = create_model(
     "SurfaceDetail", __base__=_DetailRules, __module__=__name__,
-    __doc__="The material fields that fill the surface record before any light (the surface stage).",
+    __doc__="The material fields that fill the shading point before any light (the surface stage).",
     **{kind.field: (kind.Config | None, Field(None, description=kind.description)) for kind in SURFACE_INPUTS},
 )

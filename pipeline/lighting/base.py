@@ -62,7 +62,7 @@ class TangentField:
     vector: tuple[float, float, float] | None = None
     param: str = "tangent"
     #: ``weight(point_data) -> (N,)``: a factor in [0, 1] the mesh's field is scaled by (its
-    #: length then says how well defined the direction is; the surface record's ``tw``).
+    #: length then says how well defined the direction is; the shading point's ``tw``).
     weight: Callable | None = None
 
 

@@ -24,7 +24,7 @@ vec3 sp_orthonormal_tangent(vec3 n, vec3 t) {{
   return normalize(cross(n, a));
 }}
 """
-#: The statements that build the frame of the surface record ``s`` (its ``n`` and ``t`` filled).
+#: The statements that build the frame of the shading point ``s`` (its ``n`` and ``t`` filled).
 FRAME_LINES = "  s.t = sp_orthonormal_tangent(s.n, s.t);\n  s.b = cross(s.n, s.t);\n"
 
 

@@ -1,6 +1,6 @@
 """The records every lighting model reads: the surface point and one light sample.
 
-One surface record (after three.js's ``GeometricContext`` and Mitsuba's
+One shading-point record (after three.js's ``GeometricContext`` and Mitsuba's
 ``SurfaceInteraction``) in two twins: the GLSL struct ``sp_ShadingPoint`` and the NumPy
 :class:`ShadingPoint` over ``(N, …)`` arrays. Both always hold ``n`` (unit normal), ``p``
 (position) and ``v`` (unit, towards the viewer); the optional members exist only when the
@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: Optional members of the surface record, by the name a model declares in ``needs``.
+#: Optional members of the shading point, by the name a model declares in ``needs``.
 OPTIONAL_MEMBERS = {"color": "vec3 Cd;", "tangent": "vec3 t;", "tangent_weight": "float tw;", "frame": "vec3 b;"}
 
 

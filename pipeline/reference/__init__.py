@@ -6,7 +6,7 @@ renders imports it; ``compare`` and the tests do).
 - :mod:`pipeline.reference.rays`: camera rays through pixel centres, and world points back to pixels.
 - :mod:`pipeline.reference.intersect`: exact ray intersections and normals of the six primitives.
 - :mod:`pipeline.reference.tangents`: the direction fields known exactly on a primitive.
-- :mod:`pipeline.reference.record`: the float64 surface record at given points (colormap
+- :mod:`pipeline.reference.record`: the float64 shading point at given points (colormap
   scalars interpolated on the mesh).
 - :mod:`pipeline.reference.shade`: each model's NumPy reference summed over its lights, per
   colour space or spectral band group.

@@ -6,7 +6,7 @@ converges to, so the two can be compared per pixel (CIEDE2000, :func:`pipeline.r
 Exact sources: every primitive (sphere, cube, plane, cylinder, cone, torus) under any object
 transform; every other object is shaded from float G-buffers of its own mesh (gbuffer.py).
 This module picks the method per object and puts the image together; the rays, intersections,
-direction fields, surface record and shading are in their own modules.
+direction fields, shading point and shading are in their own modules.
 """
 from __future__ import annotations
 

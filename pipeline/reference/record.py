@@ -1,4 +1,4 @@
-"""The float64 surface record (:class:`pipeline.lighting.shading_point.ShadingPoint`) of an object at given
+"""The float64 shading point (:class:`pipeline.lighting.shading_point.ShadingPoint`) of an object at given
 points, filled as the shader fills it: normals, viewer directions, the direction field its
 model reads and the diffuse colour ``C_d``, from the material or from a colormap whose scalars
 are interpolated on the object's mesh; then the object's surface stage (:attr:`SceneObject.inputs`).
@@ -20,7 +20,7 @@ from pipeline.values.colormap import map_scalars, scalars
 def shading_point(obj: SceneObject, color_space: str, p: np.ndarray, n: np.ndarray, v: np.ndarray,
                   t: np.ndarray | None = None, scalars: np.ndarray | None = None, at: StagePoints | None = None,
                   spectral: bool = False) -> ShadingPoint:
-    """The surface record of ``obj`` at world points ``p``: normals ``n``, viewer directions ``v``,
+    """The shading point of ``obj`` at world points ``p``: normals ``n``, viewer directions ``v``,
     the direction field ``t`` (when its model needs one) and ``C_d``, as the shader fills it, then
     the object's surface stage with what it reads ``at`` the points (texture coordinates, the
     lookup's per-pixel steps, the frame ``(∂p/∂u, ∂p/∂v)``; its per-vertex data is interpolated

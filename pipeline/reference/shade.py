@@ -1,4 +1,4 @@
-"""Float64 shading of a surface record with an object's model: its base plus the light term of
+"""Float64 shading of a shading point with an object's model: its base plus the light term of
 each light handed to it (:func:`pipeline.lighting.evaluate.evaluate`), exactly the composed shader's sum, in the scene's colour space or, in
 a spectral scene, band group by band group summed into linear sRGB; fluorescence is added at
 1 nm by :mod:`pipeline.reference.fluoresce`.

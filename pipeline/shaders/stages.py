@@ -1,4 +1,4 @@
-"""The stage code of one object: how its surface record is filled in the vertex or fragment
+"""The stage code of one object: how its shading point is filled in the vertex or fragment
 stage, the varyings and attributes that carry it there, and where the result is written
 (Gouraud 1971, Phong 1975).
 
@@ -24,7 +24,7 @@ _QUALIFIER = {"perspective": "smooth", "screen": "noperspective"}
 
 
 class StageCode:
-    """The stage code of one object: how its surface record is filled, per stage."""
+    """The stage code of one object: how its shading point is filled, per stage."""
 
     def __init__(self, model, material, unit, needs, interpolation, space, two_sided, object_matrix, viewer,
                  inputs: SurfaceInputs = SurfaceInputs(), color_space: str = "linear"):
@@ -45,7 +45,7 @@ class StageCode:
         self.tangent_weight = "tangent_weight" in needs
         self.frame = FRAME_LINES if "frame" in needs else ""  # the shading frame, after the surface stage
         self.flip = "  s.n = -s.n;\n" + ("  s.b = -s.b;\n" if self.frame else "")  # b = n × t turns with n
-        self.entry = "sp_shade"  # the function that shades the surface record
+        self.entry = "sp_shade"  # the function that shades the shading point
         self.decode = ""
         self.tangent_vector = None
         self.tangent_attribute = False
