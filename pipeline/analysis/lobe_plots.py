@@ -1,4 +1,4 @@
-"""``shadepipe lobe`` (SPEC §3b): a material's lobe as a polar plot, a 3D lobe and a CSV.
+"""A material's lobe as the polar plot, the 3D lobe and the CSV that ``shadepipe lobe`` writes.
 
 The polar plot (matplotlib, Agg, imported only here) shows ``R(θo)`` per channel in the plane
 of incidence as seen along +y (x to the right, the normal up), so the light comes in on the
@@ -12,20 +12,15 @@ from __future__ import annotations
 
 import io
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 
 from pipeline.analysis.lobe import (
-    assumptions,
     hemisphere,
-    lobe,
     material_params,
     plane_direction,
     reflectance,
 )
-from pipeline.errors import EXIT_INVALID, EXIT_OK, PipelineError, Problem
 
 #: Decades below the peak that ``--log`` shows; smaller values (and zeros) sit at the centre.
 LOG_DECADES = 4
@@ -131,64 +126,3 @@ def lobe3d_image(material, incident_deg: float, size: tuple[int, int] = LOBE3D_S
         return window_pixels(pl.ren_win)
     finally:
         pl.close()
-
-
-def _pick_object(loaded, name: str | None):
-    """The material of the object ``--object`` names (its name, or ``objects[i]``; the first when
-    None) and the object's label."""
-    objects = loaded.config.objects
-    labels = [obj.name or f"objects[{i}]" for i, obj in enumerate(objects)]
-    if name is None:
-        return objects[0].material, labels[0]
-    matches = [i for i, (obj, label) in enumerate(zip(objects, labels)) if name in (obj.name, label)]
-    if not matches:
-        message = f"no object named {name!r}; the file's objects: {', '.join(labels)}"
-        raise PipelineError([Problem(loaded.source, "--object", message)])
-    return objects[matches[0]].material, labels[matches[0]]
-
-
-def lobe_command(args) -> int:
-    """``shadepipe lobe``: check every output, compute and draw everything, then write it all."""
-    from pipeline.config import load_config
-    from pipeline.files.outputs import is_input, output_problem, write_bytes
-    from pipeline.files.png import png_bytes
-    from pipeline.scene.inputs import loaded_inputs
-
-    loaded = load_config(args.file)
-    material, label = _pick_object(loaded, args.object)
-    polar_path = Path(args.output)
-    lobe3d_path = polar_path.with_name(polar_path.stem + "_3d.png")
-    inputs = loaded_inputs(loaded)
-    problems = [(f"-o {args.output}", output_problem(polar_path, inputs, args.force))]
-    if not problems[0][1]:
-        problems.append((f"-o {args.output} (its 3D lobe {lobe3d_path})", output_problem(lobe3d_path, inputs, args.force)))
-    if args.csv:
-        plots = "the output is one of the plots; choose another name"
-        csv_problem = plots if is_input(args.csv, [polar_path, lobe3d_path]) else \
-            output_problem(args.csv, inputs, args.force, suffix=".csv")
-        problems.append((f"--csv {args.csv}", csv_problem))
-    for where, problem in problems:
-        if problem:
-            print(f"{where}: {problem}", file=sys.stderr)
-            return EXIT_INVALID
-    theta = theta_grid(args.step)
-    values = lobe(material, args.incident, theta)
-    title = f"{Path(args.file).name}: {label} ({material.model}), θi = {args.incident:g}°"
-    outputs = {polar_path: polar_png(theta, values, args.incident, title, args.log),
-               lobe3d_path: png_bytes(lobe3d_image(material, args.incident))}
-    if args.csv:
-        outputs[Path(args.csv)] = csv_text(theta, values).encode()
-    try:
-        for path, data in outputs.items():
-            write_bytes(path, data, inputs)
-    except OSError as exc:
-        print(f"{path}: cannot write: {exc}", file=sys.stderr)
-        return EXIT_INVALID
-    for note in assumptions(material):
-        print(f"note: {note}")
-    k = int(np.argmax(values.max(axis=1)))
-    peak = ", ".join(f"{c:.4g}" for c in values[k])
-    where = "for every θo" if np.all(values == values[0]) else f"at θo = {theta[k]:g}°"
-    print(f"{label} ({material.model}), θi = {args.incident:g}°: peak R = ({peak}) {where}")
-    print(f"wrote {', '.join(map(str, outputs))}")
-    return EXIT_OK
