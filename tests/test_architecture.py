@@ -140,6 +140,35 @@ def test_only_the_command_line_imports_the_facade():
     assert not users, users
 
 
+def test_only_the_command_line_imports_the_verbs():
+    """The verbs sit above every other package and below cli.py: nothing else reaches up to them."""
+    users = [f"{path.relative_to(ROOT)}:{line}" for name, path in MODULES.items() if _owner(name) not in ("pipeline.verbs", "pipeline.cli")
+             for module, _, line in _imports(path) if _owner(module) == "pipeline.verbs"]
+    assert not users, users
+
+
+def test_the_command_line_only_dispatches():
+    """cli.py builds the parser from the registry and runs a verb; every verb's body is in pipeline/verbs."""
+    imported = {_owner(module) for module, _, _ in _imports(MODULES["pipeline.cli"])}
+    assert imported <= {"pipeline", "pipeline.errors", "pipeline.verbs"}, imported
+
+
+def test_every_verb_module_is_registered():
+    """A module of pipeline/verbs with ``add_arguments``, ``plan`` and ``run`` is in VERBS (else no
+    command reaches it), and every registered verb has the whole protocol."""
+    from pipeline.verbs import VERBS
+
+    protocol = {"add_arguments", "plan", "run"}
+    for name, path in MODULES.items():
+        if name.startswith("pipeline.verbs."):
+            defined = {node.name for node in ast.parse(path.read_text()).body if isinstance(node, ast.FunctionDef)}
+            if protocol <= defined:
+                assert name in {verb.__name__ for verb in VERBS.values()}, f"{name} is a verb missing from VERBS"
+    for verb in VERBS.values():
+        missing = [a for a in sorted(protocol | {"HELP", "DESCRIPTION"}) if not hasattr(verb, a)]
+        assert not missing, f"{verb.__name__} lacks {missing}"
+
+
 def test_no_private_name_crosses_a_module_boundary():
     wrong = []
     for name, path in MODULES.items():

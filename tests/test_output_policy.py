@@ -229,3 +229,49 @@ def test_package_finds_files_without_importing_anything(tmp_path, package, file,
     result = run_cli("validate", path)
     assert result.returncode == 2 and result.stdout == ""  # no Zen of Python
     assert result.stderr == f"{path}:2 objects[0].source: {message.format(folder=folder)}\n"
+
+
+# -- every verb -----------------------------------------------------------------------------
+
+#: Per verb, a command line (``{scene}``: a one-sphere s.yaml, ``{tmp}``: its folder) whose output
+#: ``{tmp}/NAME`` exists holding something else, and the one line that refuses it before any
+#: work; None for a verb that writes no file. A new verb adds its line here.
+EVERY_VERB = {
+    "render": (["render", "{scene}", "-o", "{tmp}/notes.png"], "notes.png",
+               "-o {tmp}/notes.png: the output exists and is not a PNG; not replaced (use --force to replace it)"),
+    "validate": None,
+    "schema": None,
+    "compare": (["compare", "{scene}", "-o", "{tmp}"], "report.json",
+                "-o {tmp}: report.json: the output exists and is not a JSON report; not replaced (remove it or choose another name)"),
+    "tune": (["tune", "{scene}", "--max-error", "1", "-o", "{tmp}/notes.yaml"], "notes.yaml",
+             "-o {tmp}/notes.yaml: the output exists and is not a pipeline file shadepipe tune wrote; not replaced "
+             "(remove it or choose another name)"),
+    "batch": (["batch", "{scene}", "-o", "{tmp}"], "s.png",
+              "-o {tmp}: s.png: the output exists and is not a PNG; not replaced (remove it or choose another name)"),
+    "sweep": (["sweep", "{scene}", "--set", "objects[0].source.radius=1,2", "-o", "{tmp}"], "sheet.png",
+              "-o {tmp}: sheet.png: the output exists and is not a PNG; not replaced (remove it or choose another name)"),
+    "lobe": (["lobe", "{scene}", "-o", "{tmp}/notes.png"], "notes.png",
+             "-o {tmp}/notes.png: the output exists and is not a PNG; not replaced (use --force to replace it)"),
+}
+
+
+def test_every_verb_has_a_case():
+    from pipeline.verbs import VERBS
+
+    assert list(EVERY_VERB) == list(VERBS)
+
+
+@pytest.mark.parametrize("verb", EVERY_VERB)
+def test_every_verb_checks_what_it_writes_before_any_work(verb, tmp_path, capsys):
+    (tmp_path / "s.yaml").write_text(SCENE)
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    case = EVERY_VERB[verb]
+    if case is None:  # writes nothing at all
+        assert main([verb] + ([str(tmp_path / "s.yaml")] if verb != "schema" else [])) == 0
+    else:
+        argv, name, line = case
+        (tmp_path / name).write_text("my notes")
+        before[name] = b"my notes"
+        refused(capsys, [a.format(scene=tmp_path / "s.yaml", tmp=tmp_path) for a in argv], line.format(tmp=tmp_path))
+    capsys.readouterr()
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
