@@ -12,6 +12,7 @@ import yaml
 
 from pipeline.config import LoadedConfig, load_config
 from pipeline.errors import EXIT_INVALID, EXIT_OK, short
+from pipeline.files.outputs import make_folder
 from pipeline.scene.inputs import loaded_inputs
 from pipeline.verbs.planned import Check, Folder, Output, Plan, refusal
 
@@ -71,7 +72,6 @@ def plan(args: argparse.Namespace) -> TunePlan:
 
 def run(args: argparse.Namespace, plan: TunePlan) -> int:
     from pipeline.analysis import tune, tune_report
-    from pipeline.files.outputs import make_folder
 
     result = tune.search(plan.loaded, args.max_error, args.metric)  # an impossible budget raises: nothing written
     meshes = {}  # object index -> (the decimated mesh written beside the tuned file, the search's copy)
