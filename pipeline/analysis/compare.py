@@ -74,6 +74,11 @@ def variant_name(interpolation: str | None, resolution: int | None) -> str:
     return " ".join(p for p in parts if p)
 
 
+def error_map_name(interpolation: str | None, resolution: int | None) -> str:
+    """The file name of a variant's error map: ``error_phong_res_16.png``."""
+    return f"error_{variant_name(interpolation, resolution).replace(' ', '_')}.png"
+
+
 @dataclass
 class Timing:
     frame_ms: float

@@ -11,3 +11,11 @@ def size(text: str) -> tuple[int, int]:
     if not m or not (0 < int(m[1]) <= 16384 and 0 < int(m[2]) <= 16384):
         raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT in pixels (1..16384), e.g. 640x480; got {text!r}")
     return int(m[1]), int(m[2])
+
+
+def number(text: str) -> float:
+    """``text`` as a float; NaN when it is none, so that every range check refuses it."""
+    try:
+        return float(text)
+    except ValueError:
+        return float("nan")

@@ -62,7 +62,7 @@ def plan(args: argparse.Namespace) -> ComparePlan:
     asked = compare.variants_asked(loaded, args.interpolations, args.resolutions)  # an argument error before any work
     folder = Path(args.output)
     spectra = compare_spectral.has_spectra(loaded)
-    names = [f"error_{compare.variant_name(*v).replace(' ', '_')}.png" for v in asked] + ["report.json"]
+    names = [compare.error_map_name(*v) for v in asked] + ["report.json"]
     names += ["trade.png"] * (len(asked) > 1) + ["spectral.json", "error_rgb_vs_spectral.png"] * spectra
     textures = bool(compare_textures.textured(loaded))
     names += ["textures.json"] * textures
@@ -80,8 +80,8 @@ def run(args: argparse.Namespace, plan: ComparePlan) -> int:
     top = compare.error_scale(result.error_maps)
     try:
         for variant, de_map in zip(result.variants, result.error_maps):
-            name = variant.name.replace(" ", "_")
-            compare.error_map_png(folder / f"error_{name}.png", de_map, f"{Path(args.file).name}: {variant.name}", top, inputs)
+            compare.error_map_png(folder / compare.error_map_name(variant.interpolation, variant.resolution), de_map,
+                                  f"{Path(args.file).name}: {variant.name}", top, inputs)
         print(compare.table(result))
         plan.write(folder / "report.json", compare.report_json(result).encode())
         written = ["report.json", "error_*.png"]

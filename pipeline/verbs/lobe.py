@@ -13,6 +13,7 @@ from pipeline.config import LoadedConfig, load_config
 from pipeline.errors import EXIT_INVALID, EXIT_OK, PipelineError, Problem
 from pipeline.files.outputs import is_input
 from pipeline.scene.inputs import loaded_inputs
+from pipeline.verbs.arguments import number
 from pipeline.verbs.planned import Check, Output, Plan
 
 HELP = "plot an object's reflectance lobe: polar plot, 3D lobe, CSV"
@@ -23,20 +24,14 @@ DESCRIPTION = ("The float64 R of an object's material for one light of E = 1 in 
 
 
 def _incident(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        value = float("nan")
+    value = number(text)
     if not 0 <= value < 90:
         raise argparse.ArgumentTypeError(f"expected degrees from the normal in [0, 90), got {text!r}")
     return value
 
 
 def _step(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        value = float("nan")
+    value = number(text)
     if not (0.01 <= value <= 90 and abs(90 / value - round(90 / value)) < 1e-9):
         raise argparse.ArgumentTypeError(f"expected degrees that divide 90 (e.g. 0.5, 1, 5), at least 0.01; got {text!r}")
     return value

@@ -10,7 +10,7 @@ from pipeline.batch.dask_pool import DaskAddressError, check_address
 from pipeline.batch.jobs import Interrupted, Job, render_jobs
 from pipeline.batch.render_worker import Outcome
 from pipeline.errors import EXIT_INTERRUPTED, EXIT_INVALID, short
-from pipeline.verbs.arguments import size
+from pipeline.verbs.arguments import number, size
 from pipeline.verbs.planned import Folder, Output, Plan, Refused
 
 #: ``batch`` and ``sweep``'s default time limit of one scene, seconds: the largest scenes a file may
@@ -19,10 +19,7 @@ SCENE_TIMEOUT_S = 300.0
 
 
 def _seconds(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        value = float("nan")
+    value = number(text)
     if not 0 < value <= 86400:
         raise argparse.ArgumentTypeError(f"expected seconds in (0, 86400], got {short(text)}")
     return value

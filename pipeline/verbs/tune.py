@@ -14,6 +14,7 @@ from pipeline.config import LoadedConfig, load_config
 from pipeline.errors import EXIT_INVALID, EXIT_OK, short
 from pipeline.files.outputs import make_folder
 from pipeline.scene.inputs import loaded_inputs
+from pipeline.verbs.arguments import number
 from pipeline.verbs.planned import Check, Folder, Output, Plan, refusal
 
 HELP = "the cheapest per-object settings whose render stays within an error budget, measured"
@@ -25,10 +26,7 @@ DESCRIPTION = ("Per object, try interpolations and a ladder of primitive resolut
 
 
 def _budget(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        value = float("nan")
+    value = number(text)
     if not 0 < value < float("inf"):
         raise argparse.ArgumentTypeError(f"expected a ΔE00 budget > 0, e.g. 1; got {short(text)}")
     return value
