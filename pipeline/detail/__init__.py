@@ -19,7 +19,6 @@ twin) and one line in :mod:`~pipeline.detail.registry`.
 - :mod:`~pipeline.detail.texture_glsl`: the GLSL of the lookups and the tables they read.
 - :mod:`~pipeline.detail.images`: image files read and checked once.
 - :mod:`~pipeline.detail.steps`: per-pixel steps of texture coordinates (mipmap).
-- :mod:`~pipeline.detail.rows`: row-wise vector arithmetic of the twins.
 
 May import: pipeline.errors, pipeline.files, pipeline.values.
 """

@@ -13,7 +13,7 @@ from pipeline.detail.filtering import bilinear_gradient
 from pipeline.detail.images import checked_image, image_texels
 from pipeline.detail.kind import StagePoints, SurfaceInput
 from pipeline.detail.normal_map import check_normals
-from pipeline.detail.rows import dot, unit
+from pipeline.values.rows import dot, unit
 from pipeline.detail.texels import Texels, height_noise
 from pipeline.detail.texture_glsl import data_lookup_glsl, data_table
 from pipeline.values.fields import FileName, StrictModel

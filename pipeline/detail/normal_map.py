@@ -15,7 +15,7 @@ from pydantic import Field, field_validator
 from pipeline.detail.filtering import bilinear
 from pipeline.detail.images import checked_image, image_texels
 from pipeline.detail.kind import StagePoints, SurfaceInput, SurfaceInputError
-from pipeline.detail.rows import dot, unit
+from pipeline.values.rows import dot, unit
 from pipeline.detail.texels import Texels
 from pipeline.detail.texture_glsl import data_lookup_glsl, data_table
 from pipeline.values.fields import FileName, StrictModel

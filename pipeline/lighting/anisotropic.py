@@ -25,8 +25,9 @@ from pydantic import Field, field_validator
 from pipeline.lighting.base import LightingModel, ModelShader, TangentField
 from pipeline.lighting.lambert import AMBIENT_GLSL, has_ambient, reference_ambient
 from pipeline.lighting.specular import HighlightParams
-from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
 from pipeline.values.fields import DirectionOrName
+from pipeline.values.rows import dot
 
 #: Smallest denominator of ``w``: keeps ``1/sqrt((n·l)(n·v))`` finite in float32 at grazing angles
 #: (the lobe is then far above 1 and the final clamp decides the pixel either way).

@@ -12,7 +12,7 @@ from typing import Literal
 import numpy as np
 
 from pipeline.lighting.specular import SpecularModel, SpecularParams
-from pipeline.lighting.shading_point import dot
+from pipeline.values.rows import dot
 
 # l + v vanishes only for a light exactly opposite the viewer; there n·h is taken as 0.
 # n·(l + v) = n·l + n·v: n·l is the diffuse term's and n·v the same for every light, so the

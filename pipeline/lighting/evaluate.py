@@ -11,7 +11,8 @@ import numpy as np
 
 from pipeline.lighting.base import LightingModel
 from pipeline.lighting.frame import shading_frame
-from pipeline.lighting.shading_point import LightSample, ShadingPoint, unit
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
+from pipeline.values.rows import unit
 
 
 def surface_record(model: LightingModel, params, n: np.ndarray, p: np.ndarray, v: np.ndarray, cd: np.ndarray | None = None,

@@ -10,7 +10,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from pipeline.lighting.shading_point import ShadingPoint, dot, unit
+from pipeline.lighting.shading_point import ShadingPoint
+from pipeline.values.rows import dot, unit
 
 #: A tangent whose part perpendicular to ``n`` is shorter than this is taken as parallel to ``n``.
 PARALLEL_TANGENT = 1e-4

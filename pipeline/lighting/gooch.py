@@ -43,11 +43,12 @@ from pipeline.lighting.specular import (
     specular_color_glsl,
     specular_uniforms,
 )
-from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
 from pipeline.lighting.srgb_glsl import SRGB_DECODE_GLSL
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE, WHITE, linear_to_srgb, shading_triple, srgb_to_linear
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField
+from pipeline.values.rows import dot
 
 
 class ToneParams(SurfaceDetail):

@@ -41,10 +41,11 @@ from pipeline.lighting.gooch import (
     tone_uniforms,
     tones_in_display,
 )
-from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot, unit
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE
 from pipeline.values.fields import DirectionOrName
+from pipeline.values.rows import dot, unit
 
 STRIPES = 20
 #: ``‖n − a(n·a)‖`` below FADE[0] shows the mean stripe, above FADE[1] the band (smoothstep between).

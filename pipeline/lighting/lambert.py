@@ -22,12 +22,13 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.lighting.base import LightingModel, ModelShader
-from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
 from pipeline.detail.schema import SurfaceDetail
 from pipeline.values.colormap import DiffuseColor
 from pipeline.values.colors import SURFACE
 from pipeline.values.fields import MAX_MAGNITUDE
 from pipeline.values.fluorescence import Fluorescent
+from pipeline.values.rows import dot
 
 #: GLSL of the ambient term; ``sp_ambient`` is the scene's ambient colour × intensity.
 AMBIENT_GLSL = "vec3 sp_base(sp_ShadingPoint s) { return sp_ka * s.Cd * sp_ambient; }\n"

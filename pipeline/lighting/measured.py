@@ -31,10 +31,11 @@ from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from pipeline.lighting import merl
 from pipeline.lighting.base import LightingModel, ModelShader, ShaderTexture
-from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
 from pipeline.lighting.tabulate import TabulatedMaterial, tabulated
 from pipeline.values.colors import shading_triple
 from pipeline.values.fields import FileName, StrictModel
+from pipeline.values.rows import dot
 
 TABLE = "sp_brdf"
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 from typing import Literal
 
 from pipeline.lighting.specular import SpecularModel, SpecularParams
-from pipeline.lighting.shading_point import dot
+from pipeline.values.rows import dot
 
 
 class PhongParams(SpecularParams):

@@ -21,9 +21,10 @@ from pipeline.lighting.lambert import (
     reference_ambient,
     reference_diffuse,
 )
-from pipeline.lighting.shading_point import LightSample, ShadingPoint, dot
+from pipeline.lighting.shading_point import LightSample, ShadingPoint
 from pipeline.values.colors import WHITE
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField
+from pipeline.values.rows import dot
 
 Lobe = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 

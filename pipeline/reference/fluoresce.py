@@ -15,10 +15,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.lighting.shading_point import ShadingPoint, dot
+from pipeline.lighting.shading_point import ShadingPoint
 from pipeline.values import spectra
 from pipeline.values.colors import WHITE
 from pipeline.lighting.fluorescence import reduced
+from pipeline.values.rows import dot
 from pipeline.values.spectra import grid_rows
 
 

@@ -8,8 +8,8 @@ import numpy as np
 
 from pipeline.config import sources as schema
 from pipeline.lighting import get_model
-from pipeline.lighting.shading_point import unit
 from pipeline.scene.scene import SceneObject
+from pipeline.values.rows import unit
 
 
 def exact_tangents(obj: SceneObject, p: np.ndarray, n: np.ndarray) -> np.ndarray | None:

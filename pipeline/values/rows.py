@@ -1,5 +1,4 @@
-"""Row-wise vector arithmetic of the float64 twins, over ``(N, 3)`` arrays (the same as
-:mod:`pipeline.lighting.shading_point`'s, which sits above this package)."""
+"""Row-wise vector arithmetic over ``(N, 3)`` arrays, as every float64 twin of a GLSL unit does it."""
 from __future__ import annotations
 
 import numpy as np
