@@ -12,14 +12,15 @@ members ``Cd`` and ``n`` it replaces).
 """
 from __future__ import annotations
 
-from abc import ABC, abstractmethod
 import dataclasses
+from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import numpy as np
 
 from pipeline.values.fields import StrictModel
+
 
 class SurfaceInputError(ValueError):
     """A surface input the object cannot have; ``field`` is its path under ``material``."""
