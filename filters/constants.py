@@ -25,3 +25,7 @@ FLIPPED_NORMALS = -1.0 + 1e-6
 #: Point arrays that hold tangent directions: mapped by an object transform's matrix itself
 #: (normals take its inverse transpose) and renormalised.
 TANGENT_ARRAYS = ("Tangent", "curvature_max", "curvature_min")
+#: Of those, the ones that are unit by definition, renormalised where a face averages its corners
+#: (``explode_faces``). ``Tangent`` is not: its length can carry a weight (gooch_metal's curvature
+#: fade), so a face takes the field's mean at its centroid, as Phong interpolation would there.
+UNIT_DIRECTION_ARRAYS = ("curvature_max", "curvature_min")

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
-from filters.constants import TANGENT_ARRAYS
+from filters.constants import UNIT_DIRECTION_ARRAYS
 
 
 def _unit_rows(a: np.ndarray) -> np.ndarray:
@@ -25,8 +25,8 @@ def explode_faces(mesh: pv.PolyData) -> pv.PolyData:
 
     Every point gets ``point_data["Normals"]`` (its face's unit normal, float32) and
     ``point_data["Centroid"]`` (its face's centroid); every other point array of ``mesh``
-    carries its value at the face's centroid (the mean of the three corners; tangent arrays
-    renormalised), so a vertex shader sees the face's own values at each of its corners and
+    carries its value at the face's centroid (the mean of the three corners; unit direction arrays,
+    :data:`~filters.constants.UNIT_DIRECTION_ARRAYS`, renormalised), so a vertex shader sees the face's own values at each of its corners and
     evaluates the face once; the active texture coordinates stay per corner (a texture varies
     across the face) and active. Cell arrays are kept per triangle, and numeric ones are also
     given at each face's corners as point arrays of the same name (unless a point array has
@@ -54,7 +54,7 @@ def explode_faces(mesh: pv.PolyData) -> pv.PolyData:
         if values.dtype.kind not in "fiu":  # strings and other non-numeric arrays have no mean
             continue
         at_centroid = values[triangles].mean(axis=1)
-        if name in TANGENT_ARRAYS:
+        if name in UNIT_DIRECTION_ARRAYS:
             at_centroid = _unit_rows(at_centroid)
         out.point_data[name] = np.repeat(at_centroid, 3, axis=0).astype(values.dtype if values.dtype.kind == "f" else np.float64)
     for name in tri.cell_data.keys():

@@ -37,6 +37,9 @@ CASES = {
     "gooch_metal_axis": (CYLINDER, {"model": "gooch_metal", "color": "lightsteelblue", "axis": [0, 1, 0], "seed": 4}, [KEY], {}),
     "gooch_metal_curvature": (CYLINDER, {"model": "gooch_metal", "color": "gold", "axis": "curvature", "cool_warm": True},
                               [KEY], {}),
+    # an ellipsoid's q = (k1 − k2)/(|k1| + |k2|) runs between 0 and 1: the curvature fade is partial
+    "gooch_metal_ellipsoid": (SPHERE, {"model": "gooch_metal", "color": "gold", "axis": "curvature"}, [KEY],
+                              {"transform": {"scale": [1.5, 1.0, 0.6], "rotate": [20, 30, 0]}}),
     "gooch_metal_sphere": (SPHERE, {"model": "gooch_metal", "color": "silver", "axis": [1, 1, 0]}, [KEY], {}),
     "gooch_metal_pole": (SPHERE, {"model": "gooch_metal", "color": "silver", "axis": [0, 0.6, 0.8], "seed": 2}, [KEY], {}),
     "gooch_linear_tones": (SPHERE, {"model": "gooch", "color": "darkviolet", "specular": 0.4, "tone_space": "linear"},
@@ -89,7 +92,8 @@ def test_gpu_matches_the_float64_reference(case, tables):
 
 
 @pytest.mark.parametrize("interpolation", ["gouraud", "flat"])
-@pytest.mark.parametrize("case", ["gooch_highlight", "gooch_metal_curvature", "ward_sphere", "ward_plane_u", "measured_angles"])
+@pytest.mark.parametrize("case", ["gooch_highlight", "gooch_metal_curvature", "gooch_metal_ellipsoid", "ward_sphere",
+                                  "ward_plane_u", "measured_angles"])
 def test_vertex_and_face_shading_match_the_mesh_reference(case, interpolation, tables):
     spec = scene_dict(case, tables, interpolation, size=(120, 96))
     spec["objects"][0]["source"] = dict(spec["objects"][0]["source"], resolution=24)
@@ -140,3 +144,37 @@ def test_apply_material_on_a_pyvista_actor_gives_the_scenes_pixels(case, tables)
     got = pl.screenshot(return_img=True)
     pl.close()
     assert np.abs(got.astype(int) - expected.astype(int)).max() <= 1
+
+
+def _rotation(rx: float, ry: float) -> np.ndarray:
+    """The object transform's rotation ``rotate: [rx, ry, 0]`` (degrees; x first, then y)."""
+    a, b = np.radians([rx, ry])
+    x = np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
+    y = np.array([[np.cos(b), 0, np.sin(b)], [0, 1, 0], [-np.sin(b), 0, np.cos(b)]])
+    return y @ x
+
+
+@pytest.mark.parametrize("rotate", [(0, 0), (25, -15)])
+def test_a_tangent_along_the_normal_falls_back_to_the_world_axis_least_aligned_with_it(rotate):
+    """Ward's frame when ``t ∥ n``: ``t = n × a``, ``a`` the world axis least aligned with ``n``
+    (x before y on a tie), whatever the camera. Computed by hand here and given as the tangent,
+    it must draw the same picture, from a camera well off every axis; the frame turned by 90°
+    must not (the lobe is 10× longer one way)."""
+    r = _rotation(*rotate)
+    n = r @ [0, 0, 1]
+    a = np.eye(3)[np.argmin(np.abs(n))]  # the first on a tie
+    t = np.cross(n, a) / np.linalg.norm(np.cross(n, a))
+    camera = 3.2 * (n + 0.8 * t + 0.6 * np.cross(n, t))
+
+    def render(tangent):
+        obj = {"source": PLANE, "transform": {"rotate": [*rotate, 0]}, "edges": NO_EDGES,
+               "material": {"model": "anisotropic", "color": "slategray", "specular": 0.8, "roughness": [0.05, 0.5],
+                            "tangent": [float(c) for c in tangent]}}
+        spec = {"render": {"size": [120, 96], "background": "black"},
+                "camera": {"position": camera.tolist(), "focal_point": [0, 0, 0], "view_up": n.tolist()},
+                "lights": [{"type": "directional", "direction": (camera - 2 * n * (camera @ n)).tolist()}], "objects": [obj]}
+        return pipeline.load(spec).render().astype(int)
+
+    fallback = render([0, 0, 1])  # the object frame's z: the plane's normal
+    assert np.abs(fallback - render(r.T @ t)).max() <= 1
+    assert np.abs(fallback - render(r.T @ np.cross(n, t))).max() > 40

@@ -109,6 +109,19 @@ def test_explode_faces_carries_arrays_at_each_faces_centroid():
     assert np.array_equal(out.cell_data["part"], np.arange(mesh.n_cells))
 
 
+def test_explode_faces_keeps_a_direction_fields_length_and_renormalises_curvature_directions():
+    """The Tangent's length is a weight (gooch_metal's curvature fade): a face takes the field's
+    mean, length and all; curvature directions are unit by definition."""
+    mesh = pv.Plane(i_resolution=1, j_resolution=1).triangulate()
+    weights = np.array([0.2, 0.4, 0.6, 0.8])
+    mesh.point_data["Tangent"] = (np.tile([0.0, 1.0, 0.0], (4, 1)) * weights[:, None]).astype(np.float32)
+    mesh.point_data["curvature_min"] = np.tile(np.float32([0.0, 0.5, 0.0]), (4, 1))
+    out = filters.explode_faces(mesh)
+    expected = weights[mesh.regular_faces].mean(axis=1)  # by hand: the corners' mean weight
+    np.testing.assert_allclose(np.linalg.norm(out.point_data["Tangent"][::3], axis=1), expected, rtol=1e-6)
+    np.testing.assert_allclose(np.linalg.norm(out.point_data["curvature_min"], axis=1), 1.0, rtol=1e-6)
+
+
 def test_texture_tangents_follow_u_and_v():
     plane = filters.transform(pv.Plane(i_resolution=3, j_resolution=2).triangulate(), np.diag([2.0, 1.0, 1.0, 1.0]))
     np.testing.assert_allclose(filters.texture_tangents(plane, "u").point_data["Tangent"], np.tile([1, 0, 0], (plane.n_points, 1)), atol=1e-6)

@@ -10,7 +10,7 @@ composer builds, :mod:`pipeline.lighting.frame`), ``h = l + v``:
 
 ``w = 0`` where ``n·l <= 0`` or ``n·v <= 0``. This is Ward's lobe times π, as lambert's
 ``k_d·C_d`` is albedo, not albedo/π. Where ``t`` is parallel to ``n`` (or zero) the tangent is
-``n × a``, ``a`` the coordinate axis least aligned with ``n``.
+``n × a``, ``a`` the axis of the object's frame least aligned with ``n`` (the first of x, y, z on a tie), whatever the camera.
 
 Parameters: those of phong without shininess (color, ambient, diffuse, specular,
 specular_color, metal), plus ``roughness: [α_x, α_y]`` (0.1, 0.3) and ``tangent`` ([0, 1, 0]).

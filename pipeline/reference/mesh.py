@@ -21,6 +21,7 @@ from filters import face_normals
 from pipeline.lighting import get_model
 from pipeline.lighting.facing import flipped, flips_back_faces
 from pipeline.lighting.shading_point import ShadingPoint
+from pipeline.reference.gbuffer import smooth_mesh
 from pipeline.reference.rays import camera_rays
 from pipeline.reference.record import shading_point
 from pipeline.reference.shade import shade
@@ -127,14 +128,32 @@ def render_interpolated(scene: Scene, size: tuple[int, int] | None = None) -> tu
     return pixels, raster
 
 
+def _face_values(scene: Scene, obj: SceneObject) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """A flat object's direction field and colour-by-data scalars per face, taken from its mesh
+    made again unexploded (not from the exploded copy the GPU draws): each face's value is the
+    mean of its corners' (the field at its centroid; the direction field's length kept, as it
+    carries gooch_metal's curvature fade), a cell array's value its own."""
+    smooth = smooth_mesh(scene, obj)
+    tri = smooth if smooth.is_all_triangles else smooth.triangulate()  # explode_faces's faces, in its order
+    corners = tri.regular_faces
+    data = tri.point_data
+    tangent = np.asarray(data["Tangent"], np.float64)[corners].mean(axis=1) if "Tangent" in data else None
+    cmap = obj.color_map
+    if cmap is None:
+        return tangent, None
+    raw = np.asarray(data[cmap.array], np.float64)[corners].mean(axis=1) if cmap.array in data else tri.cell_data[cmap.array]
+    return tangent, scalars(raw, cmap.component)
+
+
 def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster, cam: Camera) -> np.ndarray:
     """Per-pixel unclamped shaded values from per-vertex or per-face evaluations."""
     two_sided = obj.config.two_sided
     tangent = np.asarray(obj.mesh.point_data["Tangent"], dtype=np.float64) if "Tangent" in obj.mesh.point_data else None
-    if obj.config.interpolation == "flat":
+    flat = obj.config.interpolation == "flat"
+    if flat:
         p = points[triangles].mean(axis=1)
         n = face_normals(points, triangles)
-        tangent = None if tangent is None else tangent[triangles[:, 0]]  # exploded: one value per face
+        tangent, face_scalars = _face_values(scene, obj)
     else:
         p = points
         n = np.asarray(obj.mesh.point_data["Normals"], dtype=np.float64)
@@ -145,9 +164,8 @@ def _shaded_pixels(scene: Scene, obj: SceneObject, points, triangles, r: Raster,
     if tangent is None:
         tangent = exact_tangents(obj, p, n)  # a constant vector field, or None when the model reads none
     values = None
-    if obj.color_map is not None:  # Gouraud maps at the vertices, flat per face (exploded: corner 0)
-        values = scalars(np.asarray(obj.mesh.point_data[obj.color_map.array]), obj.color_map.component)
-        values = values[triangles[:, 0]] if obj.config.interpolation == "flat" else values
+    if obj.color_map is not None:  # Gouraud maps at the vertices, flat per face
+        values = face_scalars if flat else scalars(np.asarray(obj.mesh.point_data[obj.color_map.array]), obj.color_map.component)
     s = shading_point(obj, scene.color_space, p, n, v, tangent, values)
     texture = obj.inputs.texture
     hit = r.face >= 0

@@ -207,7 +207,8 @@ def compose(
     if spectral is not None:
         shade += shade_bands(spectral, "color" in needs, mapped, textured)
         parts.entry = "sp_shade_bands"
-    common = dict(uniforms=uniforms, lights=lights, textures=parts.textures, tangent_vector=parts.tangent_vector, edges=edges,
+    common = dict(uniforms=uniforms, lights=lights, textures=parts.textures, tangent_vector=parts.tangent_vector,
+                  frame_axes="frame" in needs, edges=edges,
                   mapped_colors=color_stage, fragment_extensions=extensions, vtk_texture_off=texture is not None)
 
     if model.lights == "none":  # unlit: no normals, positions or lights

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pipeline.lighting.base import ShaderTexture
+from pipeline.lighting.frame import FRAME_AXES
 from pipeline.lights import Light
 from pipeline.lights.base import to_frame, vec3
 
@@ -47,6 +48,7 @@ class ComposedShader:
     attributes: tuple[VertexAttribute, ...] = ()  # mesh arrays the vertex shader reads
     textures: tuple[ShaderTexture, ...] = ()  # float tables, bound by the installer
     tangent_vector: tuple[float, float, float] | None = None  # a constant direction field, world frame
+    frame_axes: bool = False  # the shading frame's fallback reads the object's axes in view space
     mapped_colors: str | None = None  # "vertex" or "fragment": where s.Cd reads VTK's mapped colours
     fragment_extensions: tuple[str, ...] = ()  # GLSL extensions the fragment shader requires
     edges: bool = False  # mixes in the actor's own edges (show_edges), whose uniforms VTK declares only then
@@ -59,9 +61,11 @@ class ComposedShader:
         values: dict = {"sp_parallel": int(parallel)} if self.shading_stage == "vertex" else {}
         for i, light in enumerate(self.lights):
             values |= light.view_uniforms(i, view)
+        to_view = view if model is None else view @ model
         if self.tangent_vector is not None:
-            to_view = view if model is None else view @ model
             values["sp_tangent"] = vec3(to_frame(to_view, direction=self.tangent_vector))
+        if self.frame_axes:
+            values |= {name: vec3(to_frame(to_view, direction=axis)) for name, axis in zip(FRAME_AXES, np.eye(3))}
         return values
 
     @property
