@@ -24,6 +24,18 @@ def difference_angle_table() -> np.ndarray:
             + np.array([0.15, 0.0, 0.1]) * np.sin(phi_d) ** 2) / np.pi
 
 
+def asymmetric_table() -> np.ndarray:
+    """:func:`difference_angle_table` with a ``cos φ_d`` term in place of ``sin² φ_d``: no
+    symmetry φ_d → π − φ_d, which no real table breaks but a wrong fold of negative φ_d (−φ_d
+    instead of φ_d + π) would hide behind."""
+    ih, idd, ip = np.meshgrid(np.arange(90), np.arange(90), np.arange(180), indexing="ij")
+    cos_h = np.cos(((ih + 0.5) / 90) ** 2 * np.pi / 2)[..., None]
+    cos_d = np.cos((idd + 0.5) / 90 * np.pi / 2)[..., None]
+    phi_d = ((ip + 0.5) / 180 * np.pi)[..., None]
+    return (0.12 + np.array([0.25, 0.12, 0.05]) * cos_d**3 + np.array([0.0, 0.1, 0.3]) * cos_h**8
+            + np.array([0.12, 0.0, -0.1]) * np.cos(phi_d)) / np.pi
+
+
 def brdfread_bins(theta_in: float, fi_in: float, theta_out: float, fi_out: float) -> tuple[int, int, int]:
     """The (θ_h, θ_d, φ_d) bins MERL's BRDFRead.cpp looks up for these angles: its
     ``std_coords_to_half_diff_coords`` and ``*_index`` functions ported literally, operation by

@@ -31,6 +31,8 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
     whole = (tmp_path / "whole.ply").read_bytes()
     (tmp_path / "truncated.ply").write_bytes(whole[: len(whole) // 2])
     (tmp_path / "far_index.ply").write_text(HEADER + FACE_HEADER.format(n=1) + TRIANGLE + "3 0 1 10000\n")
+    (tmp_path / "one_past.ply").write_text(HEADER + FACE_HEADER.format(n=1) + TRIANGLE + "3 0 1 3\n")  # index = count
+    (tmp_path / "one_past_binary.ply").write_bytes(binary_ply(np.array([[0, 1, 3]])))
     (tmp_path / "two_corners.ply").write_text(HEADER + FACE_HEADER.format(n=1) + TRIANGLE + "2 0 1\n")
     (tmp_path / "far_index_binary.ply").write_bytes(binary_ply(np.array([[0, 1, 1_000_000_000]])))
     (tmp_path / "billion_faces.ply").write_text(HEADER + FACE_HEADER.format(n=2_000_000_000) + TRIANGLE + "3 0 1 2\n")
@@ -54,6 +56,8 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
     return {
         "truncated.ply": "the header promises 42 vertex records",
         "far_index.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
+        "one_past.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
+        "one_past_binary.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
         "two_corners.ply": "the mesh has no face with three or more corners",
         "far_index_binary.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
         "billion_faces.ply": "the header promises 2000000000 face records",

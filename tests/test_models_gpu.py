@@ -18,7 +18,7 @@ from pipeline.lighting import merl
 from pipeline.reference import delta_e, render_reference
 from pipeline.reference.mesh import render_interpolated
 from pipeline.scene.camera import apply_camera
-from tests._brdfs import difference_angle_table, lambert_table
+from tests._brdfs import asymmetric_table, difference_angle_table, lambert_table
 from tests.conftest import interior
 
 MEAN_BOUND, P99_BOUND = 0.05, 1.0
@@ -55,6 +55,7 @@ CASES = {
                      {"transform": {"rotate": [-40, 0, 0]}}),
     "measured_lambert": (SPHERE, {"model": "measured", "file": "tan.binary"}, [KEY, FILL], {}),
     "measured_angles": (SPHERE, {"model": "measured", "file": "angles.binary"}, [KEY], {}),
+    "measured_asymmetric": (SPHERE, {"model": "measured", "file": "asymmetric.binary"}, [KEY, FILL], {}),
 }
 
 
@@ -63,6 +64,7 @@ def tables(tmp_path_factory):
     folder = tmp_path_factory.mktemp("brdfs")
     merl.write(folder / "tan.binary", lambert_table([0.82, 0.71, 0.55]))
     merl.write(folder / "angles.binary", difference_angle_table())
+    merl.write(folder / "asymmetric.binary", asymmetric_table())
     return folder
 
 
@@ -178,3 +180,23 @@ def test_a_tangent_along_the_normal_falls_back_to_the_world_axis_least_aligned_w
     fallback = render([0, 0, 1])  # the object frame's z: the plane's normal
     assert np.abs(fallback - render(r.T @ t)).max() <= 1
     assert np.abs(fallback - render(r.T @ np.cross(n, t))).max() > 40
+
+
+@pytest.mark.parametrize("renderer", ["gpu", "reference"])
+def test_the_back_of_a_one_sided_plane_lit_from_the_front_shows_wards_diffuse_part_only(renderer):
+    """Seen from behind, a one-sided plane keeps its front normal: ``n·l > 0`` but ``n·v < 0``, so
+    Ward's lobe is 0 and only ``k_d·C_d·(n·l)`` remains: lambert's picture, pixel for pixel."""
+
+    def render(material):
+        spec = {"render": {"size": [64, 48], "background": "black"},
+                "camera": {"position": [0.4, 0.3, -3], "focal_point": [0, 0, 0]},
+                "lights": [{"type": "directional", "direction": [0.2, 0.1, -1]}],
+                "objects": [{"source": PLANE, "two_sided": False, "edges": NO_EDGES,
+                             "material": {"color": "slategray", "ambient": 0, **material}}]}
+        scene = pipeline.load(spec)
+        return (scene.render() if renderer == "gpu" else render_reference(scene).pixels).astype(int)
+
+    lambert = render({"model": "lambert"})
+    assert (lambert.max(axis=2) > 60).mean() > 0.5  # the plane fills the view, lit
+    ward = render({"model": "anisotropic", "specular": 0.9, "roughness": [0.3, 0.3]})
+    assert np.abs(ward - lambert).max() <= 1

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from pipeline.lighting import MODELS, merl
-from pipeline.lighting.frame import shading_frame
+from pipeline.lighting.frame import orthonormal_tangent, shading_frame
 from pipeline.lighting.gooch_metal import stripe_values
 from pipeline.lighting.shading_point import LightSample, ShadingPoint
 
@@ -180,3 +180,13 @@ def test_a_table_of_c_over_pi_is_lambert():
         np.testing.assert_allclose(math.pi * f[0] * l[2], C[0] * l[2], rtol=1e-12)
         lam = MODELS["lambert"].reference_light(p, "linear", surface(Z), LightSample(l[None], np.ones((1, 3))))
         np.testing.assert_allclose(lam[0], C[0] * l[2], rtol=1e-12)
+
+
+def test_the_reference_frame_falls_back_to_the_world_axis_least_aligned_with_n():
+    """``t ∥ n``: ``t = n × a``, ``a`` the world axis least aligned with ``n`` (x before y on a tie);
+    otherwise ``t``'s part across ``n``, normalised. Values by hand."""
+    tilted = np.array([0.3, 0.2, 0.93]) / np.linalg.norm([0.3, 0.2, 0.93])  # least aligned: y
+    n = np.array([[0.0, 0.0, 1.0], tilted, [0.0, 0.0, 1.0]])
+    t = np.array([[0.0, 0.0, 2.0], tilted, [1.0, 0.0, 1.0]])
+    expected = [[0.0, 1.0, 0.0], np.array([-0.93, 0.0, 0.3]) / np.hypot(0.93, 0.3), [1.0, 0.0, 0.0]]
+    np.testing.assert_allclose(orthonormal_tangent(n, t), expected, atol=1e-12)

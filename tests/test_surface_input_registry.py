@@ -78,15 +78,18 @@ FILE_KINDS = [kind for kind in SURFACE_INPUTS if kind.file_fields]
 
 
 @pytest.mark.parametrize("kind", FILE_KINDS, ids=lambda kind: kind.field)
-@pytest.mark.parametrize("verb", ["batch", "render"])
+@pytest.mark.parametrize("verb", ["batch", "render", "sweep"])
 def test_no_output_replaces_a_file_a_surface_input_reads(kind, verb, tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    Image.fromarray(np.full((4, 4, 3), 128, np.uint8)).save(tmp_path / "scene.png")
+    image = tmp_path / ("sheet.png" if verb == "sweep" else "scene.png")  # a name the verb writes
+    Image.fromarray(np.full((4, 4, 3), 128, np.uint8)).save(image)
     (tmp_path / "scene.yaml").write_text(
         "render: {size: [20, 20]}\nobjects:\n  - source: {primitive: plane}\n"
-        f"    material: {{model: lambert, {kind.field}: {{file: scene.png}}}}\n")
-    before = (tmp_path / "scene.png").read_bytes()
-    argv = ["batch", "scene.yaml", "-o", "."] if verb == "batch" else ["render", "scene.yaml", "-o", "scene.png", "--force"]
+        f"    material: {{model: lambert, {kind.field}: {{file: {image.name}}}}}\n")
+    before = image.read_bytes()
+    argv = {"batch": ["batch", "scene.yaml", "-o", "."], "render": ["render", "scene.yaml", "-o", "scene.png", "--force"],
+            "sweep": ["sweep", "scene.yaml", "--set", "objects[0].material.diffuse=0.5,1", "-o", "."]}[verb]
     assert main(argv) == 2
     assert "the output is an input file" in capsys.readouterr().err
-    assert (tmp_path / "scene.png").read_bytes() == before
+    assert image.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([image.name, "scene.yaml"])  # nothing written
