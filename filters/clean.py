@@ -117,7 +117,9 @@ def clean(mesh: pv.PolyData, tolerance: float = 0.0) -> pv.PolyData:
     coincident points, keeping the first point's data; VTK's ``vtkStaticCleanPolyData``);
     drop degenerate faces (repeated indices, zero-area, collinear, or thinner than
     ``tolerance``; see :func:`degenerate_faces`); drop repeated faces (same three points in
-    any order); drop unreferenced points. Point and cell data follow the kept points and faces.
+    any order); drop unreferenced points. Point and cell data follow the kept points and faces,
+    except point normals when any point merged: a merged point would keep one corner's normal
+    (half of a cube's faces black), so they are dropped and shading computes them anew.
 
     The result's ``field_data`` holds these integer counts:
     ``removed_lines_and_vertices``, ``removed_duplicate_points``,
@@ -165,6 +167,8 @@ def clean(mesh: pv.PolyData, tolerance: float = 0.0) -> pv.PolyData:
         out = pv.PolyData(np.asarray(merged.points)[used], pv.CellArray.from_regular_cells(new_index[kept_faces]))
         _vtk.copy_attributes(merged.point_data, out.point_data, used)
         _vtk.copy_attributes(merged.cell_data, out.cell_data, keep)
+    if merged.n_points < tri.n_points:  # a merged point's normal is one of its corners': stale
+        out.point_data.pop("Normals", None)
     out.field_data.clear()
     for name, array in mesh.field_data.items():
         out.field_data[name] = array

@@ -122,3 +122,25 @@ def test_repeated_faces_found_alike_for_any_point_count():
     assert duplicate_faces(faces).tolist() == expected
     assert duplicate_faces(faces + 3_000_000).tolist() == expected
     assert not duplicate_faces(np.array([[0, 1, 2], [0, 1, 3], [3, 2, 1]])).any()
+
+
+@pytest.mark.parametrize("step", [{"clean": {}}, {"decimate": {"faces": 10}}])
+def test_a_filter_that_merges_points_leaves_no_stale_normals(step):
+    """The cube primitive's faces have their own corners and normals; clean (or decimate) merges
+    the corners, and a merged corner must not keep one face's normal: every visible face is lit
+    as its own normal says, ``max(n·l, 0)`` by hand (white lambert, one light, sRGB-encoded)."""
+    import pipeline
+
+    light = np.array([-1.0, -2.0, -1.5])
+    spec = {"render": {"size": [96, 96], "background": "black"}, "camera": {"position": [2, 1.5, 2.5], "focal_point": [0, 0, 0]},
+            "lights": [{"type": "directional", "direction": light.tolist()}],
+            "objects": [{"source": {"primitive": "cube"}, "filters": [step], "edges": {"silhouette": False, "crease": False},
+                         "material": {"model": "lambert", "color": "white", "ambient": 0}}]}
+    image = pipeline.load(spec).render().reshape(-1, 3).astype(int)
+    shown = image[image.max(axis=1) > 0]
+    l = -light / np.linalg.norm(light)
+    for n in np.eye(3):  # the +x, +y and +z faces face the camera
+        linear = max(float(n @ l), 0.0)
+        code = round(255 * (12.92 * linear if linear <= 0.0031308 else 1.055 * linear ** (1 / 2.4) - 0.055))
+        share = (np.abs(shown - code).max(axis=1) <= 1).mean()
+        assert share > 0.2, f"face {n}: {share:.0%} of the cube's pixels at {code}"
