@@ -49,6 +49,9 @@ def test_blackbody_has_unit_luminance_and_warm_is_red():
     ([0.1, 0.2], "three numbers"),
     ({"temperature": 10}, "between"),
     ({"kelvin": 3000}, "temperature"),
+    ("#12345", r"six digits, '#rrggbb', got '#12345' \(5 digits\)"),  # PyVista would read '#123450'
+    ("#1234567", r"six digits.*7 digits"),  # and '#123456' at alpha 7
+    ("#12345678", r"six digits.*8 digits"),  # an alpha the surface would drop
 ])
 def test_bad_colours_say_what_was_expected(bad, words):
     with pytest.raises(ValueError, match=words):
@@ -71,3 +74,12 @@ def test_srgb_curve_equals_colour_science_over_a_dense_sweep():
                              np.nextafter(0.04045, [-1, 0, 2]), np.nextafter(12.92 * 0.0031308, [-1, 0, 2])])
     assert np.array_equal(linear_to_srgb(values), colour.cctf_encoding(values, function="sRGB"))
     assert np.array_equal(srgb_to_linear(values), colour.cctf_decoding(values, function="sRGB"))
+
+
+def test_a_hex_typo_in_a_file_is_a_located_error_from_the_cli(tmp_path, capsys):
+    from pipeline.cli import main
+
+    (tmp_path / "scene.yaml").write_text("objects:\n  - source: {primitive: sphere}\n    material: {model: lambert, color: '#12345'}\n")
+    assert main(["validate", str(tmp_path / "scene.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert "objects[0].material.color" in err and "six digits" in err and err.count("\n") == 1

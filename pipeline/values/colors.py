@@ -13,6 +13,7 @@ colour-science itself is imported only for what needs more than the curve (black
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
@@ -116,18 +117,26 @@ def shading_triple(rgb, color_space) -> np.ndarray:
     return np.asarray(rgb, dtype=np.float64) if isinstance(color_space, str) else color_space.uplift(rgb)
 
 
+#: A string PyVista would read as hex digits: with '#' or '0x', or the digits alone.
+_HEX = re.compile(r"(?:#|0[xX])?([0-9a-fA-F]+)")
+
+
 def parse_color(value) -> Color:
     """Parse a colour as written in a pipeline file; raise ``ValueError`` with what was expected."""
     if isinstance(value, Color):
         return value
     if isinstance(value, str):
         try:
-            return replace(Color.from_encoded(pv.Color(value).float_rgb), spec=value)
+            rgb = pv.Color(value).float_rgb
         except ValueError:
             raise ValueError(
                 f"unknown colour {short(value)}: expected a CSS/matplotlib name (e.g. 'tan'), "
                 "a hex string ('#ff8800'), [r, g, b] in 0..1 or {temperature: K}"
             ) from None
+        digits = _HEX.fullmatch(value.strip())
+        if digits and len(digits.group(1)) != 6:  # PyVista reads '#12345' as '#123450', '#1234567' as RGBA
+            raise ValueError(f"a hex colour has six digits, '#rrggbb', got {short(value)} ({len(digits.group(1))} digits)")
+        return replace(Color.from_encoded(rgb), spec=value)
     if isinstance(value, dict):
         return _parse_mapping(value)
     if isinstance(value, (list, tuple)):
