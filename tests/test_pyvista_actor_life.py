@@ -101,3 +101,31 @@ def test_numpy_values_are_quoted_as_the_numbers_they_are():
     with pytest.raises(pipeline.PipelineError) as err:
         pipeline.load(spec)
     assert "got [2.0, 0, 0]" in str(err.value) and "np." not in str(err.value)
+
+
+def test_a_lighting_false_actor_is_an_error_naming_lighting_for_a_lit_model_and_shades_unlit(plotter, capfd):
+    """VTK hands an unlit actor's shaders no normals: a lit model is refused by name, never an
+    invisible actor with GLSL on stderr; ``unlit`` draws the colour as PyVista does."""
+    actor = plotter.add_mesh(examples.load_nut(), color="tan", lighting=False)
+    with pytest.raises(pipeline.PipelineError, match=r"^apply_material actor: the actor has lighting off \(lighting=False\)"):
+        pipeline.apply_material(actor, {"model": "blinn_phong"}, renderer=plotter)
+    plotter.camera_position = "xy"
+    plain = plotter.screenshot()
+    pipeline.apply_material(actor, {"model": "unlit", "color": "tan"}, renderer=plotter, color_space="display")
+    plotter.ren_win.Render()
+    assert np.abs(plotter.screenshot().astype(int) - plain).max() <= 1
+    assert capfd.readouterr().err == ""
+
+
+def test_lighting_switched_off_later_removes_the_material_with_a_warning_and_draws_as_pyvista(plotter, capfd):
+    actor = plotter.add_mesh(pv.Sphere(), color="tan", lighting=False)
+    plain = plotter.screenshot()
+    actor.prop.lighting = True
+    pipeline.apply_material(actor, {"model": "blinn_phong"}, renderer=plotter)
+    plotter.ren_win.Render()
+    assert np.abs(plotter.screenshot().astype(int) - plain).max() > 40  # shaded
+    actor.prop.lighting = False
+    with pytest.warns(RuntimeWarning, match="lighting was switched off .* blinn_phong material is removed"):
+        plotter.render()
+    assert np.abs(plotter.screenshot().astype(int) - plain).max() <= 1
+    assert capfd.readouterr().err == ""

@@ -24,14 +24,21 @@ class Follower:
     shading: ActorShading
 
     def on_render(self, renderer: vtkRenderer) -> None:
-        """Before ``renderer`` draws: remove the material of an actor no longer in it, re-compose
-        when ``show_edges`` switched, follow the renderer's lights."""
+        """Before ``renderer`` draws: remove the material of an actor no longer in it (or whose
+        lighting was switched off, with a warning), re-compose when ``show_edges`` switched,
+        follow the renderer's lights."""
         actor, binding = self.shading.actor, self.applied.binding
         if not renderer.HasViewProp(actor):  # removed from the renderer (Plotter.remove_actor): so is the material
             if self.applied.shown:
                 self.applied.undo()
             return
         self.applied.shown = True
+        model = self.shading.material.model
+        if not actor.GetProperty().GetLighting() and get_model(model).lights != "none":  # VTK passes no normals now
+            self.applied.undo()
+            warnings.warn(f"apply_material: the actor's lighting was switched off (lighting=False): its {model} material "
+                          "is removed, and VTK draws it unlit", RuntimeWarning, stacklevel=1)
+            return
         if binding.shader.edges != self.shading.shows_edges():  # show_edges switched: VTK's edge uniforms come or go
             binding.install(self.shading.compose(self.shading.lights(renderer)))
         if self.shading.own_lights:

@@ -77,7 +77,10 @@ def apply_material(
     render, with what shadepipe added for it (edge lines of :func:`add_mesh`, a zero-intensity
     light). A model that shades from a key light (gooch, gooch_metal) with every light of the
     renderer switched off is drawn black, as VTK draws a scene without lights, with a
-    ``RuntimeWarning``, until a light is on again.
+    ``RuntimeWarning``, until a light is on again. VTK gives an actor with lighting off
+    (``lighting=False``) no normals: it takes ``unlit`` only, any other model is a
+    :class:`~pipeline.errors.PipelineError` naming ``lighting=False``, and switching lighting off
+    later removes the material at the next render, with a ``RuntimeWarning`` (VTK draws it unlit).
     """
     check_draws_surfaces(actor)
     remove_material(actor)
@@ -85,6 +88,10 @@ def apply_material(
     check_interpolation_space(interpolation_space)
     given = {"material": material, "two_sided": two_sided, "color_space": color_space}
     settings = parse_settings(SOURCE, given | _given(lights=lights, ambient=ambient, edges=edges))
+    model = settings.material.model
+    if not actor.GetProperty().GetLighting() and get_model(model).lights != "none":  # VTK passes it no normals
+        raise argument_error("actor", f"the actor has lighting off (lighting=False) and {model} shades from lights: "
+                             "add it with lighting=True, or use model: unlit")
     if isinstance(renderer, pv.Plotter):
         renderer = renderer.renderer
     if renderer is None and any(light.frame == "world" for light in settings.lights or ()):
