@@ -129,3 +129,34 @@ def test_lighting_switched_off_later_removes_the_material_with_a_warning_and_dra
         plotter.render()
     assert np.abs(plotter.screenshot().astype(int) - plain).max() <= 1
     assert capfd.readouterr().err == ""
+
+
+def test_every_actor_in_a_loop_is_shaded_or_refused_by_name(plotter):
+    """``for a in pl.renderer.actors.values(): apply_material(a, ...)`` meets scalar bars and text:
+    each is a PipelineError saying it draws no surface; the mesh actor is shaded."""
+    plotter.add_mesh(pv.Sphere(), scalars=pv.Sphere().points[:, 2], scalar_bar_args={"title": "z"})
+    plotter.add_text("label")
+    shaded, refused = 0, []
+    for actor in list(plotter.renderer.actors.values()):
+        try:
+            pipeline.apply_material(actor, {"model": "phong"}, renderer=plotter)
+            shaded += 1
+        except pipeline.PipelineError as exc:
+            refused.append(str(exc))
+    assert shaded == 1 and len(refused) >= 2
+    assert all(r.startswith("apply_material actor: expected the actor plotter.add_mesh returns; got a ") and
+               r.endswith("which draws no surface") for r in refused)
+
+
+@pytest.mark.parametrize("thing, words", [(None, "got None"), ("sphere", "got a str"),
+                                          (pv.Sphere(), "got a mesh, not an actor: use pipeline.add_mesh")])
+def test_apply_material_on_something_not_an_actor_names_the_argument(thing, words):
+    with pytest.raises(pipeline.PipelineError, match=f"^apply_material actor: expected the actor plotter.add_mesh returns; {words}"):
+        pipeline.apply_material(thing, {"model": "phong"})
+
+
+def test_an_actor_without_a_mapper_is_refused():
+    from vtkmodules.vtkRenderingCore import vtkActor
+
+    with pytest.raises(pipeline.PipelineError, match="^apply_material actor: the actor has no mapper: it draws no surface"):
+        pipeline.apply_material(vtkActor(), {"model": "phong"})

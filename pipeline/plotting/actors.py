@@ -3,7 +3,7 @@ colours it maps, the mesh it draws, the mapper that draws it, the normals and th
 needs to hand the shaders a normal."""
 from __future__ import annotations
 
-from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkRenderingCore import (
     VTK_FLAT,
@@ -68,14 +68,21 @@ def use_poly_data_mapper(actor: vtkActor) -> vtkMapper | None:
 def check_draws_surfaces(actor: vtkActor) -> None:
     """Refuse an actor that draws lines or points: shader replacements go into every
     primitive's program (triangles, lines, points), and the lighting code needs the normals only faces have,
-    so VTK would print its whole failed line shader and draw the lines unshaded."""
+    so VTK would print its whole failed line shader and draw the lines unshaded. Anything but
+    a surface actor with a mapper (a mesh, None, a scalar bar, a volume) draws no surface."""
+    if not isinstance(actor, vtkActor):
+        what = "a mesh, not an actor: use pipeline.add_mesh(plotter, mesh, material)" if isinstance(actor, vtkDataObject) \
+            else f"{'None' if actor is None else 'a ' + type(actor).__name__}, which draws no surface"
+        raise PipelineError([Problem("apply_material", "actor", f"expected the actor plotter.add_mesh returns; got {what}")])
+    if actor.GetMapper() is None:
+        raise PipelineError([Problem("apply_material", "actor", "the actor has no mapper: it draws no surface")])
     if actor.GetProperty().GetRepresentation() != VTK_SURFACE:
         message = "shades surfaces only; this actor is drawn as wireframe or points (style='surface' is needed)"
         raise PipelineError([Problem("apply_material", "actor", message)])
     mapper = actor.GetMapper()
-    if mapper is not None and mapper.GetInputAlgorithm() is not None:
+    if mapper.GetInputAlgorithm() is not None:
         mapper.GetInputAlgorithm().Update()  # PyVista's mapper input is empty until its pipeline runs
-    data = mapper.GetInput() if mapper is not None else None
+    data = mapper.GetInput()
     if isinstance(data, vtkPolyData):
         lines, verts = data.GetNumberOfLines(), data.GetNumberOfVerts()
         if lines or verts or not (data.GetNumberOfPolys() or data.GetNumberOfStrips()):
@@ -84,6 +91,7 @@ def check_draws_surfaces(actor: vtkActor) -> None:
             raise PipelineError([Problem("apply_material", "actor", message)])
     elif data is not None and data.GetNumberOfCells() and data.GetMaxSpatialDimension() < 2:
         raise PipelineError([Problem("apply_material", "actor", "shades faces only; this actor's dataset has only lines or points")])
+
 
 def ensure_normals_passed(renderer: vtkRenderer) -> list[vtkLight]:
     """VTK hands normals to the shaders only when the renderer has a light on: add a
