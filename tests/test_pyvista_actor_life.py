@@ -160,3 +160,25 @@ def test_an_actor_without_a_mapper_is_refused():
 
     with pytest.raises(pipeline.PipelineError, match="^apply_material actor: the actor has no mapper: it draws no surface"):
         pipeline.apply_material(vtkActor(), {"model": "phong"})
+
+
+def test_a_material_in_a_subplot_stays_in_the_subplot_that_holds_the_actor():
+    """The edge lines, lights and shader of gooch go to the actor's own renderer, not the active
+    subplot: the right-hand subplot's pixels do not change."""
+    pl = pv.Plotter(shape=(1, 2), off_screen=True, window_size=(320, 160))
+    try:
+        pl.subplot(0, 0)
+        actor = pl.add_mesh(pv.Sphere())
+        pl.subplot(0, 1)
+        pl.add_mesh(pv.Cube(), color="tan")
+        before = pl.screenshot().astype(int)
+        counts = [r.GetViewProps().GetNumberOfItems() for r in pl.renderers]
+        pipeline.apply_material(actor, {"model": "gooch"}, renderer=pl)
+        pl.render()
+        after = pl.screenshot().astype(int)
+        now = [r.GetViewProps().GetNumberOfItems() for r in pl.renderers]
+        assert now[0] > counts[0] and now[1] == counts[1]  # the edge lines beside the actor
+        assert np.abs(after[:, 160:] - before[:, 160:]).max() == 0
+        assert (after[:, :160].max(axis=2) < 40).sum() > (before[:, :160].max(axis=2) < 40).sum() + 20  # outlined
+    finally:
+        pl.close()

@@ -93,7 +93,7 @@ def apply_material(
         raise argument_error("actor", f"the actor has lighting off (lighting=False) and {model} shades from lights: "
                              "add it with lighting=True, or use model: unlit")
     if isinstance(renderer, pv.Plotter):
-        renderer = renderer.renderer
+        renderer = holder(renderer, actor)
     if renderer is None and any(light.frame == "world" for light in settings.lights or ()):
         raise argument_error("lights", "world-frame lights need renderer= (the plotter or vtkRenderer that shows the actor)")
     shading = ActorShading.of(actor, settings, interpolation, interpolation_space, own_lights=lights is None and renderer is not None)
@@ -115,6 +115,11 @@ def apply_material(
             remove_material(actor)
             raise
     return applied.binding
+
+
+def holder(plotter: pv.Plotter, actor: vtkActor) -> vtkRenderer:
+    """The subplot of ``plotter`` that shows ``actor`` (the active one when none does yet)."""
+    return next((r for r in plotter.renderers if r.HasViewProp(actor)), plotter.renderer)
 
 
 def remove_material(actor: vtkActor) -> None:
