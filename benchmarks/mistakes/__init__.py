@@ -1,0 +1,40 @@
+"""The mutation campaign's list: small, realistic mistakes, each a source edit with a name, and
+the tests that cover each file they touch (:data:`COVERAGE`). ``benchmarks/mutations.py`` applies
+them one at a time to a scratch copy of the tree and reports which test kills each.
+
+One module an area; each holds ``MUTATIONS`` (a list of :class:`Mutation`) and ``COVERAGE``
+(source path → the test files to run when that file is mutated, fastest first).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Mutation:
+    """``old`` (found exactly once in ``path``) replaced by ``new``: what a hurried edit could
+    leave behind. ``name`` says what it breaks, as a user would see it."""
+
+    name: str
+    path: str
+    old: str
+    new: str
+
+
+def _areas():
+    from benchmarks.mistakes import composer, detail, filters, lighting, lights, outputs, spectral
+
+    return (lighting, lights, composer, detail, spectral, filters, outputs)
+
+
+def all_mutations() -> list[Mutation]:
+    return [m for area in _areas() for m in area.MUTATIONS]
+
+
+def coverage() -> dict[str, list[str]]:
+    merged: dict[str, list[str]] = {}
+    for area in _areas():
+        for path, tests in area.COVERAGE.items():
+            merged.setdefault(path, [])
+            merged[path] += [t for t in tests if t not in merged[path]]
+    return merged
