@@ -42,6 +42,8 @@ CASES = {
                               {"transform": {"scale": [1.5, 1.0, 0.6], "rotate": [20, 30, 0]}}),
     "gooch_metal_sphere": (SPHERE, {"model": "gooch_metal", "color": "silver", "axis": [1, 1, 0]}, [KEY], {}),
     "gooch_metal_pole": (SPHERE, {"model": "gooch_metal", "color": "silver", "axis": [0, 0.6, 0.8], "seed": 2}, [KEY], {}),
+    # red's linear value (0.033) lies between the encode and decode thresholds: the tones' encode
+    "gooch_dark_channel": (SPHERE, {"model": "gooch", "color": [0.2, 0.6, 0.35]}, [KEY], {}),
     "gooch_linear_tones": (SPHERE, {"model": "gooch", "color": "darkviolet", "specular": 0.4, "tone_space": "linear"},
                            [KEY], {}),
     "gooch_metal_linear_tones": (CYLINDER, {"model": "gooch_metal", "color": "gold", "cool_warm": True,
@@ -137,6 +139,7 @@ def test_apply_material_on_a_pyvista_actor_gives_the_scenes_pixels(case, tables)
     pl.set_background("black")
     mesh.set_active_scalars(None)  # the mesh carries curvature arrays: show none (they would become C_d)
     actor = pl.add_mesh(mesh)
+    actor.prop.specular_color = "white"  # the file's C_s: what a material leaves out comes from the actor
     actor.prop.interpolation = "phong"
     material = spec["objects"][0]["material"]
     pipeline.apply_material(actor, material, renderer=pl, lights=spec["lights"], ambient=spec.get("ambient"),

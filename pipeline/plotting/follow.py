@@ -8,8 +8,10 @@ from dataclasses import dataclass
 
 from vtkmodules.vtkRenderingCore import vtkRenderer
 
+from pipeline.errors import PipelineError
 from pipeline.lighting import get_model
 from pipeline.lights.vtk_lights import lights_layout
+from pipeline.plotting.actor_property import PropertyDefaults
 from pipeline.plotting.actors import ensure_normals_passed
 from pipeline.plotting.bind import AppliedMaterial
 from pipeline.plotting.shading import ActorShading
@@ -22,6 +24,7 @@ class Follower:
 
     applied: AppliedMaterial
     shading: ActorShading
+    defaults: PropertyDefaults  # the fields the actor's property gives, read again when it changes
 
     def on_render(self, renderer: vtkRenderer) -> None:
         """Before ``renderer`` draws: remove the material of an actor no longer in it (or whose
@@ -39,10 +42,23 @@ class Follower:
             warnings.warn(f"apply_material: the actor's lighting was switched off (lighting=False): its {model} material "
                           "is removed, and VTK draws it unlit", RuntimeWarning, stacklevel=1)
             return
+        if self.defaults.names and self.defaults.changed():  # a.prop.color = "red": the material's default too
+            self._follow_property(renderer)
         if binding.shader.edges != self.shading.shows_edges():  # show_edges switched: VTK's edge uniforms come or go
             binding.install(self.shading.compose(self.shading.lights(renderer)))
         if self.shading.own_lights:
             self._follow_lights(renderer)
+
+    def _follow_property(self, renderer: vtkRenderer) -> None:
+        """Re-read the fields the property gives; a value the model cannot take is a warning
+        naming it, and the last good shader stays."""
+        s = self.shading
+        try:
+            settings = self.defaults.settings()
+            self.shading = ActorShading.of(s.actor, settings, s.interpolation, s.interpolation_space, s.own_lights)
+            self.applied.binding.install(self.shading.compose(self.shading.lights(renderer)))
+        except PipelineError as exc:
+            warnings.warn(f"apply_material: {exc}; the last good material is kept", RuntimeWarning, stacklevel=1)
 
     def _follow_lights(self, renderer: vtkRenderer) -> None:
         binding, model = self.applied.binding, get_model(self.shading.material.model)

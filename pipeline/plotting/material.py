@@ -5,11 +5,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 import pyvista as pv
-from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
+from vtkmodules.vtkRenderingCore import VTK_PBR, vtkActor, vtkRenderer
 
 from pipeline.config.material import parse_settings
 from pipeline.errors import PipelineError, ShaderCompileError
 from pipeline.lighting import get_model
+from pipeline.plotting.actor_property import PropertyDefaults, model_defaults, taken_names
 from pipeline.plotting.actors import check_draws_surfaces, ensure_normals_passed, mesh_of
 from pipeline.plotting.arguments import SOURCE, argument_error, check_interpolation, check_interpolation_space
 from pipeline.plotting.bind import AppliedMaterial, applied_to
@@ -81,14 +82,23 @@ def apply_material(
     (``lighting=False``) no normals: it takes ``unlit`` only, any other model is a
     :class:`~pipeline.errors.PipelineError` naming ``lighting=False``, and switching lighting off
     later removes the material at the next render, with a ``RuntimeWarning`` (VTK draws it unlit).
+    The fields a material leaves out come from the actor's property (its colour, ambient, diffuse,
+    specular, specular power and colour: the table under "The actor's property"), and follow it.
     """
     check_draws_surfaces(actor)
     remove_material(actor)
     check_interpolation(interpolation)
     check_interpolation_space(interpolation_space)
     given = {"material": material, "two_sided": two_sided, "color_space": color_space}
-    settings = parse_settings(SOURCE, given | _given(lights=lights, ambient=ambient, edges=edges))
+    given |= _given(lights=lights, ambient=ambient, edges=edges)
+    # the actor's own texture is C_d (white unless the material gives a colour), not its colour
+    names = taken_names(material, skip=frozenset({"color"}) if actor.GetTexture() is not None else frozenset())
+    read = PropertyDefaults(actor, given, names)
+    settings = read.settings()
     model = settings.material.model
+    if actor.GetProperty().GetInterpolation() == VTK_PBR:
+        raise argument_error("actor", "the actor is physically based (pbr=True), and no shadepipe model reads its metallic "
+                             "and roughness: add it with pbr=False, or leave it to VTK")
     if not actor.GetProperty().GetLighting() and get_model(model).lights != "none":  # VTK passes it no normals
         raise argument_error("actor", f"the actor has lighting off (lighting=False) and {model} shades from lights: "
                              "add it with lighting=True, or use model: unlit")
@@ -105,7 +115,7 @@ def apply_material(
         return applied.binding
     applied.added_lights += ensure_normals_passed(renderer)
     add_edge_lines(applied, settings, mesh_of(actor), renderer)
-    applied.binding.attach(renderer, Follower(applied, shading).on_render)
+    applied.binding.attach(renderer, Follower(applied, shading, read).on_render)
     window = renderer.GetRenderWindow()
     if renderer.HasViewProp(actor) and window is not None and (window.GetOffScreenRendering() or window.GetMapped()):
         try:
@@ -153,7 +163,9 @@ def add_mesh(
     ``edges:`` mapping (gooch and gooch_metal draw silhouettes and creases unless it says
     otherwise), drawn as separate line actors added to the plotter. ``material`` defaults to
     ``{"model": "blinn_phong"}``; the other keywords go to :func:`apply_material` (lit by
-    the plotter's own lights unless ``lights`` is given), the rest to ``Plotter.add_mesh``.
+    the plotter's own lights unless ``lights`` is given), the rest to ``Plotter.add_mesh``:
+    its ``color=``, ``specular=``, ``specular_power=``... are the material's defaults, and a
+    field neither gives has a pipeline file's default ("The actor's property").
     """
     material = {"model": "blinn_phong"} if material is None else material
     check_interpolation(interpolation, "add_mesh")
@@ -174,7 +186,7 @@ def add_mesh(
     add_mesh_kwargs.setdefault("smooth_shading", lit)  # VTK hands normals to the vertex shader only then
     actor = plotter.add_mesh(surface, **add_mesh_kwargs)
     try:
-        apply_material(actor, material, lights=lights, ambient=ambient, renderer=plotter, color_space=color_space,
+        apply_material(actor, model_defaults(material, settings.material, add_mesh_kwargs), lights=lights, ambient=ambient, renderer=plotter, color_space=color_space,
                        two_sided=two_sided, interpolation=interpolation, edges=NO_EDGES,  # drawn below, from ``surface``
                        interpolation_space=interpolation_space)
     except PipelineError as exc:  # named by add_mesh's own arguments

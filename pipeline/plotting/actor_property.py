@@ -1,0 +1,124 @@
+"""The actor's own property as its material's defaults. Every field a material leaves out that
+its model has comes from the actor's ``vtkProperty`` (what PyVista's ``color=``, ``specular=``,
+``specular_power=``, ... or ``actor.prop`` set), and is read again before every render, so
+``actor.prop.color = "red"`` recolours the next frame; the keys a material gives win. An ambient
+coefficient taken from the property has VTK's meaning (``k_a · C_d`` with no ambient light: a
+white ambient light of intensity 1 unless ``ambient=`` gives one). A metal material
+(``metal: true``) takes no specular colour from it, and an actor with its own texture no colour
+(the texture is ``C_d``). :func:`pipeline.add_mesh` keeps a pipeline file's defaults for the
+properties whose PyVista defaults differ (ambient 0, specular 0, power 100, the object's colour
+as specular colour) unless their keyword is passed; PyVista's ``ambient=`` cannot be passed
+through it (its own ``ambient`` is the scene's ambient light). A ``pbr=True`` actor is an
+error: its metallic and roughness have no field in these models, so nothing would honour them.
+"""
+from __future__ import annotations
+
+from collections.abc import Collection
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from vtkmodules.vtkRenderingCore import vtkActor, vtkProperty
+
+from pipeline.config.material import MaterialSettings, parse_settings
+from pipeline.errors import PipelineError
+from pipeline.lighting import MODELS
+from pipeline.plotting.arguments import SOURCE
+from pipeline.values.colors import Color, parse_color
+
+#: PyVista's property name → the material field it gives.
+PROPERTY_FIELDS: dict[str, str] = {
+    "color": "color",
+    "ambient": "ambient",
+    "diffuse": "diffuse",
+    "specular": "specular",
+    "specular_power": "shininess",
+    "specular_color": "specular_color",
+}
+
+#: Properties whose PyVista default differs from the models' (ambient 0, specular 0, power 100,
+#: the specular colour the object's): :func:`pipeline.add_mesh` keeps the models' unless passed.
+PYVISTA_DEFAULTS_DIFFER = ("ambient", "specular", "specular_power", "specular_color")
+
+#: The scene ambient light under an ambient coefficient taken from the property when no
+#: ``ambient=`` light is given: VTK's meaning, an ambient term ``k_a · C_d`` without a light.
+VTK_AMBIENT = {"color": "white", "intensity": 1.0}
+
+
+def property_values(prop: vtkProperty) -> dict[str, Any]:
+    """The property's values, by PyVista's names, as a pipeline file writes them (colours
+    sRGB-encoded ``[r, g, b]``, as VTK holds them)."""
+    return {
+        "color": list(prop.GetDiffuseColor()),
+        "ambient": prop.GetAmbient(),
+        "diffuse": prop.GetDiffuse(),
+        "specular": prop.GetSpecular(),
+        "specular_power": prop.GetSpecularPower(),
+        "specular_color": list(prop.GetSpecularColor()),
+    }
+
+
+def taken_names(material: Any, skip: frozenset[str] = frozenset()) -> tuple[str, ...]:
+    """The property names whose fields ``material`` leaves out and its model has: a dict naming
+    a known model leaves out the keys it lacks, a validated material those it was not given."""
+    if isinstance(material, dict):
+        model, given = material.get("model"), set(material)
+    else:
+        model, given = getattr(material, "model", None), set(getattr(material, "model_fields_set", ()))
+    if model not in MODELS:
+        return ()
+    fields = MODELS[model].Params.model_fields
+    metal = material.get("metal") if isinstance(material, dict) else getattr(material, "metal", False)
+    if metal is True:  # C_s is C_d: no specular colour of the property's
+        skip |= {"specular_color"}
+    return tuple(name for name, field in PROPERTY_FIELDS.items() if field in fields and field not in given and name not in skip)
+
+
+def with_property(material: Any, names: tuple[str, ...], values: dict[str, Any]) -> Any:
+    """``material`` (a dict or a validated material) with the fields of ``names`` from the
+    property ``values``; the material's own win."""
+    taken = {PROPERTY_FIELDS[name]: values[name] for name in names}
+    if isinstance(material, dict):
+        return {**taken, **material}
+    return material.model_copy(update={k: parse_color(v) if isinstance(v, list) else v for k, v in taken.items()})
+
+
+def renamed(exc: PipelineError, names: tuple[str, ...]) -> PipelineError:
+    """``exc`` with a problem at a field taken from the property named by that property."""
+    by_field = {f"material.{PROPERTY_FIELDS[name]}": name for name in names}
+    return PipelineError([replace(p, path=f"actor.prop.{by_field[p.path]}") if p.path in by_field else p
+                          for p in exc.problems])
+
+
+def model_defaults(material: dict, params: Any, passed: Collection[str]) -> dict:
+    """``material`` with the model's defaults (from the validated ``params``) for the fields of
+    :data:`PYVISTA_DEFAULTS_DIFFER` it leaves out and no keyword in ``passed`` sets."""
+    names = [name for name in taken_names(material) if name in PYVISTA_DEFAULTS_DIFFER and name not in passed]
+    values = {PROPERTY_FIELDS[name]: getattr(params, PROPERTY_FIELDS[name]) for name in names}
+    return {**{k: v.spec if isinstance(v, Color) else v for k, v in values.items()}, **material}
+
+
+@dataclass
+class PropertyDefaults:
+    """The settings of an actor's material with the fields it leaves out (``names``, PyVista's)
+    read from the actor's property: now, and again whenever those values change."""
+
+    actor: vtkActor
+    given: dict
+    names: tuple[str, ...]
+    values: dict = field(default_factory=dict)  # the property's values the last settings read
+
+    def settings(self) -> MaterialSettings:
+        self.values = {name: value for name, value in property_values(self.actor.GetProperty()).items() if name in self.names}
+        given = dict(self.given)
+        if self.names:
+            given["material"] = with_property(given["material"], self.names, self.values)
+        if "ambient" in self.names and "ambient" not in self.given:
+            given["ambient"] = VTK_AMBIENT
+        try:
+            return parse_settings(SOURCE, given)
+        except PipelineError as exc:
+            raise renamed(exc, self.names) from None
+
+    def changed(self) -> bool:
+        now = property_values(self.actor.GetProperty())
+        return any(now[name] != self.values[name] for name in self.names)
