@@ -193,3 +193,19 @@ def test_axis_curvature_shows_the_mean_stripe_where_no_milling_direction_exists(
     inside = ndimage.binary_erosion(img.max(axis=2) > 0, iterations=2)
     assert inside.sum() > 10000
     assert (img[inside].max(axis=0) - img[inside].min(axis=0)).max() <= 1
+
+
+def test_the_milling_weight_is_the_formula_by_hand_on_a_torus_with_saddles(tmp_path):
+    """A torus's inner half is saddles (k1 > 0 > k2): there ``q = (k1 − k2)/(|k1| + |k2|) = 1``, a
+    milling direction as on a cylinder. The direction field's length is ``smoothstep(0.2, 0.5, q)``
+    computed here from the mesh's own k1, k2."""
+    pv.ParametricTorus(ringradius=1, crosssectionradius=0.4, u_res=60, v_res=40).triangulate().save(tmp_path / "torus.vtp")
+    scene = pipeline.load({"objects": [{"source": {"file": str(tmp_path / "torus.vtp")},
+                                        "material": {"model": "gooch_metal", "axis": "curvature"}}]})
+    mesh = scene.objects[0].mesh
+    k1, k2 = (np.asarray(mesh.point_data[k], dtype=np.float64) for k in ("k1", "k2"))
+    saddle = k1 * k2 < 0
+    assert saddle.mean() > 0.3
+    q = (k1 - k2) / (np.abs(k1) + np.abs(k2))
+    t = np.clip((q - 0.2) / 0.3, 0, 1)
+    np.testing.assert_allclose(np.linalg.norm(mesh.point_data["Tangent"], axis=1), t * t * (3 - 2 * t), atol=1e-5)

@@ -307,3 +307,18 @@ def test_compare_of_an_rgb_scene_has_no_spectral_report(tmp_path):
     result = run_cli("compare", path, "-o", tmp_path)
     assert result.returncode == 0, result.stderr
     assert "spectral" not in result.stdout and not (tmp_path / "spectral.json").exists()
+
+
+def test_gooch_in_a_spectral_render_blends_its_tones_on_the_bands_whatever_its_tone_space():
+    """A spectral render blends gooch's tones on band values (linear light): ``tone_space:
+    display`` and ``linear`` draw the same picture there, though they differ in RGB."""
+    def render(tone_space, bands):
+        spectral = {"spectral": {"bands": bands}} if bands else {}
+        return pipeline.load({
+            "render": {"size": [64, 64], "background": "black", **spectral},
+            "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+            "objects": [{"source": {"primitive": "sphere"}, "edges": {"silhouette": False, "crease": False},
+                         "material": {"model": "gooch", "color": "darkorange", "tone_space": tone_space}}]}).render().astype(int)
+
+    assert np.abs(render("display", None) - render("linear", None)).max() > 20  # RGB: they differ
+    assert np.abs(render("display", 8) - render("linear", 8)).max() <= 1

@@ -109,8 +109,8 @@ MUTATIONS = [
              "    s[0] = 1.0\n", "    s[1] = 1.0\n"),
     Mutation("gooch_metal: mean stripe on the GPU taken without the white stripe (caps and fades)", METAL,
              '"sp_stripe_mean": float(values.mean())', '"sp_stripe_mean": float(values[1:].mean())'),
-    Mutation("gooch_metal: q's denominator |k1 + k2| instead of |k1| + |k2| (saddles get a milling direction)", METAL,
-             "total = np.abs(k1) + np.abs(k2)", "total = np.abs(k1 + k2)"),
+    Mutation("gooch_metal: q from |k1| − |k2| (saddles lose their milling direction)", METAL,
+             "q = np.divide(k1 - k2, total,", "q = np.divide(np.abs(k1) - np.abs(k2), total,"),
 
     # -- anisotropic (Ward) ------------------------------------------------------------------------
     Mutation("Ward lobe 2 % low on the GPU", WARD,
