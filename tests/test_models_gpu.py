@@ -55,6 +55,10 @@ CASES = {
     "ward_plane_u": (PLANE, {"model": "anisotropic", "color": "slategray", "specular": 0.8, "tangent": "u",
                              "roughness": [0.3, 0.1]}, [{"type": "point", "position": [0.3, 0.4, 1.2]}],
                      {"transform": {"rotate": [-40, 0, 0]}}),
+    # a metal's highlight takes each point's own colour (here mapped from data), not one colour
+    "ward_metal_mapped": (SPHERE, {"model": "anisotropic", "metal": True, "specular": 0.7,
+                                   "color": {"array": "elevation", "cmap": "viridis"}}, [KEY],
+                          {"filters": [{"elevation": {"low": [0, -1, 0], "high": [0, 1, 0]}}]}),
     "measured_lambert": (SPHERE, {"model": "measured", "file": "tan.binary"}, [KEY, FILL], {}),
     "measured_angles": (SPHERE, {"model": "measured", "file": "angles.binary"}, [KEY], {}),
     "measured_asymmetric": (SPHERE, {"model": "measured", "file": "asymmetric.binary"}, [KEY, FILL], {}),
@@ -76,7 +80,7 @@ def scene_dict(case, tables, interpolation="phong", size=(200, 160)):
     if "file" in material:
         material["file"] = str(tables / material["file"])
     obj = {"source": src, "material": material, "edges": NO_EDGES, "interpolation": interpolation}
-    obj.update({k: v for k, v in extra.items() if k == "transform"})
+    obj.update({k: v for k, v in extra.items() if k in ("transform", "filters")})
     spec = {"render": {"size": list(size), "background": "black"},
             "camera": {"position": [0, 0.3, 4.8], "focal_point": [0, 0, 0]}, "lights": lights, "objects": [obj]}
     spec.update({k: v for k, v in extra.items() if k == "ambient"})
@@ -203,3 +207,17 @@ def test_the_back_of_a_one_sided_plane_lit_from_the_front_shows_wards_diffuse_pa
     assert (lambert.max(axis=2) > 60).mean() > 0.5  # the plane fills the view, lit
     ward = render({"model": "anisotropic", "specular": 0.9, "roughness": [0.3, 0.3]})
     assert np.abs(ward - lambert).max() <= 1
+
+
+def test_wards_curvature_tangent_runs_round_a_cylinder():
+    """``tangent: curvature`` is the direction of maximum curvature: round a cylinder, across its
+    axis. Ward's lobe with ``t`` round and roughness ``[a, b]`` is the lobe with ``t`` along the
+    axis and ``[b, a]`` (``b = n × t`` swaps with ``t``)."""
+    def render(tangent, roughness):
+        spec = scene_dict("ward_cylinder", None)
+        spec["objects"][0]["material"] = dict(spec["objects"][0]["material"], tangent=tangent, roughness=roughness)
+        return pipeline.load(spec).render().astype(int)
+
+    round_ = render("curvature", [0.08, 0.4])
+    assert np.abs(round_ - render([0, 1, 0], [0.4, 0.08])).max() <= 2
+    assert np.abs(round_ - render([0, 1, 0], [0.08, 0.4])).max() > 40
