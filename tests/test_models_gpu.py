@@ -18,6 +18,7 @@ from pipeline.lighting import merl
 from pipeline.reference import delta_e, render_reference
 from pipeline.reference.mesh import render_interpolated
 from pipeline.scene.camera import apply_camera
+from pipeline.values.colors import srgb_to_linear
 from tests._brdfs import asymmetric_table, difference_angle_table, lambert_table
 from tests.conftest import interior
 
@@ -221,3 +222,24 @@ def test_wards_curvature_tangent_runs_round_a_cylinder():
     round_ = render("curvature", [0.08, 0.4])
     assert np.abs(round_ - render([0, 1, 0], [0.4, 0.08])).max() <= 2
     assert np.abs(round_ - render([0, 1, 0], [0.08, 0.4])).max() > 40
+
+
+def test_unmeasured_negative_entries_of_a_merl_file_count_as_zero(tmp_path):
+    """MERL files mark unmeasured bins with −1: they are 0, not a negative reflectance that
+    darkens another light's contribution. A table with −1 beyond θ_h's 30th bin renders as the
+    same table with 0 there, under two lights whose half vectors fall on either side."""
+    table = np.broadcast_to(srgb_to_linear([0.8, 0.8, 0.8]) / np.pi, (90, 90, 180, 3)).copy()
+    negative = table.copy()
+    negative[30:] = -1.0
+    table[30:] = 0.0
+    merl.write(tmp_path / "zero.binary", table)
+    merl.write(tmp_path / "negative.binary", negative)
+
+    def render(name, lights):
+        spec = scene_dict("measured_lambert", tmp_path)
+        spec["objects"][0]["material"] = {"model": "measured", "file": str(tmp_path / name)}
+        return pipeline.load(dict(spec, lights=lights)).render().astype(int)
+
+    both = render("zero.binary", [KEY, FILL])
+    assert np.abs(both - render("zero.binary", [KEY])).max() > 20  # the second light shows
+    assert np.abs(render("negative.binary", [KEY, FILL]) - both).max() <= 1

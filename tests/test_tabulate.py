@@ -58,3 +58,26 @@ def test_what_cannot_be_tabulated_is_a_located_error(spec, message):
     with pytest.raises(pipeline.PipelineError) as err:
         material(spec)
     assert message in str(err.value)
+
+
+def test_tabulated_entries_are_the_formula_at_bin_centres_built_by_hand():
+    """Each bin's centre rebuilt here from MERL's convention, not from merl.bin_centres: θ_h =
+    ((i_h + ½)/90)²·π/2, θ_d = (i_d + ½)/90·π/2, φ_d = (i_p + ½)/180·π; ``l`` is the difference
+    vector turned by θ_h about y (φ_h = 0), ``v`` its mirror about ``h``."""
+    params = material({"model": "measured", "tabulate": {"model": "blinn_phong", "color": [0.5, 0.6, 0.7], "diffuse": 0.4,
+                                                           "specular": 0.7, "shininess": 40}})
+    table = params.table()
+    rng = np.random.default_rng(3)
+    checked = 0
+    for ih, idd, ip in zip(rng.integers(0, 90, 400), rng.integers(0, 90, 400), rng.integers(0, 180, 400)):
+        th, td, pd = ((ih + 0.5) / 90) ** 2 * np.pi / 2, (idd + 0.5) / 90 * np.pi / 2, (ip + 0.5) / 180 * np.pi
+        d = np.array([np.sin(td) * np.cos(pd), np.sin(td) * np.sin(pd), np.cos(td)])
+        l = np.array([d[0] * np.cos(th) + d[2] * np.sin(th), d[1], -d[0] * np.sin(th) + d[2] * np.cos(th)])
+        h = np.array([np.sin(th), 0.0, np.cos(th)])
+        v = 2 * (h @ l) * h - l
+        if l[2] <= 1e-3 or v[2] <= 1e-3:
+            continue
+        expected = (0.4 * srgb_to_linear([0.5, 0.6, 0.7]) + 0.7 * h[2] ** 40 / l[2]) / np.pi
+        np.testing.assert_allclose(table[ih, idd, ip], expected, rtol=1e-9)
+        checked += 1
+    assert checked > 100
