@@ -294,3 +294,35 @@ def test_the_cli_refuses_bad_fluorescence_with_exit_2_and_writes_nothing(tmp_pat
     assert result.returncode == 2, result.stderr
     assert str(path) in result.stderr and "diffuse·color + absorption is 1.8 at 420 nm" in result.stderr
     assert "Traceback" not in result.stderr and not (tmp_path / "out.png").exists()
+
+
+def test_reradiation_goes_only_to_longer_wavelengths_by_hand():
+    """D(λo, λi) = q · e(λo)/Σe · a(λi) for λo > λi and 0 otherwise, even where absorption and
+    emission overlap (here 500–520 nm): nothing is re-emitted at the wavelength absorbed."""
+    from pipeline.lighting.fluorescence import reradiation
+    from pipeline.values.fluorescence import FluorescenceParams
+    from pipeline.values.spectra import GRID
+
+    fl = FluorescenceParams.model_validate({
+        "absorption": {"wavelengths": [449, 450, 520, 521], "values": [0, 1, 1, 0]},
+        "emission": {"wavelengths": [499, 500, 560, 561], "values": [0, 1, 1, 0]}, "quantum_yield": 0.5})
+    take = (GRID >= 380) & (GRID <= 730)
+    a, e, wl = fl.absorption.values[take], fl.emission.values[take], GRID[take]
+    expected = np.where(wl[:, None] > wl[None, :], 0.5 * (e / e.sum())[:, None] * a[None, :], 0.0)
+    d = reradiation(fl, 380, 730)
+    np.testing.assert_allclose(d, expected, rtol=1e-12, atol=0)
+    at = int(np.flatnonzero(wl == 510)[0])
+    assert a[at] > 0 and e[at] > 0 and d[at, at] == 0
+
+
+def test_the_non_orthogonal_basis_upsamples_rgb_white_to_d65():
+    """``B · (1, 1, 1)`` is D65 (colour-science's, at 1 nm), up to a constant: under D65 the RGB
+    render's re-radiation is the spectral one."""
+    import colour
+
+    from pipeline.lighting.fluorescence import upsampling
+
+    white = upsampling("non_orthogonal") @ np.ones(3)
+    d65 = colour.SDS_ILLUMINANTS["D65"].copy().align(colour.SpectralShape(380, 730, 1)).values
+    ratio = white / d65
+    np.testing.assert_allclose(ratio, ratio.mean(), rtol=1e-3)  # measured: 0.03 % (the sRGB matrix's D65 white)

@@ -186,7 +186,9 @@ def test_the_reference_frame_falls_back_to_the_world_axis_least_aligned_with_n()
     """``t ∥ n``: ``t = n × a``, ``a`` the world axis least aligned with ``n`` (x before y on a tie);
     otherwise ``t``'s part across ``n``, normalised. Values by hand."""
     tilted = np.array([0.3, 0.2, 0.93]) / np.linalg.norm([0.3, 0.2, 0.93])  # least aligned: y
-    n = np.array([[0.0, 0.0, 1.0], tilted, [0.0, 0.0, 1.0]])
-    t = np.array([[0.0, 0.0, 2.0], tilted, [1.0, 0.0, 1.0]])
-    expected = [[0.0, 1.0, 0.0], np.array([-0.93, 0.0, 0.3]) / np.hypot(0.93, 0.3), [1.0, 0.0, 0.0]]
+    tie = np.array([2.0, 1.0, 1.0]) / np.sqrt(6)  # y and z equally aligned: y, the first
+    n = np.array([[0.0, 0.0, 1.0], tilted, tie, [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]])
+    t = np.array([[0.0, 0.0, 2.0], tilted, tie, [1.0, 0.0, 1.0], [0.005, 0.0, 1.0]])  # the last: 0.5 % off n, kept
+    expected = [[0.0, 1.0, 0.0], np.array([-0.93, 0.0, 0.3]) / np.hypot(0.93, 0.3), np.array([-1.0, 0.0, 2.0]) / np.sqrt(5),
+                [1.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
     np.testing.assert_allclose(orthonormal_tangent(n, t), expected, atol=1e-12)
