@@ -212,8 +212,8 @@ MUTATIONS = [
     Mutation("fluorescence: band matrix's D65 ratio inverted (in over out)", FLUORESCENCE,
              "mean_out * bands.daylight[None, :] / bands.daylight[:, None]",
              "mean_out * bands.daylight[:, None] / bands.daylight[None, :]"),
-    Mutation("fluorescence: upsampling basis normalised along the wrong axis (D65 no longer exact)", FLUORESCENCE,
-             "basis = basis / basis.sum(axis=1, keepdims=True)", "basis = basis / basis.sum(axis=0, keepdims=True)"),
+    Mutation("fluorescence: upsampling basis not weighted by D65 (RGB white no longer upsamples to D65)", FLUORESCENCE,
+             "weighted = d65[:, None] * basis", "weighted = basis"),
     Mutation("fluorescence: an emission with no power in range not refused (NaN)", FLUORESCENCE,
              "if total <= 0:", "if total < 0:"),
 
