@@ -206,16 +206,17 @@ MUTATIONS = [
 
     # -- fluorescence ------------------------------------------------------------------------------
     Mutation("fluorescence: re-radiation at the absorbed wavelength itself allowed (diagonal kept)", FLUORESCENCE,
-             "np.tril(fl.quantum_yield * np.outer(e / total, a), k=-1)", "np.tril(fl.quantum_yield * np.outer(e / total, a), k=0)"),
+             "np.tril(fl.quantum_yield * np.outer(e / e.sum(), a), k=-1)", "np.tril(fl.quantum_yield * np.outer(e / e.sum(), a), k=0)"),
     Mutation("fluorescence: absorption and emission swapped in D", FLUORESCENCE,
-             "np.outer(e / total, a)", "np.outer(a, e / total)"),
+             "np.outer(e / e.sum(), a)", "np.outer(a, e / e.sum())"),
     Mutation("fluorescence: band matrix's D65 ratio inverted (in over out)", FLUORESCENCE,
              "mean_out * bands.daylight[None, :] / bands.daylight[:, None]",
              "mean_out * bands.daylight[:, None] / bands.daylight[None, :]"),
     Mutation("fluorescence: upsampling basis not weighted by D65 (RGB white no longer upsamples to D65)", FLUORESCENCE,
              "weighted = d65[:, None] * basis", "weighted = basis"),
     Mutation("fluorescence: an emission with no power in range not refused (NaN)", FLUORESCENCE,
-             "if total <= 0:", "if total < 0:"),
+             "return bool(fl.emission.values[grid_rows(lo, hi)].sum() > 0)",
+             "return bool(fl.emission.values[grid_rows(lo, hi)].sum() >= 0)"),
 
     # -- evaluate ----------------------------------------------------------------------------------
     Mutation("evaluate: the direction field not made unit before the model (gooch_metal's axis)", EVALUATE,
@@ -262,7 +263,7 @@ COVERAGE = {
     TABULATE: ["tests/test_tabulate.py", "tests/test_random_scenes.py"],
     UNLIT: ["tests/test_colormap.py", "tests/test_lighting_reference.py", "tests/test_spectral.py"],
     FRAME: ["tests/test_models_hand_values.py", "tests/test_lobe.py", "tests/test_models_gpu.py", "tests/test_random_scenes.py"],
-    FLUORESCENCE: ["tests/test_fluorescence.py", "tests/test_lobe.py"],
+    FLUORESCENCE: ["tests/test_fluorescence.py", "tests/test_material_object.py", "tests/test_lobe.py"],
     EVALUATE: ["tests/test_lobe.py", "tests/test_lighting_reference.py", "tests/test_models_gpu.py", "tests/test_surface_maps.py",
                "tests/test_random_scenes.py"],
     SHADING_POINT: ["tests/test_interpolation.py", "tests/test_models_gpu.py", "tests/test_random_scenes.py"],

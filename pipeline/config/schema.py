@@ -16,10 +16,11 @@ from pipeline.config.registered import Registered
 from pipeline.config.sources import Source
 from pipeline.errors import short
 from pipeline.lighting import MODELS
+from pipeline.lighting.fluorescence import has_power
 from pipeline.lights import LIGHT_TYPES, DirectionalLight, Light
 from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, Positive, StrictModel, Vec3
-from pipeline.values.spectra import BAND_RANGE, RANGE_LIMITS, VISIBLE, grid_rows
+from pipeline.values.spectra import BAND_RANGE, RANGE_LIMITS, VISIBLE
 
 #: Models whose objects draw silhouette and crease edges by default (technical illustration).
 OUTLINED_MODELS = tuple(name for name, model in MODELS.items() if model.outlines)
@@ -216,7 +217,7 @@ class PipelineConfig(StrictModel):
                 continue
             if self.render.color_space != "linear":
                 raise ValueError(f"objects[{i}].material.fluorescence shades in linear light: it needs render.color_space: linear")
-            if not fl.emission.values[grid_rows(lo, hi)].any():
+            if not has_power(fl, lo, hi):
                 raise ValueError(f"objects[{i}].material.fluorescence.emission has no power in the rendered range {lo}–{hi} nm")
         return self
 

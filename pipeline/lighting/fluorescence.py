@@ -30,14 +30,18 @@ from pipeline.values.fluorescence import FluorescenceParams
 from pipeline.values.spectra import Bands, grid_rows
 
 
+def has_power(fl: FluorescenceParams, lo: int, hi: int) -> bool:
+    """Whether the emission has power in ``lo``–``hi`` nm (else nothing could be re-emitted there)."""
+    return bool(fl.emission.values[grid_rows(lo, hi)].sum() > 0)
+
+
 def reradiation(fl: FluorescenceParams, lo: int, hi: int) -> np.ndarray:
     """D(λo, λi) at 1 nm over ``lo``–``hi``, ``(N, N)`` (rows: out, columns: in)."""
+    if not has_power(fl, lo, hi):
+        raise ValueError(f"the emission has no power in the rendered range {lo}–{hi} nm")
     take = grid_rows(lo, hi)
     a, e = fl.absorption.values[take], fl.emission.values[take]
-    total = e.sum()
-    if total <= 0:
-        raise ValueError(f"the emission has no power in the rendered range {lo}–{hi} nm")
-    return np.tril(fl.quantum_yield * np.outer(e / total, a), k=-1)
+    return np.tril(fl.quantum_yield * np.outer(e / e.sum(), a), k=-1)
 
 
 def band_matrix(fl: FluorescenceParams, bands: Bands) -> np.ndarray:
