@@ -234,3 +234,20 @@ def test_faces_with_degenerate_texture_coordinates_among_good_ones(tmp_path, sha
     else:
         assert np.abs(right - expected_level(np.array([0.0, 0.0, 1.0]))).max() <= 1
     assert np.abs(gpu - ref.pixels[..., 0]).max() <= 1
+
+
+def test_a_bumped_anisotropic_sphere_builds_its_frame_on_the_bumped_normal_as_the_reference_does():
+    """Ward's frame is built after the surface stage, on the bumped normal, on the GPU and in
+    the reference alike (a frame on the smooth normal moves the highlight)."""
+    scene = pipeline.load({
+        "render": {"size": [64, 64], "background": "black"},
+        "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+        "objects": [{"source": {"primitive": "sphere", "resolution": 64},
+                     "filters": [{"texture_map": {"sphere": {"center": [0, 0, 0]}}}],
+                     "material": {"model": "anisotropic", "specular": 0.9, "roughness": [0.05, 0.4], "tangent": [0, 1, 0],
+                                  "bump": {"noise": {"frequency": 6, "seed": 2}, "scale": 0.04}}}],
+    })
+    gpu, ref = scene.render(), render_reference(scene)
+    hit = ref.object_index >= 0
+    off = np.abs(gpu.astype(int) - ref.pixels.astype(int)).max(axis=-1)[hit]
+    assert np.percentile(off, 99) <= 2 and off.mean() < 0.3
