@@ -85,3 +85,35 @@ def test_largest_accepted_values_stay_finite():
     gpu = s.render()
     hit = interior(ref.object_index >= 0)
     assert np.abs(gpu.astype(int) - ref.pixels)[hit].max() <= 1
+
+
+@pytest.mark.parametrize("falloff", ["none", "inverse_square"])
+def test_a_point_light_on_a_vertex_under_gouraud_shading(falloff):
+    """Per-vertex shading evaluates the light exactly at the vertex it sits on (r = 0): that
+    vertex is as the mesh reference says, and no NaN spreads over its triangles."""
+    from pipeline.reference.mesh import render_interpolated
+
+    s = pipeline.load({
+        "render": {"size": [120, 90], "background": "black"}, "camera": {"position": [0.3, 0.2, 4.5], "focal_point": [0, 0, 0]},
+        "ambient": {"intensity": 0.1}, "lights": [{"type": "point", "position": [0, 0, 1], "falloff": falloff, "intensity": 0.5}],
+        "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": 24}, "interpolation": "gouraud",
+                     "material": BLINN}]})
+    assert np.min(np.linalg.norm(s.objects[0].mesh.points - [0, 0, 1], axis=1)) < 1e-6  # the light is on a vertex
+    gpu = s.render().astype(int)
+    ref, raster = render_interpolated(s)
+    diff = np.abs(gpu - ref.astype(int)).max(axis=2)[raster.face >= 0]
+    assert diff.max() <= 1
+
+
+def test_a_spot_wider_than_a_hemisphere_lights_nothing_behind_its_axis():
+    """cone_angle 120 with exponent 3: inside the cone ``E·max(cos, 0)³``, so points more than
+    90° off the axis (here the plane's half behind the spot) are dark, on the GPU and in the
+    reference alike; the half in front is lit."""
+    s = pipeline.load({
+        "render": {"size": [120, 90], "background": "black"}, "camera": {"position": [0, -0.5, 4], "focal_point": [0, 0, 0]},
+        "lights": [{"type": "spot", "position": [0, 0, 0.3], "direction": [1, 0, -0.2], "cone_angle": 120, "exponent": 3}],
+        "objects": [{"source": {"primitive": "plane", "size": 3, "resolution": 8}, "material": {"model": "lambert", "ambient": 0}}]})
+    gpu = s.render().astype(int)
+    ref = render_reference(s).pixels.astype(int)
+    assert np.abs(gpu - ref).max() <= 1
+    assert gpu[:, :50].max() == 0 and gpu[:, 70:].max() > 100  # behind (x < 0): dark; in front: lit

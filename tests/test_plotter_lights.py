@@ -69,6 +69,20 @@ def positional_spot() -> pv.Light:
     return light
 
 
+def positional(attenuation, cone_angle=90.0, **kw) -> pv.Light:
+    """A positional light that is no spot (VTK: a cone of 90° or more), with these attenuation terms."""
+    light = scene_light(position=(1.2, 1.6, 2.2), focal_point=(0, 0, 0), positional=True, cone_angle=cone_angle, **kw)
+    light.attenuation_values = attenuation
+    return light
+
+
+def transformed() -> pv.Light:
+    """A scene light placed by its own transform matrix (VTK lights by the transformed position)."""
+    light = scene_light(position=(0, 0, 3), focal_point=(0, 0, 0), color="orange", intensity=0.9)
+    light.transform_matrix = np.array([[1, 0, 0, 1.5], [0, 1, 0, 1.0], [0, 0, 1, 0], [0, 0, 0, 1]], dtype=float)
+    return light
+
+
 CASES = {
     "headlight_lambert": (LAMBERT, [pv.Light(light_type="headlight")]),
     "headlight_phong": (PHONG, [pv.Light(light_type="headlight"), scene_light(intensity=0.0)]),
@@ -77,6 +91,9 @@ CASES = {
     "camera_light_and_off_light": (PHONG, [pv.Light(light_type="camera light", position=(1, 1, 1), intensity=0.9),
                                             scene_light(position=(0, -3, 1), color="red", intensity=5.0)]),
     "light_kit": (PHONG, "light kit"),
+    "scaled_attenuation": (PHONG, [positional((0, 0, 2.5), intensity=12.0)]),  # inverse_square at 12 / 2.5
+    "positional_cone_90": (PHONG, [positional((1, 0, 0), intensity=0.8)]),  # a point light, not a spot
+    "transformed_light": (PHONG, [transformed()]),
 }
 
 

@@ -24,6 +24,10 @@ from pipeline.values.fields import MAX_INTENSITY, ColorField, StrictModel
 #: Distance below which a point light is treated as at this distance: keeps 1/r finite for a
 #: light lying on the surface (1/r² <= 1e16; see config.types.MAX_INTENSITY).
 MIN_LIGHT_DISTANCE = 1e-8
+#: A point light nearer to the shaded point than this fraction of their coordinates' size lies
+#: on the surface: float32 cannot resolve its direction there (a GPU vertex at the light saw a
+#: direction of rounding noise, lit at random), so it has none and lights nothing (n·l = 0).
+LIGHT_ON_SURFACE = 1e-5
 
 
 class Light(StrictModel):

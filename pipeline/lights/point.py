@@ -2,7 +2,8 @@
 
 Falloff: 1/r² is physically correct but tends to look bad, 1/r is the usual
 compromise, and none is what most renderers use; all three are offered. No falloff code is
-compiled for ``none``.
+compiled for ``none``. A light on the surface (nearer to a point than 1e-5 of their
+coordinates' size, where float32 cannot tell its direction) lights nothing at that point.
 """
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ import numpy as np
 from pydantic import Field
 
 from pipeline.lighting.shading_point import LightSample
-from pipeline.lights.base import MIN_LIGHT_DISTANCE, Light, vec3
+from pipeline.lights.base import LIGHT_ON_SURFACE, MIN_LIGHT_DISTANCE, Light, vec3
 from pipeline.lights.vtk_frame import VtkFrame
 from pipeline.values.fields import Vec3
 
@@ -33,7 +34,7 @@ class PointLight(Light):
         return (
             f"  vec3 d = sp_L{i}_pos - p;\n"
             f"  float r = max(length(d), {MIN_LIGHT_DISTANCE:.1e});\n"
-            "  vec3 l = d / r;\n"
+            f"  vec3 l = length(d) > {LIGHT_ON_SURFACE:.1e} * (length(p) + length(sp_L{i}_pos)) ? d / r : vec3(0.0);\n"
         )
 
     def _glsl_irradiance(self, i: int) -> str:
@@ -49,9 +50,12 @@ class PointLight(Light):
         return {f"sp_L{i}_pos": vec3(self.in_view(view, point=self.position))}
 
     def _reference_geometry(self, p, camera_to_world):
-        d = self.in_world(camera_to_world, point=self.position) - p
-        r = np.maximum(np.linalg.norm(d, axis=1, keepdims=True), MIN_LIGHT_DISTANCE)
-        return d / r, r
+        light = self.in_world(camera_to_world, point=self.position)
+        d = light - p
+        length = np.linalg.norm(d, axis=1, keepdims=True)
+        r = np.maximum(length, MIN_LIGHT_DISTANCE)
+        on_surface = length <= LIGHT_ON_SURFACE * (np.linalg.norm(p, axis=1, keepdims=True) + np.linalg.norm(light))
+        return np.where(on_surface, 0.0, d / r), r
 
     def _reference_attenuation(self, r: np.ndarray) -> np.ndarray:
         return {"none": np.ones_like(r), "inverse": 1.0 / r, "inverse_square": 1.0 / (r * r)}[self.falloff]
