@@ -87,15 +87,18 @@ def test_largest_accepted_values_stay_finite():
     assert np.abs(gpu.astype(int) - ref.pixels)[hit].max() <= 1
 
 
+@pytest.mark.parametrize("camera, height", [([0.3, 0.2, 4.5], 0.0), ([0.0, 0.0, 5.0], 0.0),  # view coordinates exact: r = 0
+                                            ([0.3, 0.2, 4.5], 1e-7)])  # nearer than float32 resolves
 @pytest.mark.parametrize("falloff", ["none", "inverse_square"])
-def test_a_point_light_on_a_vertex_under_gouraud_shading(falloff):
-    """Per-vertex shading evaluates the light exactly at the vertex it sits on (r = 0): that
-    vertex is as the mesh reference says, and no NaN spreads over its triangles."""
+def test_a_point_light_on_a_vertex_under_gouraud_shading(falloff, camera, height):
+    """Per-vertex shading evaluates the light at the vertex it sits on (r = 0, or float32's
+    rounding of it): that vertex is as the mesh reference says, and no NaN spreads over its
+    triangles."""
     from pipeline.reference.mesh import render_interpolated
 
     s = pipeline.load({
-        "render": {"size": [120, 90], "background": "black"}, "camera": {"position": [0.3, 0.2, 4.5], "focal_point": [0, 0, 0]},
-        "ambient": {"intensity": 0.1}, "lights": [{"type": "point", "position": [0, 0, 1], "falloff": falloff, "intensity": 0.5}],
+        "render": {"size": [120, 90], "background": "black"}, "camera": {"position": camera, "focal_point": [0, 0, 0]},
+        "ambient": {"intensity": 0.1}, "lights": [{"type": "point", "position": [0, 0, 1 + height], "falloff": falloff, "intensity": 0.5}],
         "objects": [{"source": {"primitive": "sphere", "radius": 1, "resolution": 24}, "interpolation": "gouraud",
                      "material": BLINN}]})
     assert np.min(np.linalg.norm(s.objects[0].mesh.points - [0, 0, 1], axis=1)) < 1e-6  # the light is on a vertex
@@ -106,12 +109,12 @@ def test_a_point_light_on_a_vertex_under_gouraud_shading(falloff):
 
 
 def test_a_spot_wider_than_a_hemisphere_lights_nothing_behind_its_axis():
-    """cone_angle 120 with exponent 3: inside the cone ``E·max(cos, 0)³``, so points more than
+    """cone_angle 120 with exponent 2: inside the cone ``E·max(cos, 0)²``, so points more than
     90° off the axis (here the plane's half behind the spot) are dark, on the GPU and in the
     reference alike; the half in front is lit."""
     s = pipeline.load({
         "render": {"size": [120, 90], "background": "black"}, "camera": {"position": [0, -0.5, 4], "focal_point": [0, 0, 0]},
-        "lights": [{"type": "spot", "position": [0, 0, 0.3], "direction": [1, 0, -0.2], "cone_angle": 120, "exponent": 3}],
+        "lights": [{"type": "spot", "position": [0, 0, 0.3], "direction": [1, 0, -0.2], "cone_angle": 120, "exponent": 2}],
         "objects": [{"source": {"primitive": "plane", "size": 3, "resolution": 8}, "material": {"model": "lambert", "ambient": 0}}]})
     gpu = s.render().astype(int)
     ref = render_reference(s).pixels.astype(int)
