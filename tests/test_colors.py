@@ -83,3 +83,12 @@ def test_a_hex_typo_in_a_file_is_a_located_error_from_the_cli(tmp_path, capsys):
     assert main(["validate", str(tmp_path / "scene.yaml")]) == 2
     err = capsys.readouterr().err
     assert "objects[0].material.color" in err and "six digits" in err and err.count("\n") == 1
+
+
+def test_an_out_of_gamut_blackbody_is_encoded_from_its_clipped_linear_value():
+    """1000 K lies outside sRGB (negative blue in linear): its encoded form is IEC's encode of
+    the clipped value, 0 for that channel, never a negative display value."""
+    color = parse_color({"temperature": 1000})
+    assert min(color.linear) < 0
+    expected = [iec_encode(max(c, 0.0)) for c in color.linear]
+    np.testing.assert_allclose(color.encoded, expected, atol=1e-12)

@@ -108,15 +108,18 @@ def test_a_point_light_on_a_vertex_under_gouraud_shading(falloff, camera, height
     assert diff.max() <= 1
 
 
-def test_a_spot_wider_than_a_hemisphere_lights_nothing_behind_its_axis():
-    """cone_angle 120 with exponent 2: inside the cone ``E·max(cos, 0)²``, so points more than
-    90° off the axis (here the plane's half behind the spot) are dark, on the GPU and in the
-    reference alike; the half in front is lit."""
+@pytest.mark.parametrize("exponent", [2, 0])
+def test_a_spot_wider_than_a_hemisphere_lights_behind_its_axis_only_at_exponent_0(exponent):
+    """cone_angle 120: inside the cone ``E·max(cos, 0)^exponent``, so points more than 90° off the
+    axis (here the plane's half behind the spot) are dark, except at exponent 0 (``0⁰ = 1``: the
+    whole cone evenly), on the GPU and in the reference alike; the half in front is lit."""
     s = pipeline.load({
         "render": {"size": [120, 90], "background": "black"}, "camera": {"position": [0, -0.5, 4], "focal_point": [0, 0, 0]},
-        "lights": [{"type": "spot", "position": [0, 0, 0.3], "direction": [1, 0, -0.2], "cone_angle": 120, "exponent": 2}],
+        "lights": [{"type": "spot", "position": [0, 0, 0.3], "direction": [1, 0, -0.2], "cone_angle": 120,
+                    "exponent": exponent}],
         "objects": [{"source": {"primitive": "plane", "size": 3, "resolution": 8}, "material": {"model": "lambert", "ambient": 0}}]})
     gpu = s.render().astype(int)
     ref = render_reference(s).pixels.astype(int)
     assert np.abs(gpu - ref).max() <= 1
-    assert gpu[:, :50].max() == 0 and gpu[:, 70:].max() > 100  # behind (x < 0): dark; in front: lit
+    assert gpu[:, 70:].max() > 100  # in front: lit
+    assert (gpu[:, :50].max() == 0) == (exponent > 0)  # behind (x < 0): dark, unless exponent 0

@@ -243,3 +243,56 @@ def test_unmeasured_negative_entries_of_a_merl_file_count_as_zero(tmp_path):
     both = render("zero.binary", [KEY, FILL])
     assert np.abs(both - render("zero.binary", [KEY])).max() > 20  # the second light shows
     assert np.abs(render("negative.binary", [KEY, FILL]) - both).max() <= 1
+
+
+@pytest.mark.parametrize("what", ["parallel", "textured"])
+def test_per_vertex_shading_matches_the_mesh_reference_in_less_usual_setups(what):
+    """Gouraud under a parallel projection (v is the view axis at every vertex), and a textured
+    Gouraud blinn_phong with ambient and a highlight (the texel scales only the C_d part)."""
+    obj = {"source": {"primitive": "sphere", "resolution": 24}, "interpolation": "gouraud", "edges": NO_EDGES,
+           "material": {"model": "blinn_phong", "color": "white", "ambient": 0.6, "specular": 0.7, "shininess": 12}}
+    camera = {"position": [0.5, 0.8, 4.0], "focal_point": [0, 0, 0]}
+    if what == "parallel":
+        camera |= {"projection": "parallel", "parallel_scale": 1.2}
+    else:
+        obj["filters"] = [{"texture_map": {"sphere": {"center": [0, 0, 0]}}}]
+        obj["material"]["texture"] = {"checker": {"squares": [8, 4], "colors": ["darkred", "lightyellow"]}, "filter": "nearest"}
+    scene = pipeline.load({"render": {"size": [120, 96], "background": "black"}, "camera": camera,
+                           "ambient": {"intensity": 0.5}, "lights": [KEY], "objects": [obj]})
+    gpu = scene.render().astype(int)
+    ref, raster = render_interpolated(scene)
+    diff = np.abs(gpu - ref.astype(int)).max(axis=2)[raster.face >= 0]
+    assert np.percentile(diff, 99) <= 1 and (diff > 2).mean() < 0.01  # texel edges may fall either way
+
+
+def test_a_constant_tangent_turns_with_a_moved_actor():
+    """``tangent: [x, y, z]`` is in the object's frame: an actor turned by its own matrix
+    (``actor.orientation``) draws what the same mesh turned beforehand draws with the tangent
+    turned by hand."""
+    material = {"model": "anisotropic", "color": "slategray", "specular": 0.8, "roughness": [0.05, 0.5]}
+    lights = [{"type": "directional", "direction": [-0.3, -0.2, -1]}]
+
+    def render(mesh, tangent, orientation=None):
+        pl = pv.Plotter(off_screen=True, window_size=(120, 96))
+        pl.ren_win.SetMultiSamples(0)
+        pl.set_background("black")
+        actor = pl.add_mesh(mesh, smooth_shading=True)
+        if orientation is not None:
+            actor.orientation = orientation
+        pipeline.apply_material(actor, dict(material, tangent=tangent), renderer=pl, lights=lights)
+        pl.camera_position = [(0.4, -0.6, 3.0), (0, 0, 0), (0, 1, 0)]
+        image = shot_of(pl)
+        pl.close()
+        return image
+
+    plane = pv.Plane(i_size=2, j_size=2, i_resolution=4, j_resolution=4).triangulate()
+    a = np.radians(35)
+    turned = [np.cos(a), np.sin(a), 0.0]  # [1, 0, 0] turned 35° about z
+    moved = render(plane, [1, 0, 0], orientation=(0, 0, 35))
+    assert np.abs(moved - render(plane.rotate_z(35), turned)).max() <= 1
+    assert np.abs(moved - render(plane.rotate_z(35), [1, 0, 0])).max() > 40
+
+
+def shot_of(pl: pv.Plotter) -> np.ndarray:
+    pl.ren_win.Render()
+    return pl.screenshot(return_img=True).astype(int)

@@ -309,3 +309,22 @@ def test_camera_moves_under_the_light_kit_do_not_rebuild_the_shader(material):
         shot(pl)
     assert actor.GetShaderProperty().GetShaderMTime() == built
     pl.close()
+
+
+def test_a_negative_plotter_light_is_never_gooch_s_key_light():
+    """The key light is the brightest by signed power: a strong negative light (it darkens)
+    is not it, and gooch draws as under the positive light alone."""
+    def render(lights):
+        pl = plotter()
+        for light in lights:
+            pl.add_light(light)
+        actor = vtk_lit_sphere(pl, LAMBERT)
+        pipeline.apply_material(actor, {"model": "gooch", "color": "tan"}, renderer=pl, edges={"silhouette": False, "crease": False})
+        image = shot(pl)
+        pl.close()
+        return image
+
+    positive = scene_light(position=(2, 3, 1.5), focal_point=(0, 0, 0), intensity=1.0)
+    negative = scene_light(position=(-3, -1, 2), focal_point=(0, 0, 0), intensity=-3.0)
+    alone = render([scene_light(position=(2, 3, 1.5), focal_point=(0, 0, 0), intensity=1.0)])
+    assert np.abs(render([negative, positive]) - alone).max() <= 1

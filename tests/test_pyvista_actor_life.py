@@ -182,3 +182,16 @@ def test_a_material_in_a_subplot_stays_in_the_subplot_that_holds_the_actor():
         assert (after[:, :160].max(axis=2) < 40).sum() > (before[:, :160].max(axis=2) < 40).sum() + 20  # outlined
     finally:
         pl.close()
+
+
+def test_show_edges_draws_its_edge_colour_as_given_in_linear_mode(plotter):
+    """A mid-grey edge colour (128) is drawn 128, not re-encoded brighter: the colour is decoded
+    before the linear shader's one encode."""
+    pipeline.add_mesh(plotter, pv.Plane(i_resolution=4, j_resolution=4), {"model": "unlit", "color": "black"},
+                      show_edges=True, edge_color=(128 / 255, 128 / 255, 128 / 255), line_width=5)
+    plotter.set_background("black")
+    plotter.camera_position = "xy"
+    image = plotter.screenshot().astype(int)
+    grey = image[(image.max(axis=2) > 60) & (np.ptp(image, axis=2) <= 2)]
+    assert len(grey) > 500
+    assert np.abs(np.median(grey, axis=0) - 128).max() <= 1

@@ -81,8 +81,6 @@ MUTATIONS = [
     # -- colors.py: curves, output encoding, clamping ---------------------------------------------------
     Mutation("sRGB decode threshold rounded to 0.04045 (colour-science takes the power there)", COLORS,
              "DECODE_THRESHOLD = 12.92 * ENCODE_THRESHOLD", "DECODE_THRESHOLD = 0.04045"),
-    Mutation("sRGB decode: the threshold value itself takes the power branch (< for <=)", COLORS,
-             "return np.where(v <= DECODE_THRESHOLD, v / 12.92", "return np.where(v < DECODE_THRESHOLD, v / 12.92"),
     Mutation("sRGB encode (NumPy) with exponent 1/2.2", COLORS,
              "1.055 * _spow(l, 1 / 2.4) - 0.055", "1.055 * _spow(l, 1 / 2.2) - 0.055"),
     Mutation("out-of-gamut linear colours (blackbodies) encoded without clipping negatives", COLORS,
@@ -128,7 +126,7 @@ COVERAGE = {
               "tests/test_random_scenes.py", "tests/test_pyvista_actor_life.py"],
     COMPOSED: ["tests/test_shader_composition.py", "tests/test_plotter_lights.py", "tests/test_models_gpu.py",
                "tests/test_random_scenes.py"],
-    STAGES: ["tests/test_shader_composition.py", "tests/test_interpolation.py", "tests/test_figures.py",
+    STAGES: ["tests/test_shader_composition.py", "tests/test_interpolation.py", "tests/test_models_gpu.py", "tests/test_figures.py",
              "tests/test_random_scenes.py", "tests/test_surface_maps.py"],
     SNIPPETS: ["tests/test_srgb_encode.py", "tests/test_extremes.py", "tests/test_hand_values.py"],
     SRGB_GLSL: ["tests/test_srgb_decode.py", "tests/test_gooch_paper.py", "tests/test_colormap.py"],

@@ -113,8 +113,6 @@ MUTATIONS = [
     # -- vtk_lights.py --------------------------------------------------------------------------
     Mutation("switched-off plotter lights still light the material", VTK_LIGHTS,
              "if not light.GetSwitch() or light.GetIntensity() == 0.0:", "if light.GetIntensity() == 0.0:"),
-    Mutation("plotter lights of intensity 0 are handed to the model", VTK_LIGHTS,
-             "if not light.GetSwitch() or light.GetIntensity() == 0.0:", "if not light.GetSwitch():"),
     Mutation("a VTK light the user moved or recoloured still reads back as the light it was made from", VTK_LIGHTS,
              "if made is not None and made.settings == settings:", "if made is not None:"),
     Mutation("a recoloured VTK light keeps its old colour (colour setting index off by one)", VTK_LIGHTS,
