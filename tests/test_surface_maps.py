@@ -9,7 +9,7 @@ from PIL import Image
 
 import pipeline
 from pipeline.reference import render_reference
-from tests.conftest import material_error
+from tests.conftest import interior, material_error
 
 LIGHT = np.array([-0.4, -0.3, -1.0])  # the way the light travels: n·l varies with a tilt in x or y
 TEXEL = np.array([60, 200, 220])  # a constant tangent-space normal, (n + 1)/2 in 8 bits
@@ -251,3 +251,25 @@ def test_a_bumped_anisotropic_sphere_builds_its_frame_on_the_bumped_normal_as_th
     hit = ref.object_index >= 0
     off = np.abs(gpu.astype(int) - ref.pixels.astype(int)).max(axis=-1)[hit]
     assert np.percentile(off, 99) <= 2 and off.mean() < 0.3
+
+
+def test_a_normal_mapped_sphere_at_half_strength_matches_the_reference(tmp_path):
+    """On a sphere ∂p/∂u is not perpendicular to n everywhere (texture_map's sphere), and
+    ``strength`` scales only the map's x and y: the GPU and the reference agree per pixel."""
+    rng = np.random.default_rng(5)
+    m = rng.normal(0, 0.35, (16, 16, 3))
+    m[..., 2] = 1.0
+    m /= np.linalg.norm(m, axis=2, keepdims=True)
+    Image.fromarray(np.rint((m + 1) / 2 * 255).astype(np.uint8)).save(tmp_path / "bumpy.png")
+    scene = pipeline.load({
+        "render": {"size": [64, 64], "background": "black"},
+        "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+        "objects": [{"source": {"primitive": "sphere", "resolution": 64},
+                     "filters": [{"texture_map": {"sphere": {"center": [0, 0, 0]}}}],
+                     "material": {"model": "phong", "specular": 0.6,
+                                  "normal_map": {"file": str(tmp_path / "bumpy.png"), "strength": 0.5}}}],
+    })
+    gpu, ref = scene.render(), render_reference(scene)
+    hit = interior(ref.object_index >= 0)
+    off = np.abs(gpu.astype(int) - ref.pixels.astype(int)).max(axis=-1)[hit]
+    assert np.percentile(off, 99) <= 2 and off.mean() < 0.3, (off.mean(), np.percentile(off, 99))

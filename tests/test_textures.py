@@ -262,6 +262,11 @@ def test_bad_textures_are_located_errors(tmp_path):
     assert "unknown key 'texture'" in material_error(tmp_path, "{model: measured, tabulate: {model: lambert}, texture: {checker: {}}}")
     err = material_error(tmp_path, "{model: lambert, texture: {wrap: clamp}}")
     assert "one of the two" in err
+    Image.fromarray(np.full((4, 4, 3), 90, np.uint8)).save(tmp_path / "grey.png")
+    for both in ("{model: lambert, texture: {file: grey.png, checker: {}}}",  # which one? neither silently
+                 "{model: lambert, bump: {file: grey.png, noise: {}}}"):
+        err = material_error(tmp_path, both)
+        assert "one of the two" in err and ("objects[0].material.texture" in err or "objects[0].material.bump" in err)
 
 
 @pytest.mark.parametrize("model", ["lambert", "unlit"])
@@ -335,3 +340,17 @@ def test_wrap_outside_the_unit_square(tmp_path, wrap):
     i, j = np.minimum((u * 2).astype(int), 1), np.minimum((v * 2).astype(int), 1)
     expected = texels[::-1][j, i]  # row 0 of the table is v = 0, the file's bottom row
     assert np.array_equal(image, expected)
+
+
+def test_a_mip_level_is_the_mean_of_its_blocks_even_with_an_odd_side():
+    """5×3 texels: level 1 is 2×1, each texel the mean of the texels it covers (the odd last
+    column joins the block before it, as a block of three), by hand; a constant image stays
+    constant at every level."""
+    from pipeline.detail.texels import mip_pyramid
+
+    image = np.arange(15, dtype=np.float64).reshape(3, 5, 1).repeat(3, axis=2)
+    level1 = mip_pyramid(image)[1]
+    rows = image.mean(axis=0)  # the three rows join one block (the odd last row with the block before it)
+    expected = [rows[0:2].mean(axis=0), rows[2:5].mean(axis=0)]
+    np.testing.assert_allclose(level1[0], expected)
+    assert all(np.allclose(level, 0.25) for level in mip_pyramid(np.full((7, 5, 3), 0.25)))

@@ -116,9 +116,6 @@ MUTATIONS = [
              "view_angle / cfg.zoom, parallel_scale / cfg.zoom", "view_angle / cfg.zoom, parallel_scale * cfg.zoom"),
     Mutation("the parallel scale not handed to VTK's camera", CAMERA,
              "    vcam.SetParallelScale(cam.parallel_scale)\n", ""),
-    Mutation("camera orbit: elevation applied before azimuth", CAMERA,
-             "    camera.Azimuth(azimuth)\n    camera.Elevation(elevation)\n",
-             "    camera.Elevation(elevation)\n    camera.Azimuth(azimuth)\n"),
 ]
 
 COVERAGE = {

@@ -145,13 +145,13 @@ MUTATIONS = [
 ]
 
 COVERAGE = {
-    FILTERING: ["tests/test_textures.py", "tests/test_surface_maps.py", "tests/test_spectral_textures.py"],
+    FILTERING: ["tests/test_surface_maps.py", "tests/test_textures.py", "tests/test_spectral_textures.py"],
     TEXTURE_GLSL: ["tests/test_textures.py", "tests/test_surface_maps.py"],
     TEXELS: ["tests/test_textures.py", "tests/test_surface_maps.py", "tests/test_spectral_textures.py"],
     TEXTURE: ["tests/test_textures.py", "tests/test_hostile_values.py", "tests/test_spectral_textures.py",
               "tests/test_actor_textures.py"],
     NORMAL_MAP: ["tests/test_surface_maps.py"],
-    BUMP: ["tests/test_surface_maps.py"],
+    BUMP: ["tests/test_surface_maps.py", "tests/test_textures.py"],
     STEPS: ["tests/test_textures.py"],
     TANGENTS: ["tests/test_models_inputs.py", "tests/test_surface_maps.py", "tests/test_lobe.py"],
     TEXTURE_MAP: ["tests/test_textures.py", "tests/test_surface_maps.py"],
