@@ -253,18 +253,24 @@ def test_a_bumped_anisotropic_sphere_builds_its_frame_on_the_bumped_normal_as_th
     assert np.percentile(off, 99) <= 2 and off.mean() < 0.3
 
 
-def test_a_normal_mapped_sphere_at_half_strength_matches_the_reference(tmp_path):
-    """On a sphere ∂p/∂u is not perpendicular to n everywhere (texture_map's sphere), and
-    ``strength`` scales only the map's x and y: the GPU and the reference agree per pixel."""
+@pytest.mark.parametrize("source", ["primitive", "coarse file"])
+def test_a_normal_mapped_sphere_at_half_strength_matches_the_reference(tmp_path, source):
+    """``strength`` scales only the map's x and y, and on a coarse mesh the faces' ∂p/∂u is not
+    perpendicular to the interpolated n (the frame orthogonalises it): the GPU and the
+    reference agree per pixel, on the exact sphere and on a mesh file's."""
     rng = np.random.default_rng(5)
     m = rng.normal(0, 0.35, (16, 16, 3))
     m[..., 2] = 1.0
     m /= np.linalg.norm(m, axis=2, keepdims=True)
     Image.fromarray(np.rint((m + 1) / 2 * 255).astype(np.uint8)).save(tmp_path / "bumpy.png")
+    mesh_source = {"primitive": "sphere", "resolution": 64}
+    if source == "coarse file":
+        pv.Sphere(theta_resolution=10, phi_resolution=8).save(tmp_path / "coarse.vtp")
+        mesh_source = {"file": str(tmp_path / "coarse.vtp")}
     scene = pipeline.load({
         "render": {"size": [64, 64], "background": "black"},
         "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
-        "objects": [{"source": {"primitive": "sphere", "resolution": 64},
+        "objects": [{"source": mesh_source,
                      "filters": [{"texture_map": {"sphere": {"center": [0, 0, 0]}}}],
                      "material": {"model": "phong", "specular": 0.6,
                                   "normal_map": {"file": str(tmp_path / "bumpy.png"), "strength": 0.5}}}],
