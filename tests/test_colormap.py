@@ -168,3 +168,25 @@ def test_apply_material_keeps_the_actors_scalar_colours(interpolation):
     # Measured: phong 0 levels; gouraud 1 (VTK lights per fragment even for GOURAUD; ours per
     # vertex, which on this 60-segment sphere under diffuse light differs by rounding only). Bound 1 and 3.
     assert diff.max() <= (1 if interpolation == "phong" else 3)
+
+
+def test_colouring_by_a_vectors_component_maps_that_component_as_pyvista_does(tmp_path):
+    """``component: 1`` maps the vectors' y (x is large and constant here, so the magnitude or x
+    would map otherwise): pixels as PyVista's own ``add_mesh(scalars=..., component=1)``."""
+    plane = pv.Plane(i_size=2, j_size=2, i_resolution=8, j_resolution=8).triangulate()
+    y = np.asarray(plane.points)[:, 1]
+    plane.point_data["flow"] = np.column_stack([np.full_like(y, 5.0), y, np.zeros_like(y)])
+    plane.save(tmp_path / "flow.vtp")
+    scene = pipeline.load({
+        "render": {"size": [80, 80], "background": "black", "color_space": "display"},
+        "camera": {"position": [0, 0, 4], "focal_point": [0, 0, 0], "view_up": [0, 1, 0]},
+        "objects": [{"source": {"file": str(tmp_path / "flow.vtp")}, "interpolation": "gouraud",
+                     "material": {"model": "unlit", "color": {"array": "flow", "component": 1, "cmap": "viridis"}}}]})
+    ours = scene.render().astype(int)
+    pl = scene.plotter()
+    pl.clear_actors()
+    pl.add_mesh(plane, scalars="flow", component=1, cmap="viridis", lighting=False, show_scalar_bar=False)
+    theirs = pl.screenshot(return_img=True).astype(int)
+    pl.close()
+    assert np.unique(ours.reshape(-1, 3), axis=0).shape[0] > 20  # y varies: many colours
+    assert np.percentile(np.abs(ours - theirs).max(axis=2), 99) <= 1

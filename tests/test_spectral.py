@@ -69,7 +69,9 @@ def test_bands_are_equal_slices_of_the_1nm_samples():
     assert len(b.groups) == 3 and np.all(b.groups[2].to_srgb[:, 1:] == 0)  # two padding bands count for nothing
 
 
-@pytest.mark.parametrize("light", [{"illuminant": "A"}, {"illuminant": "FL2"}, {"temperature": 3000}, "white"])
+# the last: a deep red lamp at 680 nm, dim to the eye (about 6 % of D65's luminous efficacy) but not dark
+@pytest.mark.parametrize("light", [{"illuminant": "A"}, {"illuminant": "FL2"}, {"temperature": 3000}, "white",
+                                   {"spectrum": {"wavelengths": [675, 680, 685], "values": [0, 1, 0]}}])
 @pytest.mark.parametrize("bands", [3, 7, 31])
 def test_a_white_reflector_lit_head_on_by_intensity_one_has_luminance_one(light, bands):
     scene = pipeline.load({

@@ -279,3 +279,20 @@ def test_a_normal_mapped_sphere_at_half_strength_matches_the_reference(tmp_path,
     hit = interior(ref.object_index >= 0)
     off = np.abs(gpu.astype(int) - ref.pixels.astype(int)).max(axis=-1)[hit]
     assert np.percentile(off, 99) <= 2 and off.mean() < 0.3, (off.mean(), np.percentile(off, 99))
+
+
+def test_a_bumped_plane_stretched_by_its_transform_matches_the_reference():
+    """scale [2, 1, 1]: ∂p/∂u doubles in length (a tangent moves by the matrix itself, not by the
+    inverse transpose as normals do), so the bumps' slopes along u halve, on the GPU and in the
+    reference's exact plane alike."""
+    scene = pipeline.load({
+        "render": {"size": [64, 64], "background": "black"},
+        "camera": {"position": [0.3, -1.2, 3.0], "focal_point": [0, 0, 0]},
+        "lights": [{"type": "directional", "direction": [-1, -0.5, -1]}],
+        "objects": [{"source": {"primitive": "plane", "size": 1.5, "resolution": 16}, "transform": {"scale": [2, 1, 1]},
+                     "material": {"model": "lambert", "bump": {"noise": {"frequency": 6, "seed": 4}, "scale": 0.05}}}],
+    })
+    gpu, ref = scene.render(), render_reference(scene)
+    hit = interior(ref.object_index >= 0)
+    off = np.abs(gpu.astype(int) - ref.pixels.astype(int)).max(axis=-1)[hit]
+    assert hit.sum() > 1000 and np.percentile(off, 99) <= 2 and off.mean() < 0.3, (off.mean(), np.percentile(off, 99))

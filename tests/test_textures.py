@@ -5,10 +5,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import pyvista as pv
 from PIL import Image
 from scipy import ndimage
 
+import filters
 import pipeline
+from pipeline.detail.texels import mip_pyramid
 from pipeline.reference import render_reference
 from tests.conftest import material_error, run_cli
 
@@ -346,11 +349,27 @@ def test_a_mip_level_is_the_mean_of_its_blocks_even_with_an_odd_side():
     """5×3 texels: level 1 is 2×1, each texel the mean of the texels it covers (the odd last
     column joins the block before it, as a block of three), by hand; a constant image stays
     constant at every level."""
-    from pipeline.detail.texels import mip_pyramid
-
     image = np.arange(15, dtype=np.float64).reshape(3, 5, 1).repeat(3, axis=2)
     level1 = mip_pyramid(image)[1]
     rows = image.mean(axis=0)  # the three rows join one block (the odd last row with the block before it)
     expected = [rows[0:2].mean(axis=0), rows[2:5].mean(axis=0)]
     np.testing.assert_allclose(level1[0], expected)
     assert all(np.allclose(level, 0.25) for level in mip_pyramid(np.full((7, 5, 3), 0.25)))
+
+
+def test_texture_map_sphere_runs_u_from_0_to_1_and_back_with_no_seam():
+    """u = acos((x − c_x)/ρ)/π, ρ the distance from the axis through the centre (by hand): the
+    two halves mirror each other, so no seam squeezes the texture into one column."""
+    mesh = pv.Sphere(theta_resolution=24, phi_resolution=12, center=(0.5, 0.0, 0.0))
+    uv = np.asarray(filters.texture_map(mesh, sphere={"center": [0.5, 0, 0]}).active_texture_coordinates, np.float64)
+    d = np.asarray(mesh.points, np.float64) - [0.5, 0, 0]
+    rho = np.hypot(d[:, 0], d[:, 1])
+    off_axis = rho > 1e-6
+    np.testing.assert_allclose(uv[off_axis, 0], np.arccos(d[off_axis, 0] / rho[off_axis]) / np.pi, atol=1e-6)
+
+
+def test_a_texture_map_plane_in_line_with_its_origin_is_refused(tmp_path):
+    plane = "{origin: [0, 0, 0], point_u: [1, 0, 0], point_v: [2, 0, 0]}"
+    err = material_error(tmp_path, "{model: lambert, texture: {checker: {}}}",
+                         object_keys=f"    filters: [{{texture_map: {{plane: {plane}}}}}]\n")
+    assert "objects[0].filters[0].texture_map" in err and "must not be in line with its origin" in err
