@@ -324,3 +324,15 @@ def test_gooch_in_a_spectral_render_blends_its_tones_on_the_bands_whatever_its_t
 
     assert np.abs(render("display", None) - render("linear", None)).max() > 20  # RGB: they differ
     assert np.abs(render("display", 8) - render("linear", 8)).max() <= 1
+
+
+def test_an_ultraviolet_lamp_is_black_in_rgb_never_nan():
+    """A lamp with no light in 380–730 nm has no RGB colour: black, finite, without warnings."""
+    import warnings
+
+    from pipeline.values.colors import parse_color
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        color = parse_color({"spectrum": {"wavelengths": [320, 330, 340], "values": [0, 1, 0]}})
+    assert color.linear == (0.0, 0.0, 0.0) and color.encoded == (0.0, 0.0, 0.0)
