@@ -10,7 +10,8 @@ mutant's cache.
 Run from the repository root:
 ``python3 benchmarks/mutations.py`` (all; about 15-40 s a mutation on 2 cores),
 ``--match TEXT`` (names containing TEXT), ``--slice auto`` (today's rotating share, as CI runs it:
-about :data:`SLICE_SIZE` mutations, a different share each day), ``--slice K/N`` (share K of N),
+about :data:`SLICE_SIZE` mutations, a different share each day), ``--slice K/N`` (share K of N;
+a share leaves out the known survivors, ``benchmarks.mistakes.KNOWN_SURVIVORS``),
 ``--json FILE`` (the results, for RESULTS.md), ``--jobs N`` (N at once, each in its own copy).
 """
 from __future__ import annotations
@@ -33,7 +34,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks.mistakes import Mutation, all_mutations, coverage  # noqa: E402
+from benchmarks.mistakes import KNOWN_SURVIVORS, Mutation, all_mutations, coverage  # noqa: E402
 
 #: Mutations in CI's rotating share (a few minutes on 2 cores).
 SLICE_SIZE = 6
@@ -79,9 +80,11 @@ def run_one(tree: Path, m: Mutation, tests: list[str], timeout: float = TIMEOUT)
 
 
 def chosen(mutations: list[Mutation], match: str, share: str | None) -> list[Mutation]:
+    """The mutations named with ``match``; of a ``share``, the known survivors left out."""
     picked = [m for m in mutations if match in m.name]
     if share is None:
         return picked
+    picked = [m for m in picked if m.name not in KNOWN_SURVIVORS]
     if share == "auto":
         n = max(1, math.ceil(len(picked) / SLICE_SIZE))
         k = datetime.date.today().toordinal() % n

@@ -5,7 +5,7 @@ covers every area it must."""
 import importlib
 from collections import Counter
 
-from benchmarks.mistakes import all_mutations, check, coverage
+from benchmarks.mistakes import KNOWN_SURVIVORS, all_mutations, check, coverage
 
 AREAS = ["lighting", "lights", "composer", "detail", "spectral", "filters", "outputs"]
 
@@ -21,6 +21,7 @@ def test_the_campaign_is_large_and_its_names_unique():
     repeated = [name for name, n in Counter(m.name for m in mutations).items() if n > 1]
     assert repeated == []
     assert set(m.path for m in mutations) <= set(coverage())
+    assert KNOWN_SURVIVORS <= {m.name for m in mutations}  # each a mutation still listed
 
 
 def test_every_lighting_model_and_light_kind_has_mutations_in_its_file():

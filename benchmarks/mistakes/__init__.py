@@ -21,6 +21,12 @@ class Mutation:
     new: str
 
 
+#: Mutations the last full campaign left alive (benchmarks/RESULTS.md): a test that kills each is
+#: open work. CI's rotating share leaves them out; the full campaign still tries them.
+KNOWN_SURVIVORS: frozenset[str] = frozenset({
+})
+
+
 def _areas():
     from benchmarks.mistakes import composer, detail, filters, lighting, lights, outputs, spectral
 
