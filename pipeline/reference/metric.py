@@ -15,9 +15,18 @@ MARGIN = 2
 
 def delta_e(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Per-pixel CIEDE2000 between two 8-bit sRGB images (colour-science)."""
+    return ciede2000(lab(a), lab(b))
+
+
+def lab(image: np.ndarray) -> np.ndarray:
+    """CIE L*a*b* (D65) of 8-bit sRGB values, ``(..., 3)``."""
     colour = colour_science()
-    lab = [colour.XYZ_to_Lab(colour.sRGB_to_XYZ(np.asarray(x, dtype=np.float64) / 255.0)) for x in (a, b)]
-    return colour.delta_E(lab[0], lab[1], method="CIE 2000")
+    return colour.XYZ_to_Lab(colour.sRGB_to_XYZ(np.asarray(image, dtype=np.float64) / 255.0))
+
+
+def ciede2000(lab_a: np.ndarray, lab_b: np.ndarray) -> np.ndarray:
+    """CIEDE2000 between L*a*b* values, ``(..., 3)`` each (colour-science)."""
+    return colour_science().delta_E(lab_a, lab_b, method="CIE 2000")
 
 
 def interior(owner: np.ndarray, k: int, overlay: np.ndarray) -> np.ndarray:
