@@ -181,3 +181,12 @@ def test_weightings_match_pymeshlab(weighting, mode):
         theirs = ms.current_mesh().vertex_normal_matrix()
         assert ours.n_points == mesh.n_points
         assert angle_error(ours.point_data["Normals"], theirs).max() < 0.01
+
+
+def test_crease_angle_180_splits_nothing_even_at_a_non_manifold_edge():
+    """Three fins on one edge (an edge of three faces): 180° means no creases, so no point is
+    split there; 30° splits the shared edge's points."""
+    points = np.array([[0, 0, 0], [0, 0, 1], [1, 0, 0], [-1, 0, 0], [0, 1, 0]], dtype=float)
+    fins = pv.PolyData(points, np.array([3, 0, 1, 2, 3, 0, 1, 3, 3, 0, 1, 4]))
+    assert filters.normals(fins, crease_angle=180).n_points == fins.n_points
+    assert filters.normals(fins, crease_angle=30).n_points > fins.n_points

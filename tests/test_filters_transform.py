@@ -60,3 +60,11 @@ def test_input_not_mutated():
     filters.transform(sphere, np.diag([-2.0, 1.0, 3.0, 1.0]))
     assert np.array_equal(sphere.points, before[0]) and np.array_equal(sphere.faces, before[1])
     assert np.array_equal(sphere.point_data["Normals"], before[2])
+
+
+def test_a_nearly_singular_large_matrix_is_refused_relative_to_its_size():
+    """|det| <= 1e-12 · (largest entry)³ is singular: diag(1000, 1000, 5e-10) flattens the mesh
+    to 5e-10 of its size (det 5e-4, below 1e-12 · 1000³ = 1e-3)."""
+    with pytest.raises(ValueError, match="singular"):
+        filters.transform(pv.Sphere(), np.diag([1000.0, 1000.0, 5e-10, 1.0]))
+    filters.transform(pv.Sphere(), np.diag([1000.0, 1000.0, 5e-6, 1.0]))  # det 5: not singular
