@@ -97,3 +97,12 @@ def test_mean_and_gaussian_curvature_agree_with_vtks():
     bunny = filters.normals(filters.clean(pv.read(f"{pymeshlab.__path__[0]}/tests/sample_meshes/bunny.obj")), 180, "max")
     mean = filters.curvature(bunny).point_data["mean_curvature"]
     assert np.corrcoef(mean, bunny.curvature("mean"))[0, 1] > 0.85
+
+
+@pytest.mark.parametrize("axis", [(0, 1, 0), (1, 0, 0), (0, 0, 1)])
+def test_minimum_directions_take_the_sign_whose_largest_component_is_positive(axis):
+    """Round a cylinder the minimum curvature runs along its axis; the field's one sign is the
+    one whose dominant direction has its largest component positive: +axis, at every vertex."""
+    mesh = filters.normals(pv.Cylinder(direction=axis, resolution=40, capping=False, height=3).triangulate())
+    minimum = np.asarray(filters.curvature(mesh).point_data["curvature_min"], dtype=np.float64)
+    assert (minimum @ np.asarray(axis, dtype=np.float64)).min() > 0.99

@@ -137,3 +137,25 @@ def test_a_measured_file_that_is_a_device_or_a_symlink_loop_is_an_input_error(tm
         result = run_cli("render", scene, "-o", tmp_path / "out.png")
         assert result.returncode == 2 and "Traceback" not in result.stderr
         assert f"{scene}:3 objects[0].material.file: " in result.stderr and expected in result.stderr
+
+
+def test_texture_tangents_follow_u_where_the_texture_is_mirrored():
+    """u = 1 − x: u grows towards −x, so the tangent is −x (a mirrored face's sign corrected)."""
+    plane = pv.Plane(i_resolution=2, j_resolution=2).triangulate()
+    points = np.asarray(plane.points)
+    plane.active_texture_coordinates = np.column_stack([1 - points[:, 0], points[:, 1]]).astype(np.float32)
+    np.testing.assert_allclose(filters.texture_tangents(plane, "u").point_data["Tangent"],
+                               np.tile([-1, 0, 0], (plane.n_points, 1)), atol=1e-6)
+
+
+def test_texture_derivatives_ignore_a_face_whose_uv_is_degenerate():
+    """Two faces of u = x, v = y (dp/du = x̂ exactly) and a third on their edge whose three uv
+    lie on a line: the shared corners keep dp/du = (1, 0, 0), not a mean shrunk by a face
+    that gives none."""
+    points = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, -1, 0.5]], dtype=float)
+    mesh = pv.PolyData(points, np.array([3, 0, 1, 2, 3, 0, 2, 3, 3, 0, 4, 1]))
+    uv = points[:, :2].copy()
+    uv[4] = [0.5, 0.0]  # on the line from (0, 0) to (1, 0): zero area in uv
+    mesh.active_texture_coordinates = uv.astype(np.float32)
+    out = filters.texture_derivatives(mesh)
+    np.testing.assert_allclose(out.point_data["dPdu"][[0, 1]], [[1, 0, 0], [1, 0, 0]], atol=1e-6)

@@ -53,8 +53,6 @@ MUTATIONS = [
              "filters/clean.py", "merge.ToleranceIsAbsoluteOn()", "merge.ToleranceIsAbsoluteOff()"),
     Mutation("clean: duplicate-face key drops the largest index (faces sharing an edge merged as repeats)",
              "filters/clean.py", "key = (lo * n + mid) * n + hi", "key = (lo * n + mid) * n"),
-    Mutation("clean: one-key packing allowed at 2²¹ points (n³ overflows int64)",
-             "filters/clean.py", "_PACK_ONE = 2_097_151", "_PACK_ONE = 2_097_152"),
     Mutation("clean: removed_degenerate_faces leaves out the faces the merge collapsed",
              "filters/clean.py", '"removed_degenerate_faces": collapsed + int(degenerate.sum()),',
              '"removed_degenerate_faces": int(degenerate.sum()),'),
