@@ -12,7 +12,8 @@ Run from the repository root:
 ``--match TEXT`` (names containing TEXT), ``--slice auto`` (today's rotating share, as CI runs it:
 about :data:`SLICE_SIZE` mutations, a different share each day), ``--slice K/N`` (share K of N;
 a share leaves out the known survivors, ``benchmarks.mistakes.KNOWN_SURVIVORS``),
-``--json FILE`` (the results, for RESULTS.md), ``--jobs N`` (N at once, each in its own copy).
+``--json FILE`` (the results, for RESULTS.md), ``--jobs N`` (N at once, each in its own copy),
+``--again FILE`` (only what an earlier run's ``--json FILE`` left alive).
 """
 from __future__ import annotations
 
@@ -100,9 +101,13 @@ def main() -> int:
     parser.add_argument("--json", type=Path, help="write the results here")
     parser.add_argument("--jobs", type=int, default=1, help="mutations tried at once, each in its own copy")
     parser.add_argument("--timeout", type=float, default=TIMEOUT, help="seconds a mutation's tests may run")
+    parser.add_argument("--again", type=Path, help="only the mutations a --json FILE of an earlier run did not kill")
     args = parser.parse_args()
     tests_of = coverage()
     picked = chosen(all_mutations(), args.match, args.share)
+    if args.again:
+        alive = {row["name"] for row in json.loads(args.again.read_text())["rows"] if row["outcome"] != "killed"}
+        picked = [m for m in picked if m.name in alive]
     start = time.monotonic()
     print("| mutation | file | result | killed by |\n|---|---|---|---|", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
