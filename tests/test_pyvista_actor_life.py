@@ -195,3 +195,24 @@ def test_show_edges_draws_its_edge_colour_as_given_in_linear_mode(plotter):
     grey = image[(image.max(axis=2) > 60) & (np.ptp(image, axis=2) <= 2)]
     assert len(grey) > 500
     assert np.abs(np.median(grey, axis=0) - 128).max() <= 1
+
+
+def test_shadows_are_beyond_local_illumination_a_warning_names_the_actor():
+    """enable_shadows before or after apply_material: one RuntimeWarning naming the actor (at
+    the call, or at the first render with shadows), and the actor still drawn."""
+    pl = pv.Plotter(off_screen=True, window_size=(100, 100))
+    try:
+        actor = pl.add_mesh(pv.Sphere(), color="tan", name="ball")
+        pl.add_mesh(pv.Plane(center=(0, 0, -0.6), i_size=3, j_size=3))
+        pl.enable_shadows()
+        with pytest.warns(RuntimeWarning, match="draws shadows .* actor 'ball' is shaded as if nothing came between"):
+            pipeline.apply_material(actor, {"model": "phong"}, renderer=pl)
+        pipeline.remove_material(actor)
+        pl.disable_shadows()
+        pipeline.apply_material(actor, {"model": "phong"}, renderer=pl)
+        pl.enable_shadows()
+        with pytest.warns(RuntimeWarning, match="actor 'ball'"):
+            pl.ren_win.Render()
+        assert (pl.screenshot().astype(int).std(axis=2) > 20).sum() > 500  # the tan ball, shaded
+    finally:
+        pl.close()

@@ -3,8 +3,11 @@ colours it maps, the mesh it draws, the mapper that draws it, the normals and th
 needs to hand the shaders a normal."""
 from __future__ import annotations
 
+import warnings
+
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+from vtkmodules.vtkRenderingOpenGL2 import vtkShadowMapPass
 from vtkmodules.vtkRenderingCore import (
     VTK_FLAT,
     VTK_GOURAUD,
@@ -91,6 +94,28 @@ def check_draws_surfaces(actor: vtkActor) -> None:
             raise PipelineError([Problem("apply_material", "actor", message)])
     elif data is not None and data.GetNumberOfCells() and data.GetMaxSpatialDimension() < 2:
         raise PipelineError([Problem("apply_material", "actor", "shades faces only; this actor's dataset has only lines or points")])
+
+
+def draws_shadows(renderer: vtkRenderer) -> bool:
+    """Whether ``renderer`` renders through a shadow-map pass (PyVista's ``enable_shadows``)."""
+    passes = [renderer.GetPass()]
+    while passes:
+        current = passes.pop()
+        if isinstance(current, vtkShadowMapPass):
+            return True
+        if hasattr(current, "GetDelegatePass"):
+            passes.append(current.GetDelegatePass())
+        if hasattr(current, "GetPasses") and current.GetPasses() is not None:
+            collection = current.GetPasses()
+            passes += [collection.GetItemAsObject(i) for i in range(collection.GetNumberOfItems())]
+    return False
+
+
+def warn_shadows(actor: vtkActor, model: str) -> None:
+    """Shadows are beyond local illumination: say that this actor is shaded without them."""
+    name = getattr(actor, "name", None) or type(actor).__name__
+    warnings.warn(f"apply_material: the renderer draws shadows (enable_shadows), and {model} is local illumination: "
+                  f"actor {name!r} is shaded as if nothing came between it and its lights", RuntimeWarning, stacklevel=2)
 
 
 def ensure_normals_passed(renderer: vtkRenderer) -> list[vtkLight]:

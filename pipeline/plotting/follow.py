@@ -12,7 +12,7 @@ from pipeline.errors import PipelineError
 from pipeline.lighting import get_model
 from pipeline.lights.vtk_lights import lights_layout
 from pipeline.plotting.actor_property import PropertyDefaults
-from pipeline.plotting.actors import ensure_normals_passed
+from pipeline.plotting.actors import draws_shadows, ensure_normals_passed, warn_shadows
 from pipeline.plotting.bind import AppliedMaterial
 from pipeline.plotting.shading import ActorShading
 from pipeline.shaders.compose import handed_lights
@@ -25,6 +25,7 @@ class Follower:
     applied: AppliedMaterial
     shading: ActorShading
     defaults: PropertyDefaults  # the fields the actor's property gives, read again when it changes
+    warned_shadows: bool = False  # said once while the renderer draws shadows
 
     def on_render(self, renderer: vtkRenderer) -> None:
         """Before ``renderer`` draws: remove the material of an actor no longer in it (or whose
@@ -42,6 +43,10 @@ class Follower:
             warnings.warn(f"apply_material: the actor's lighting was switched off (lighting=False): its {model} material "
                           "is removed, and VTK draws it unlit", RuntimeWarning, stacklevel=1)
             return
+        shadows = draws_shadows(renderer)
+        if shadows and not self.warned_shadows:
+            warn_shadows(actor, model)
+        self.warned_shadows = shadows
         if self.defaults.names and self.defaults.changed():  # a.prop.color = "red": the material's default too
             self._follow_property(renderer)
         if binding.shader.edges != self.shading.shows_edges():  # show_edges switched: VTK's edge uniforms come or go

@@ -11,7 +11,7 @@ from pipeline.config.material import parse_settings
 from pipeline.errors import PipelineError, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.plotting.actor_property import PropertyDefaults, model_defaults, taken_names
-from pipeline.plotting.actors import check_draws_surfaces, ensure_normals_passed, mesh_of
+from pipeline.plotting.actors import check_draws_surfaces, draws_shadows, ensure_normals_passed, mesh_of, warn_shadows
 from pipeline.plotting.arguments import SOURCE, argument_error, check_interpolation, check_interpolation_space
 from pipeline.plotting.bind import AppliedMaterial, applied_to
 from pipeline.plotting.edge_lines import add_edge_lines
@@ -82,6 +82,9 @@ def apply_material(
     (``lighting=False``) no normals: it takes ``unlit`` only, any other model is a
     :class:`~pipeline.errors.PipelineError` naming ``lighting=False``, and switching lighting off
     later removes the material at the next render, with a ``RuntimeWarning`` (VTK draws it unlit).
+    Shadows (PyVista's ``enable_shadows``) are beyond local illumination: the actor is shaded
+    without them, with a ``RuntimeWarning`` naming it, at the call or at the first render after
+    they are switched on.
     The fields a material leaves out come from the actor's property (its colour, ambient, diffuse,
     specular, specular power and colour: the table under "The actor's property"), and follow it.
     """
@@ -114,8 +117,11 @@ def apply_material(
     if renderer is None:
         return applied.binding
     applied.added_lights += ensure_normals_passed(renderer)
+    shadows = draws_shadows(renderer)
+    if shadows:
+        warn_shadows(actor, model)
     add_edge_lines(applied, settings, mesh_of(actor), renderer)
-    applied.binding.attach(renderer, Follower(applied, shading, read).on_render)
+    applied.binding.attach(renderer, Follower(applied, shading, read, warned_shadows=shadows).on_render)
     window = renderer.GetRenderWindow()
     if renderer.HasViewProp(actor) and window is not None and (window.GetOffScreenRendering() or window.GetMapped()):
         try:
