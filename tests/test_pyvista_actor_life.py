@@ -213,6 +213,7 @@ def test_shadows_are_beyond_local_illumination_a_warning_names_the_actor():
         pl.enable_shadows()
         with pytest.warns(RuntimeWarning, match="actor 'ball'"):
             pl.ren_win.Render()
-        assert (pl.screenshot().astype(int).std(axis=2) > 20).sum() > 500  # the tan ball, shaded
+        image = pl.screenshot().astype(int)
+        assert (image[..., 0] > image[..., 2] + 40).sum() > 150  # the tan ball, shaded (the plane is grey-blue)
     finally:
         pl.close()
