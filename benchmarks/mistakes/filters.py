@@ -208,7 +208,7 @@ COVERAGE = {
     "filters/threshold.py": ["tests/test_datasets.py"],
     "pipeline/reference/gbuffer.py": ["tests/test_reference_gbuffer.py", "tests/test_textures.py", "tests/test_surface_maps.py"],
     "pipeline/reference/raycast.py": ["tests/test_reference_gbuffer.py", "tests/test_lighting_reference.py", "tests/test_figures.py"],
-    "pipeline/reference/rays.py": ["tests/test_reference_gbuffer.py", "tests/test_lighting_reference.py", "tests/test_hand_values.py",
+    "pipeline/reference/rays.py": ["tests/test_rays.py", "tests/test_reference_gbuffer.py", "tests/test_lighting_reference.py", "tests/test_hand_values.py",
                                    "tests/test_edges.py"],
     "pipeline/reference/intersect.py": ["tests/test_lighting_reference.py", "tests/test_reference_gbuffer.py",
                                         "tests/test_random_scenes.py"],
