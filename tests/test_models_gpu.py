@@ -245,15 +245,18 @@ def test_unmeasured_negative_entries_of_a_merl_file_count_as_zero(tmp_path):
     assert np.abs(render("negative.binary", [KEY, FILL]) - both).max() <= 1
 
 
-@pytest.mark.parametrize("what", ["parallel", "textured"])
+@pytest.mark.parametrize("what", ["parallel", "infinite viewer", "textured"])
 def test_per_vertex_shading_matches_the_mesh_reference_in_less_usual_setups(what):
-    """Gouraud under a parallel projection (v is the view axis at every vertex), and a textured
-    Gouraud blinn_phong with ambient and a highlight (the texel scales only the C_d part)."""
+    """Gouraud under a parallel projection or with ``viewer: infinite`` (v is the view axis at
+    every vertex), and a textured Gouraud blinn_phong with ambient and a highlight (the texel
+    scales only the C_d part)."""
     obj = {"source": {"primitive": "sphere", "resolution": 24}, "interpolation": "gouraud", "edges": NO_EDGES,
            "material": {"model": "blinn_phong", "color": "white", "ambient": 0.6, "specular": 0.7, "shininess": 12}}
     camera = {"position": [0.5, 0.8, 4.0], "focal_point": [0, 0, 0]}
     if what == "parallel":
         camera |= {"projection": "parallel", "parallel_scale": 1.2}
+    elif what == "infinite viewer":
+        camera |= {"viewer": "infinite"}
     else:
         obj["filters"] = [{"texture_map": {"sphere": {"center": [0, 0, 0]}}}]
         obj["material"]["texture"] = {"checker": {"squares": [8, 4], "colors": ["darkred", "lightyellow"]}, "filter": "nearest"}
