@@ -251,8 +251,8 @@ def test_per_vertex_shading_matches_the_mesh_reference_in_less_usual_setups(what
     every vertex), and a textured Gouraud blinn_phong with ambient and a highlight (the texel
     scales only the C_d part)."""
     obj = {"source": {"primitive": "sphere", "resolution": 24}, "interpolation": "gouraud", "edges": NO_EDGES,
-           "material": {"model": "blinn_phong", "color": "white", "ambient": 0.6, "specular": 0.7, "shininess": 12}}
-    camera = {"position": [0.5, 0.8, 4.0], "focal_point": [0, 0, 0]}
+           "material": {"model": "blinn_phong", "color": "steelblue", "ambient": 0.4, "specular": 0.5, "shininess": 12}}
+    camera = {"position": [0.5, 0.8, 4.0], "focal_point": [0, 0, 0]}  # steelblue: the highlight stays below white
     if what == "parallel":
         camera |= {"projection": "parallel", "parallel_scale": 1.2}
     elif what == "infinite viewer":
@@ -265,7 +265,8 @@ def test_per_vertex_shading_matches_the_mesh_reference_in_less_usual_setups(what
     gpu = scene.render().astype(int)
     ref, raster = render_interpolated(scene)
     diff = np.abs(gpu - ref.astype(int)).max(axis=2)[raster.face >= 0]
-    assert np.percentile(diff, 99) <= 1 and (diff > 2).mean() < 0.01  # texel edges may fall either way
+    assert np.percentile(diff, 99) <= 1 and diff.max() <= (255 if what == "textured" else 1)  # texel edges: either way
+    assert (diff > 2).mean() < 0.01
 
 
 def test_a_constant_tangent_turns_with_a_moved_actor():
