@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from pipeline.lighting import MODELS, merl
-from pipeline.lighting.frame import shading_frame
+from pipeline.lighting.frame import orthonormal_tangent, shading_frame
 from pipeline.lighting.gooch_metal import stripe_values
 from pipeline.lighting.shading_point import LightSample, ShadingPoint
 
@@ -180,3 +180,15 @@ def test_a_table_of_c_over_pi_is_lambert():
         np.testing.assert_allclose(math.pi * f[0] * l[2], C[0] * l[2], rtol=1e-12)
         lam = MODELS["lambert"].reference_light(p, "linear", surface(Z), LightSample(l[None], np.ones((1, 3))))
         np.testing.assert_allclose(lam[0], C[0] * l[2], rtol=1e-12)
+
+
+def test_the_reference_frame_falls_back_to_the_world_axis_least_aligned_with_n():
+    """``t ∥ n``: ``t = n × a``, ``a`` the world axis least aligned with ``n`` (x before y on a tie);
+    otherwise ``t``'s part across ``n``, normalised. Values by hand."""
+    tilted = np.array([0.3, 0.2, 0.93]) / np.linalg.norm([0.3, 0.2, 0.93])  # least aligned: y
+    tie = np.array([2.0, 1.0, 1.0]) / np.sqrt(6)  # y and z equally aligned: y, the first
+    n = np.array([[0.0, 0.0, 1.0], tilted, tie, [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]])
+    t = np.array([[0.0, 0.0, 2.0], tilted, tie, [1.0, 0.0, 1.0], [0.005, 0.0, 1.0]])  # the last: 0.5 % off n, kept
+    expected = [[0.0, 1.0, 0.0], np.array([-0.93, 0.0, 0.3]) / np.hypot(0.93, 0.3), np.array([-1.0, 0.0, 2.0]) / np.sqrt(5),
+                [1.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
+    np.testing.assert_allclose(orthonormal_tangent(n, t), expected, atol=1e-12)

@@ -69,6 +69,20 @@ def positional_spot() -> pv.Light:
     return light
 
 
+def positional(attenuation, cone_angle=90.0, **kw) -> pv.Light:
+    """A positional light that is no spot (VTK: a cone of 90° or more), with these attenuation terms."""
+    light = scene_light(position=(1.2, 1.6, 2.2), focal_point=(0, 0, 0), positional=True, cone_angle=cone_angle, **kw)
+    light.attenuation_values = attenuation
+    return light
+
+
+def transformed() -> pv.Light:
+    """A scene light placed by its own transform matrix (VTK lights by the transformed position)."""
+    light = scene_light(position=(0, 0, 3), focal_point=(0, 0, 0), color="orange", intensity=0.9)
+    light.transform_matrix = np.array([[1, 0, 0, 1.5], [0, 1, 0, 1.0], [0, 0, 1, 0], [0, 0, 0, 1]], dtype=float)
+    return light
+
+
 CASES = {
     "headlight_lambert": (LAMBERT, [pv.Light(light_type="headlight")]),
     "headlight_phong": (PHONG, [pv.Light(light_type="headlight"), scene_light(intensity=0.0)]),
@@ -77,6 +91,9 @@ CASES = {
     "camera_light_and_off_light": (PHONG, [pv.Light(light_type="camera light", position=(1, 1, 1), intensity=0.9),
                                             scene_light(position=(0, -3, 1), color="red", intensity=5.0)]),
     "light_kit": (PHONG, "light kit"),
+    "scaled_attenuation": (PHONG, [positional((0, 0, 2.5), intensity=12.0)]),  # inverse_square at 12 / 2.5
+    "positional_cone_90": (PHONG, [positional((1, 0, 0), intensity=0.8)]),  # a point light, not a spot
+    "transformed_light": (PHONG, [transformed()]),
 }
 
 
@@ -292,3 +309,22 @@ def test_camera_moves_under_the_light_kit_do_not_rebuild_the_shader(material):
         shot(pl)
     assert actor.GetShaderProperty().GetShaderMTime() == built
     pl.close()
+
+
+def test_a_negative_plotter_light_is_never_gooch_s_key_light():
+    """The key light is the brightest by signed power: a strong negative light (it darkens)
+    is not it, and gooch draws as under the positive light alone."""
+    def render(lights):
+        pl = plotter()
+        for light in lights:
+            pl.add_light(light)
+        actor = vtk_lit_sphere(pl, LAMBERT)
+        pipeline.apply_material(actor, {"model": "gooch", "color": "tan"}, renderer=pl, edges={"silhouette": False, "crease": False})
+        image = shot(pl)
+        pl.close()
+        return image
+
+    positive = scene_light(position=(2, 3, 1.5), focal_point=(0, 0, 0), intensity=1.0)
+    negative = scene_light(position=(-3, -1, 2), focal_point=(0, 0, 0), intensity=-3.0)
+    alone = render([scene_light(position=(2, 3, 1.5), focal_point=(0, 0, 0), intensity=1.0)])
+    assert np.abs(render([negative, positive]) - alone).max() <= 1

@@ -69,7 +69,9 @@ def test_bands_are_equal_slices_of_the_1nm_samples():
     assert len(b.groups) == 3 and np.all(b.groups[2].to_srgb[:, 1:] == 0)  # two padding bands count for nothing
 
 
-@pytest.mark.parametrize("light", [{"illuminant": "A"}, {"illuminant": "FL2"}, {"temperature": 3000}, "white"])
+# the last: a deep red lamp at 680 nm, dim to the eye (about 6 % of D65's luminous efficacy) but not dark
+@pytest.mark.parametrize("light", [{"illuminant": "A"}, {"illuminant": "FL2"}, {"temperature": 3000}, "white",
+                                   {"spectrum": {"wavelengths": [675, 680, 685], "values": [0, 1, 0]}}])
 @pytest.mark.parametrize("bands", [3, 7, 31])
 def test_a_white_reflector_lit_head_on_by_intensity_one_has_luminance_one(light, bands):
     scene = pipeline.load({
@@ -307,3 +309,30 @@ def test_compare_of_an_rgb_scene_has_no_spectral_report(tmp_path):
     result = run_cli("compare", path, "-o", tmp_path)
     assert result.returncode == 0, result.stderr
     assert "spectral" not in result.stdout and not (tmp_path / "spectral.json").exists()
+
+
+def test_gooch_in_a_spectral_render_blends_its_tones_on_the_bands_whatever_its_tone_space():
+    """A spectral render blends gooch's tones on band values (linear light): ``tone_space:
+    display`` and ``linear`` draw the same picture there, though they differ in RGB."""
+    def render(tone_space, bands):
+        spectral = {"spectral": {"bands": bands}} if bands else {}
+        return pipeline.load({
+            "render": {"size": [64, 64], "background": "black", **spectral},
+            "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+            "objects": [{"source": {"primitive": "sphere"}, "edges": {"silhouette": False, "crease": False},
+                         "material": {"model": "gooch", "color": "darkorange", "tone_space": tone_space}}]}).render().astype(int)
+
+    assert np.abs(render("display", None) - render("linear", None)).max() > 20  # RGB: they differ
+    assert np.abs(render("display", 8) - render("linear", 8)).max() <= 1
+
+
+def test_an_ultraviolet_lamp_is_black_in_rgb_never_nan():
+    """A lamp with no light in 380–730 nm has no RGB colour: black, finite, without warnings."""
+    import warnings
+
+    from pipeline.values.colors import parse_color
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        color = parse_color({"spectrum": {"wavelengths": [320, 330, 340], "values": [0, 1, 0]}})
+    assert color.linear == (0.0, 0.0, 0.0) and color.encoded == (0.0, 0.0, 0.0)

@@ -9,7 +9,7 @@ from PIL import Image
 
 import pipeline
 from pipeline.reference import render_reference
-from tests.conftest import material_error
+from tests.conftest import interior, material_error
 
 LIGHT = np.array([-0.4, -0.3, -1.0])  # the way the light travels: n·l varies with a tilt in x or y
 TEXEL = np.array([60, 200, 220])  # a constant tangent-space normal, (n + 1)/2 in 8 bits
@@ -234,3 +234,65 @@ def test_faces_with_degenerate_texture_coordinates_among_good_ones(tmp_path, sha
     else:
         assert np.abs(right - expected_level(np.array([0.0, 0.0, 1.0]))).max() <= 1
     assert np.abs(gpu - ref.pixels[..., 0]).max() <= 1
+
+
+def test_a_bumped_anisotropic_sphere_builds_its_frame_on_the_bumped_normal_as_the_reference_does():
+    """Ward's frame is built after the surface stage, on the bumped normal, on the GPU and in
+    the reference alike (a frame on the smooth normal moves the highlight)."""
+    scene = pipeline.load({
+        "render": {"size": [64, 64], "background": "black"},
+        "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+        "objects": [{"source": {"primitive": "sphere", "resolution": 64},
+                     "filters": [{"texture_map": {"sphere": {"center": [0, 0, 0]}}}],
+                     "material": {"model": "anisotropic", "specular": 0.9, "roughness": [0.05, 0.4], "tangent": [0, 1, 0],
+                                  "bump": {"noise": {"frequency": 6, "seed": 2}, "scale": 0.04}}}],
+    })
+    gpu, ref = scene.render(), render_reference(scene)
+    hit = ref.object_index >= 0
+    off = np.abs(gpu.astype(int) - ref.pixels.astype(int)).max(axis=-1)[hit]
+    assert np.percentile(off, 99) <= 2 and off.mean() < 0.3
+
+
+@pytest.mark.parametrize("source", ["primitive", "coarse file"])
+def test_a_normal_mapped_sphere_at_half_strength_matches_the_reference(tmp_path, source):
+    """``strength`` scales only the map's x and y, and on a coarse mesh the faces' ∂p/∂u is not
+    perpendicular to the interpolated n (the frame orthogonalises it): the GPU and the
+    reference agree per pixel, on the exact sphere and on a mesh file's."""
+    rng = np.random.default_rng(5)
+    m = rng.normal(0, 0.35, (16, 16, 3))
+    m[..., 2] = 1.0
+    m /= np.linalg.norm(m, axis=2, keepdims=True)
+    Image.fromarray(np.rint((m + 1) / 2 * 255).astype(np.uint8)).save(tmp_path / "bumpy.png")
+    mesh_source = {"primitive": "sphere", "resolution": 64}
+    if source == "coarse file":
+        pv.Sphere(theta_resolution=10, phi_resolution=8).save(tmp_path / "coarse.vtp")
+        mesh_source = {"file": str(tmp_path / "coarse.vtp")}
+    scene = pipeline.load({
+        "render": {"size": [64, 64], "background": "black"},
+        "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+        "objects": [{"source": mesh_source,
+                     "filters": [{"texture_map": {"sphere": {"center": [0, 0, 0]}}}],
+                     "material": {"model": "phong", "specular": 0.6,
+                                  "normal_map": {"file": str(tmp_path / "bumpy.png"), "strength": 0.5}}}],
+    })
+    gpu, ref = scene.render(), render_reference(scene)
+    hit = interior(ref.object_index >= 0)
+    off = np.abs(gpu.astype(int) - ref.pixels.astype(int)).max(axis=-1)[hit]
+    assert np.percentile(off, 99) <= 2 and off.mean() < 0.3, (off.mean(), np.percentile(off, 99))
+
+
+def test_a_bumped_plane_stretched_by_its_transform_matches_the_reference():
+    """scale [2, 1, 1]: ∂p/∂u doubles in length (a tangent moves by the matrix itself, not by the
+    inverse transpose as normals do), so the bumps' slopes along u halve, on the GPU and in the
+    reference's exact plane alike."""
+    scene = pipeline.load({
+        "render": {"size": [64, 64], "background": "black"},
+        "camera": {"position": [0.3, -1.2, 3.0], "focal_point": [0, 0, 0]},
+        "lights": [{"type": "directional", "direction": [-1, -0.5, -1]}],
+        "objects": [{"source": {"primitive": "plane", "size": 1.5, "resolution": 16}, "transform": {"scale": [2, 1, 1]},
+                     "material": {"model": "lambert", "bump": {"noise": {"frequency": 6, "seed": 4}, "scale": 0.05}}}],
+    })
+    gpu, ref = scene.render(), render_reference(scene)
+    hit = interior(ref.object_index >= 0)
+    off = np.abs(gpu.astype(int) - ref.pixels.astype(int)).max(axis=-1)[hit]
+    assert hit.sum() > 1000 and np.percentile(off, 99) <= 2 and off.mean() < 0.3, (off.mean(), np.percentile(off, 99))

@@ -1,0 +1,135 @@
+"""The shader composer and what it emits around the models: the light sum, the viewer (local,
+infinite, parallel projection), facing and two-sided back faces, flat/Gouraud/Phong stage code,
+vertex attributes, colour spaces (sRGB decode and encode, both ways), output encoding and
+clamping, the binding's uniforms, and the camera."""
+from benchmarks.mistakes import Mutation
+
+COMPOSE = "pipeline/shaders/compose.py"
+COMPOSED = "pipeline/shaders/composed.py"
+STAGES = "pipeline/shaders/stages.py"
+SNIPPETS = "pipeline/shaders/snippets.py"
+BINDING = "pipeline/shaders/binding.py"
+SRGB_GLSL = "pipeline/lighting/srgb_glsl.py"
+COLORS = "pipeline/values/colors.py"
+CAMERA = "pipeline/scene/camera.py"
+
+MUTATIONS = [
+    # -- compose.py: the light sum, uniforms, output ----------------------------------------------
+    Mutation("summed light terms without the light's colour and intensity (GPU)", COMPOSE,
+             'f"{name} += L.E * {weight}(s, L);"', 'f"{name} += {weight}(s, L);"'),
+    Mutation("ambient/base term dropped where the model's light terms are summed (GPU)", COMPOSE,
+             "(['sp_base(s)'] if has_base else []) + summed", "summed"),
+    Mutation("each light's term clamped at 0 before the sum: negative lights do nothing (own-term models, GPU)", COMPOSE,
+             "sp_color += sp_light(s, sp_sample_{i}(s.p));", "sp_color += max(sp_light(s, sp_sample_{i}(s.p)), 0.0);"),
+    Mutation("show_edges in linear mode: the edge colour not decoded (encoded twice, too bright)", COMPOSE,
+             'edge = "sp_decode_srgb(edgeColor)" if color_space == "linear" else "edgeColor"', 'edge = "edgeColor"'),
+    Mutation("material colour uniform always linear, even in display mode (GPU)", COMPOSE,
+             'values["sp_Cd"] = vec3(model.diffuse_color(material).values(space))',
+             'values["sp_Cd"] = vec3(model.diffuse_color(material).values("linear"))'),
+    Mutation("ambient light's intensity dropped on the GPU", COMPOSE,
+             'values["sp_ambient"] = vec3(ambient.intensity * light_color(ambient.color, space))',
+             'values["sp_ambient"] = vec3(light_color(ambient.color, space))'),
+    Mutation("every light's colour uniform written to light 0's name (the others unlit)", COMPOSE,
+             "values |= light.static_uniforms(i, space)", "values |= light.static_uniforms(0, space)"),
+    Mutation("key-light models take the last linked light as key (GPU and reference alike)", COMPOSE,
+             "return (lights[0],)", "return (lights[-1],)"),
+    # -- composed.py: view uniforms -----------------------------------------------------------------
+    Mutation("Gouraud/flat under a parallel projection: v towards the eye, not the view axis (GPU)", COMPOSED,
+             'values: dict = {"sp_parallel": int(parallel)} if self.shading_stage == "vertex" else {}',
+             'values: dict = {"sp_parallel": 0} if self.shading_stage == "vertex" else {}'),
+    Mutation("a constant direction field moved to view space by model @ view (wrong order) on a moved actor", COMPOSED,
+             "to_view = view if model is None else view @ model", "to_view = view if model is None else model @ view"),
+    # -- stages.py: viewer, facing, stage code, attributes --------------------------------------------
+    Mutation("colormap colours 2 % bright", STAGES,
+             'mapped = f"sp_decode_srgb({mapped})"', 'mapped = f"sp_decode_srgb({mapped}) * 1.02"'),
+    Mutation("infinite viewer looks along −z (v away from the camera: no highlights, GPU)", STAGES,
+             'return "vec3(0.0, 0.0, 1.0)"', 'return "vec3(0.0, 0.0, -1.0)"'),
+    Mutation("parallel projection ignored for v: towards the eye point (GPU)", STAGES,
+             'return f"{parallel_flag} == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-s.p)"', 'return "normalize(-s.p)"'),
+    Mutation("screen-space Phong: back faces' normals not negated as VTK's are (GPU)", STAGES,
+             'n, p = "gl_FrontFacing ? sp_nVC : -sp_nVC", "sp_pVC"', 'n, p = "sp_nVC", "sp_pVC"'),
+    Mutation("screen-space Phong: the interpolated normal not renormalised (GPU)", STAGES,
+             'unit=self.space != "screen")', "unit=True)"),
+    Mutation("Gouraud/flat two-sided: back faces take the front's colour (GPU)", STAGES,
+             "back = flips_back_faces(self.two_sided)", "back = False"),
+    Mutation("flat shading: the face centroid moved to view space as a direction (no translation)", STAGES,
+             'p = f"(MCVCMatrix * vec4({CENTROID.glsl_name}, 1.0)).xyz"',
+             'p = f"(MCVCMatrix * vec4({CENTROID.glsl_name}, 0.0)).xyz"'),
+    Mutation("textured Gouraud/flat: the texel multiplies ambient and specular too, not only the C_d part", STAGES,
+             "sp_color = sp_rest + (sp_color - sp_rest) * sp_map_texel(sp_uv.xy);",
+             "sp_color = sp_color * sp_map_texel(sp_uv.xy);"),
+    Mutation("normal/bump maps: dP/du, dP/dv moved to view space as points (translated)", STAGES,
+             'f"  sp_{a} = (MCVCMatrix * vec4({attr.glsl_name}, 0.0)).xyz;\\n"',
+             'f"  sp_{a} = (MCVCMatrix * vec4({attr.glsl_name}, 1.0)).xyz;\\n"'),
+    Mutation("a constant tangent field turned by the object matrix's transpose (GPU)", STAGES,
+             "d = m @ np.asarray(field_.vector, dtype=np.float64)", "d = m.T @ np.asarray(field_.vector, dtype=np.float64)"),
+    Mutation("interpolation_space screen gives perspective-correct varyings", STAGES,
+             '"screen": "noperspective"}', '"screen": "smooth"}'),
+    # -- snippets.py: safe pow, sRGB encode -------------------------------------------------------------
+    Mutation("sRGB encode: the float32 where a code starts gets the code below (GPU)", SNIPPETS,
+             "ivec3(greaterThanEqual(b & ", "ivec3(greaterThan(b & "),
+    Mutation("sp_pow: 0^0 = 0 (shininess or spot exponent 0 goes dark where the base is 0)", SNIPPETS,
+             "x > 0.0 ? pow(x, p) : (p == 0.0 ? 1.0 : 0.0)", "x > 0.0 ? pow(x, p) : 0.0"),
+    Mutation("sRGB encode table: the last float32 of a bucket without a step gets one code too many", SNIPPETS,
+             "low = np.full(SRGB_BUCKETS, 1 << SRGB_BUCKET_SHIFT, dtype=np.int64)",
+             "low = np.full(SRGB_BUCKETS, (1 << SRGB_BUCKET_SHIFT) - 1, dtype=np.int64)"),
+    # -- srgb_glsl.py: the GLSL decode ------------------------------------------------------------------
+    Mutation("GLSL sRGB decode: mix() arguments swapped (bright values take the straight segment)", SRGB_GLSL,
+             "return mix(hi, lo, vec3(lessThanEqual(", "return mix(lo, hi, vec3(lessThanEqual("),
+    Mutation("GLSL sRGB decode: power segment divided by 1.05, not 1.055 (about 1 % bright)", SRGB_GLSL,
+             "vec3 hi = pow((c + 0.055) / 1.055,", "vec3 hi = pow((c + 0.055) / 1.05,"),
+    # -- colors.py: curves, output encoding, clamping ---------------------------------------------------
+    Mutation("sRGB decode threshold rounded to 0.04045 (colour-science takes the power there)", COLORS,
+             "DECODE_THRESHOLD = 12.92 * ENCODE_THRESHOLD", "DECODE_THRESHOLD = 0.04045"),
+    Mutation("sRGB encode (NumPy) with exponent 1/2.2", COLORS,
+             "1.055 * _spow(l, 1 / 2.4) - 0.055", "1.055 * _spow(l, 1 / 2.2) - 0.055"),
+    Mutation("out-of-gamut linear colours (blackbodies) encoded without clipping negatives", COLORS,
+             "linear_to_srgb(np.clip(lin, 0.0, None))", "linear_to_srgb(lin)"),
+    Mutation("reference output codes floored instead of rounded", COLORS,
+             "return np.rint(encoded * 255.0).astype(np.uint8)", "return np.floor(encoded * 255.0).astype(np.uint8)"),
+    Mutation("reference output not clamped above 1 (overexposed pixels wrap around in 8 bits)", COLORS,
+             "np.clip(np.nan_to_num(linear, nan=0.0), 0.0, 1.0)", "np.clip(np.nan_to_num(linear, nan=0.0), 0.0, None)"),
+    Mutation("backgrounds and edge lines written with the linear colour (too dark)", COLORS,
+             "return tuple(float(np.clip(c, 0.0, 1.0)) for c in self.encoded)",
+             "return tuple(float(np.clip(c, 0.0, 1.0)) for c in self.linear)"),
+    Mutation("8-bit pixels of written colours (reference background, checker texels) floored, not rounded", COLORS,
+             "return np.rint(np.asarray(self.written) * 255.0).astype(np.uint8)",
+             "return np.floor(np.asarray(self.written) * 255.0).astype(np.uint8)"),
+    # -- binding.py ------------------------------------------------------------------------------------
+    Mutation("plotter lights changed later written in linear colours in a display-mode material", BINDING,
+             "values |= light.static_uniforms(i, color_space)", 'values |= light.static_uniforms(i, "linear")'),
+    Mutation("view uniforms computed before the renderer's lights are followed (a frame late)", BINDING,
+             "            if on_render is not None:\n                on_render(renderer)\n            self.update_view(renderer)\n",
+             "            self.update_view(renderer)\n            if on_render is not None:\n                on_render(renderer)\n"),
+    # -- camera.py -------------------------------------------------------------------------------------
+    Mutation("reference view matrix: x = z × up (the reference image turned 180°)", CAMERA,
+             "x = np.cross(self.view_up, z)", "x = np.cross(z, self.view_up)"),
+    Mutation("reference view matrix translated by −position, not −R·position", CAMERA,
+             "m[:3, 3] = -m[:3, :3] @ self.position", "m[:3, 3] = -self.position"),
+    Mutation("fitted camera in a portrait window: half angle scaled by the aspect, not its tangent", CAMERA,
+             "half = math.atan(math.tan(half) * aspect)", "half = half * aspect"),
+    Mutation("fitted camera placed at radius / tan(half angle) (too close, clips the bounding sphere)", CAMERA,
+             "position = focal + towards * (radius / math.sin(half))", "position = focal + towards * (radius / math.tan(half))"),
+    Mutation("fitted parallel scale divided by the aspect in landscape windows too", CAMERA,
+             "radius / min(aspect, 1.0)", "radius / aspect"),
+    Mutation("zoom multiplies the parallel scale (zooms out in parallel projection)", CAMERA,
+             "view_angle / cfg.zoom, parallel_scale / cfg.zoom", "view_angle / cfg.zoom, parallel_scale * cfg.zoom"),
+    Mutation("the parallel scale not handed to VTK's camera", CAMERA,
+             "    vcam.SetParallelScale(cam.parallel_scale)\n", ""),
+]
+
+COVERAGE = {
+    COMPOSE: ["tests/test_shader_composition.py", "tests/test_hand_values.py", "tests/test_lighting_reference.py",
+              "tests/test_random_scenes.py", "tests/test_pyvista_actor_life.py"],
+    COMPOSED: ["tests/test_shader_composition.py", "tests/test_plotter_lights.py", "tests/test_models_gpu.py",
+               "tests/test_random_scenes.py"],
+    STAGES: ["tests/test_shader_composition.py", "tests/test_interpolation.py", "tests/test_models_gpu.py", "tests/test_figures.py",
+             "tests/test_random_scenes.py", "tests/test_surface_maps.py"],
+    SNIPPETS: ["tests/test_srgb_encode.py", "tests/test_extremes.py", "tests/test_hand_values.py"],
+    SRGB_GLSL: ["tests/test_srgb_decode.py", "tests/test_gooch_paper.py", "tests/test_colormap.py"],
+    COLORS: ["tests/test_colors.py", "tests/test_srgb_encode.py", "tests/test_hand_values.py", "tests/test_render.py",
+             "tests/test_textures.py"],
+    BINDING: ["tests/test_plotter_lights.py", "tests/test_shader_composition.py", "tests/test_light_registry.py"],
+    CAMERA: ["tests/test_fitted_values.py", "tests/test_hand_values.py", "tests/test_lighting_reference.py",
+             "tests/test_random_scenes.py", "tests/test_render.py"],
+}
