@@ -275,3 +275,22 @@ def test_every_verb_checks_what_it_writes_before_any_work(verb, tmp_path, capsys
         refused(capsys, [a.format(scene=tmp_path / "s.yaml", tmp=tmp_path) for a in argv], line.format(tmp=tmp_path))
     capsys.readouterr()
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+
+
+@pytest.mark.parametrize("suffix, content, replaced", [
+    (".json", b'{"mean": 1}', True),  # a JSON object: a report
+    (".json", b"", False),  # empty: nothing says it is one
+    (".json", b"[1, 2]", False),  # a JSON array is not a report
+    (".vtp", b'<?xml version="1.0"?>\n<VTKFile type="PolyData">', True),
+    (".vtp", b"<html><body>notes</body></html>", False),  # XML-looking, not VTK
+])
+def test_a_file_is_replaced_without_force_only_when_it_looks_like_the_verbs_own(tmp_path, suffix, content, replaced):
+    from pipeline.files.outputs import output_problem
+
+    target = tmp_path / f"out{suffix}"
+    target.write_bytes(content)
+    problem = output_problem(target, suffix=suffix)
+    assert (problem is None) == replaced, problem
+    if not replaced:
+        assert problem.startswith("the output exists and is not ") and "use --force to replace it" in problem
+        assert output_problem(target, suffix=suffix, force=True) is None
