@@ -294,3 +294,10 @@ def test_a_file_is_replaced_without_force_only_when_it_looks_like_the_verbs_own(
     if not replaced:
         assert problem.startswith("the output exists and is not ") and "use --force to replace it" in problem
         assert output_problem(target, suffix=suffix, force=True) is None
+
+
+def test_a_name_one_byte_too_long_is_a_message_not_an_os_error(tmp_path):
+    from pipeline.files.outputs import NAME_MAX, name_problem
+
+    assert name_problem(tmp_path / ("a" * (NAME_MAX - 4) + ".png")) is None
+    assert name_problem(tmp_path / ("a" * (NAME_MAX - 3) + ".png")) == f"a name in the path is {NAME_MAX + 1} bytes long; at most {NAME_MAX}"
