@@ -33,6 +33,11 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
     (tmp_path / "far_index.ply").write_text(HEADER + FACE_HEADER.format(n=1) + TRIANGLE + "3 0 1 10000\n")
     (tmp_path / "one_past.ply").write_text(HEADER + FACE_HEADER.format(n=1) + TRIANGLE + "3 0 1 3\n")  # index = count
     (tmp_path / "one_past_binary.ply").write_bytes(binary_ply(np.array([[0, 1, 3]])))
+    (tmp_path / "minus_one.ply").write_text(HEADER + FACE_HEADER.format(n=1) + TRIANGLE + "3 0 1 -1\n")
+    (tmp_path / "vertex_index.ply").write_text(HEADER + FACE_HEADER.format(n=1).replace("vertex_indices", "vertex_index")
+                                               + TRIANGLE + "3 0 1 10000\n")
+    (tmp_path / "one_past.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")  # OBJ counts from 1
+    (tmp_path / "zero.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")
     (tmp_path / "two_corners.ply").write_text(HEADER + FACE_HEADER.format(n=1) + TRIANGLE + "2 0 1\n")
     (tmp_path / "far_index_binary.ply").write_bytes(binary_ply(np.array([[0, 1, 1_000_000_000]])))
     (tmp_path / "billion_faces.ply").write_text(HEADER + FACE_HEADER.format(n=2_000_000_000) + TRIANGLE + "3 0 1 2\n")
@@ -58,6 +63,10 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
         "far_index.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
         "one_past.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
         "one_past_binary.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
+        "minus_one.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
+        "vertex_index.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
+        "one_past.obj": "name a vertex that does not exist, the first 4 (the file has 3 vertices: indices 1..3)",
+        "zero.obj": "name a vertex that does not exist, the first 0 (the file has 3 vertices: indices 1..3)",
         "two_corners.ply": "the mesh has no face with three or more corners",
         "far_index_binary.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
         "billion_faces.ply": "the header promises 2000000000 face records",

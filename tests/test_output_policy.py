@@ -301,3 +301,10 @@ def test_a_name_one_byte_too_long_is_a_message_not_an_os_error(tmp_path):
 
     assert name_problem(tmp_path / ("a" * (NAME_MAX - 4) + ".png")) is None
     assert name_problem(tmp_path / ("a" * (NAME_MAX - 3) + ".png")) == f"a name in the path is {NAME_MAX + 1} bytes long; at most {NAME_MAX}"
+
+
+def test_batch_never_takes_a_fifo_as_its_output_folder(tmp_path, capsys):
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    os.mkfifo(tmp_path / "out")
+    refused(capsys, ["batch", str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "out")],
+            f"-o {tmp_path / 'out'}: exists and is not a folder", tmp_path / "scene.yaml")

@@ -10,20 +10,20 @@ import numpy as np
 
 from pipeline.files.checks import FileCheckError
 
-_KINDS = ((b"v", "vertex"), (b"vt", "texture coordinate"), (b"vn", "normal"))
+_KINDS = ((b"v", "vertex", "vertices"), (b"vt", "texture coordinate", "texture coordinates"), (b"vn", "normal", "normals"))
 #: A corner ``v``, ``v/vt``, ``v//vn`` or ``v/vt/vn``.
 _CORNER = re.compile(rb"(-?\d+)(?:/(-?\d*))?(?:/(-?\d*))?")
 
 
 def check_obj(data: bytes) -> None:
     """Refuse corner indices of 0 or beyond the lists they index (negative ones count from the end)."""
-    counts = [len(re.findall(rb"^[ \t]*%s[ \t]" % kind, data, re.M)) for kind, _ in _KINDS]
+    counts = [len(re.findall(rb"^[ \t]*%s[ \t]" % kind, data, re.M)) for kind, _, _ in _KINDS]
     elements = b" ".join(re.findall(rb"^[ \t]*[fl][ \t]+([^\n#]*)", data, re.M))
     corners = _CORNER.findall(elements)
     if not corners:
         return
     columns = np.array(corners, dtype=np.bytes_)
-    for column, (count, (_, what)) in zip(columns.T, zip(counts, _KINDS)):
+    for column, (count, (_, what, plural)) in zip(columns.T, zip(counts, _KINDS)):
         given = column[column != b""]
         if not given.size:
             continue
@@ -31,4 +31,4 @@ def check_obj(data: bytes) -> None:
         bad = (indices == 0) | (indices > count) | (indices < -count)
         if bad.any():
             raise FileCheckError(f"{int(bad.sum())} face corner(s) name a {what} that does not exist, the first "
-                                 f"{int(indices[bad][0])} (the file has {count} {what}s: indices 1..{count})")
+                                 f"{int(indices[bad][0])} (the file has {count} {plural}: indices 1..{count})")
