@@ -250,6 +250,9 @@ DYE = "absorption: {wavelengths: [380, 420, 460], values: [0, 0.8, 0]}, emission
     ("{model: lambert, color: black, fluorescence: {absorption: {wavelengths: [480, 520, 560], values: [0, 0.8, 0]}, "
      "emission: {wavelengths: [400, 450, 500], values: [0, 1, 0]}, quantum_yield: 0.5}}", "",
      "objects[0].material.fluorescence: the emission peaks at 450 nm, not above the absorption's peak at 520 nm"),
+    ("{model: lambert, color: black, fluorescence: {absorption: {wavelengths: [400, 450, 500], values: [0, 0.8, 0]}, "
+     "emission: {wavelengths: [400, 450, 500], values: [0, 1, 0]}, quantum_yield: 0.5}}", "",  # peaks at one wavelength
+     "objects[0].material.fluorescence: the emission peaks at 450 nm, not above the absorption's peak at 450 nm"),
     (f"{{model: lambert, color: black, fluorescence: {{{DYE}}}}}", "", "quantum_yield"),
     ("{model: lambert, color: black, fluorescence: {absorption: {wavelengths: [400, 300], values: [0, 1]}, "
      "emission: {wavelengths: [500, 600], values: [1, 1]}, quantum_yield: 0.5}}", "", "absorption wavelengths must increase strictly"),
@@ -326,3 +329,17 @@ def test_the_non_orthogonal_basis_upsamples_rgb_white_to_d65():
     d65 = colour.SDS_ILLUMINANTS["D65"].copy().align(colour.SpectralShape(380, 730, 1)).values
     ratio = white / d65
     np.testing.assert_allclose(ratio, ratio.mean(), rtol=1e-3)  # measured: 0.03 % (the sRGB matrix's D65 white)
+
+
+def test_the_energy_check_adds_absorption_to_the_linear_reflectance():
+    """Mid grey (sRGB 0.5: linear 0.214) reflecting and absorbing 0.7 sums to 0.914 <= 1: accepted
+    (the encoded 0.5 + 0.7 would not be); 0.85 absorbed (1.064) is refused."""
+    def load(absorbed):
+        return pipeline.load({"objects": [{"source": {"primitive": "sphere"}, "material": {
+            "model": "lambert", "color": [0.5, 0.5, 0.5], "diffuse": 1.0, "fluorescence": {
+                "absorption": {"wavelengths": [400, 450, 500], "values": [0, absorbed, 0]},
+                "emission": {"wavelengths": [500, 550, 600], "values": [0, 1, 0]}, "quantum_yield": 0.5}}}]})
+
+    load(0.7)
+    with pytest.raises(PipelineError, match="absorption is 1.06 at 450 nm; it must be <= 1"):
+        load(0.85)
