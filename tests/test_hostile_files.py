@@ -38,6 +38,7 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
                                                + TRIANGLE + "3 0 1 10000\n")
     (tmp_path / "one_past.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")  # OBJ counts from 1
     (tmp_path / "zero.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")
+    (tmp_path / "negative.off").write_text("OFF\n3 -1 0\n0 0 0\n1 0 0\n0 1 0\n")
     (tmp_path / "two_corners.ply").write_text(HEADER + FACE_HEADER.format(n=1) + TRIANGLE + "2 0 1\n")
     (tmp_path / "far_index_binary.ply").write_bytes(binary_ply(np.array([[0, 1, 1_000_000_000]])))
     (tmp_path / "billion_faces.ply").write_text(HEADER + FACE_HEADER.format(n=2_000_000_000) + TRIANGLE + "3 0 1 2\n")
@@ -67,6 +68,7 @@ def hostile_meshes(tmp_path) -> dict[str, str]:
         "vertex_index.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
         "one_past.obj": "name a vertex that does not exist, the first 4 (the file has 3 vertices: indices 1..3)",
         "zero.obj": "name a vertex that does not exist, the first 0 (the file has 3 vertices: indices 1..3)",
+        "negative.off": "the OFF header has a negative count",
         "two_corners.ply": "the mesh has no face with three or more corners",
         "far_index_binary.ply": "1 face corner(s) refer to points that do not exist (the file has 3 points)",
         "billion_faces.ply": "the header promises 2000000000 face records",

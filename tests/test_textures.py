@@ -258,6 +258,10 @@ def test_bad_textures_are_located_errors(tmp_path):
     huge = bytearray(b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR" + (100000).to_bytes(4, "big") * 2 + b"\x08\x02\x00\x00\x00")
     (tmp_path / "huge.png").write_bytes(bytes(huge) + b"\0" * 8 + b"IEND\xaeB`\x82")
     assert "claims 100000 x 100000 texels" in material_error(tmp_path, "{model: lambert, texture: {file: huge.png}}")
+    tall = bytearray(huge)
+    tall[16:20] = (4).to_bytes(4, "big")  # 4 texels wide, 100000 tall: each side is bounded
+    (tmp_path / "tall.png").write_bytes(bytes(tall) + b"\0" * 8 + b"IEND\xaeB`\x82")
+    assert "claims 4 x 100000 texels" in material_error(tmp_path, "{model: lambert, texture: {file: tall.png}}")
     err = material_error(tmp_path, "{model: lambert, texture: {checker: {}}}", "{primitive: sphere}")
     assert "objects[0].material.texture" in err and "texture coordinates, and this mesh has none" in err and "texture_map" in err
     err = material_error(tmp_path, "{model: gooch, texture: {checker: {}}}\n    interpolation: gouraud")
