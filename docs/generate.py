@@ -191,11 +191,9 @@ def property_table() -> str:
     """Which property of a PyVista actor gives which material field (the code's own table)."""
     from pipeline.plotting import actor_property as ap
 
-    default = {True: "the model's default", False: "the actor's (PyVista's default)"}
-    rows = "".join(f"| `{name}` | `{field}` | {default[name in ap.PYVISTA_DEFAULTS_DIFFER]} |\n"
-                   for name, field in ap.PROPERTY_FIELDS.items())
+    rows = "".join(f"| `{name}` | `{field}` | {ap.SET_WHEN[name]} |\n" for name, field in ap.PROPERTY_FIELDS.items())
     return (f"## The actor's property\n\n{docstring(ap)}\n\n| PyVista property | material field | "
-            f"`pipeline.add_mesh` without the keyword |\n|---|---|---|\n{rows}\n")
+            f"taken when |\n|---|---|---|\n{rows}\n")
 
 
 PAGES = {"pipeline-file.md": pipeline_file, "models.md": models, "lights.md": lights, "filters.md": filters_page,

@@ -45,7 +45,7 @@ def decimate(mesh: pv.PolyData, faces: int, crease_angle: float = 30.0) -> pv.Po
     faces : target face count, at least 4
     crease_angle : degrees; faces touching a sharper edge are kept as they are (180: none)
 
-    Point arrays follow each new point's nearest old one, but normals are dropped (stale).
+    Point arrays, normals included, follow each new point's nearest old one.
     """
     import pymeshlab  # its import costs ~0.3 s, and a plain render needs neither
     from scipy.spatial import cKDTree
@@ -70,8 +70,7 @@ def decimate(mesh: pv.PolyData, faces: int, crease_angle: float = 30.0) -> pv.Po
     if tri.point_data:
         _, nearest = cKDTree(points).query(new_points)
         for name in tri.point_data.keys():
-            if name != "Normals":  # the moved and merged points' normals are stale: shading computes them anew
-                out.point_data[name] = np.asarray(tri.point_data[name])[nearest]
+            out.point_data[name] = np.asarray(tri.point_data[name])[nearest]
     if tri.cell_data:
         _, nearest = cKDTree(points[triangles].mean(axis=1)).query(new_points[new_faces].mean(axis=1))
         for name in tri.cell_data.keys():

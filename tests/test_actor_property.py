@@ -1,6 +1,7 @@
 """A PyVista actor's own property is its material's defaults: what ``add_mesh(color=, ambient=,
 specular=, specular_power=)`` set is drawn as PyVista draws it (VTK's own Phong as the peer),
-later property changes are followed, and the keys a material gives win."""
+later property changes are followed, the keys a material gives win, and a property left at
+PyVista's default leaves the model's."""
 from __future__ import annotations
 
 import numpy as np
@@ -61,7 +62,7 @@ def test_add_mesh_takes_the_colour_keyword_and_a_pipeline_files_defaults_otherwi
 
 
 def test_a_property_value_the_model_cannot_take_is_named_by_the_property(plotter):
-    actor = plotter.add_mesh(pv.Sphere())
+    actor = plotter.add_mesh(pv.Sphere(), specular=0.5)
     actor.GetProperty().SetSpecularColor(2.0, 0.0, 0.0)  # VTK does not clamp it
     with pytest.raises(pipeline.PipelineError, match=r"^apply_material actor\.prop\.specular_color: RGB components must be in 0\.\.1"):
         pipeline.apply_material(actor, {"model": "phong"}, renderer=plotter)
@@ -71,3 +72,12 @@ def test_a_physically_based_actor_is_refused_by_name(plotter):
     actor = plotter.add_mesh(pv.Sphere(), pbr=True, metallic=0.8, roughness=0.2)
     with pytest.raises(pipeline.PipelineError, match=r"^apply_material actor: the actor is physically based \(pbr=True\)"):
         pipeline.apply_material(actor, {"model": "phong"}, renderer=plotter)
+
+
+def test_a_plain_actor_keeps_the_models_defaults(plotter):
+    """``add_mesh(mesh)`` leaves specular 0 and power 100 (PyVista's defaults): phong keeps its
+    own k_s 0.5 and shininess 32, as in a pipeline file."""
+    actor = plotter.add_mesh(pv.Sphere())
+    pipeline.apply_material(actor, {"model": "phong"}, renderer=plotter)
+    uniforms = pipeline.plotting.bind.applied_to(actor).binding.shader.uniforms
+    assert uniforms["sp_shininess"] == 32.0 and uniforms["sp_ks"] == 0.5

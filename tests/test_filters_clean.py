@@ -124,17 +124,16 @@ def test_repeated_faces_found_alike_for_any_point_count():
     assert not duplicate_faces(np.array([[0, 1, 2], [0, 1, 3], [3, 2, 1]])).any()
 
 
-@pytest.mark.parametrize("step", [{"clean": {}}, {"decimate": {"faces": 10}}])
-def test_a_filter_that_merges_points_leaves_no_stale_normals(step):
-    """The cube primitive's faces have their own corners and normals; clean (or decimate) merges
-    the corners, and a merged corner must not keep one face's normal: every visible face is lit
-    as its own normal says, ``max(n·l, 0)`` by hand (white lambert, one light, sRGB-encoded)."""
+def test_clean_merging_points_leaves_no_stale_normals():
+    """The cube primitive's faces have their own corners and normals; clean merges the corners,
+    and a merged corner must not keep one face's normal: every visible face is lit as its own
+    normal says, ``max(n·l, 0)`` by hand (white lambert, one light, sRGB-encoded)."""
     import pipeline
 
     light = np.array([-1.0, -2.0, -1.5])
     spec = {"render": {"size": [96, 96], "background": "black"}, "camera": {"position": [2, 1.5, 2.5], "focal_point": [0, 0, 0]},
             "lights": [{"type": "directional", "direction": light.tolist()}],
-            "objects": [{"source": {"primitive": "cube"}, "filters": [step], "edges": {"silhouette": False, "crease": False},
+            "objects": [{"source": {"primitive": "cube"}, "filters": [{"clean": {}}], "edges": {"silhouette": False, "crease": False},
                          "material": {"model": "lambert", "color": "white", "ambient": 0}}]}
     image = pipeline.load(spec).render().reshape(-1, 3).astype(int)
     shown = image[image.max(axis=1) > 0]

@@ -1,29 +1,32 @@
 """The actor's own property as its material's defaults. Every field a material leaves out that
-its model has comes from the actor's ``vtkProperty`` (what PyVista's ``color=``, ``specular=``,
-``specular_power=``, ... or ``actor.prop`` set), and is read again before every render, so
-``actor.prop.color = "red"`` recolours the next frame; the keys a material gives win. An ambient
-coefficient taken from the property has VTK's meaning (``k_a · C_d`` with no ambient light: a
-white ambient light of intensity 1 unless ``ambient=`` gives one). A metal material
-(``metal: true``) takes no specular colour from it, and an actor with its own texture no colour
-(the texture is ``C_d``). :func:`pipeline.add_mesh` keeps a pipeline file's defaults for the
-properties whose PyVista defaults differ (ambient 0, specular 0, power 100, the object's colour
-as specular colour) unless their keyword is passed; PyVista's ``ambient=`` cannot be passed
-through it (its own ``ambient`` is the scene's ambient light). A ``pbr=True`` actor is an
-error: its metallic and roughness have no field in these models, so nothing would honour them.
+its model has comes from the actor's ``vtkProperty`` when the user set it there (PyVista's
+``color=``, ``ambient=``, ``specular=``, ``specular_power=``, ... or ``actor.prop``): a value away
+from PyVista's defaults (its theme's colour, ambient 0, diffuse 1, specular 0; the specular
+power and colour count while the specular is above 0); a value at PyVista's default leaves the
+model's default, so a plain ``add_mesh(mesh)`` actor shades as a pipeline file would. It is read
+again before every render, so ``actor.prop.color = "red"`` recolours the next frame; the keys a
+material gives win. An ambient coefficient taken from the property has VTK's meaning
+(``k_a · C_d`` with no ambient light: a white ambient light of intensity 1 unless ``ambient=``
+gives one). A metal material (``metal: true``) takes no specular colour from it, and an actor
+with its own texture no colour (the texture is ``C_d``). PyVista's ``ambient=`` cannot be
+passed through :func:`pipeline.add_mesh` (its own ``ambient`` is the scene's ambient light): set
+``actor.prop.ambient``. A ``pbr=True`` actor is an error: its metallic and roughness have no
+field in these models, so nothing would honour them.
 """
 from __future__ import annotations
 
-from collections.abc import Collection
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+import numpy as np
+import pyvista as pv
 from vtkmodules.vtkRenderingCore import vtkActor, vtkProperty
 
 from pipeline.config.material import MaterialSettings, parse_settings
 from pipeline.errors import PipelineError
 from pipeline.lighting import MODELS
 from pipeline.plotting.arguments import SOURCE
-from pipeline.values.colors import Color, parse_color
+from pipeline.values.colors import parse_color
 
 #: PyVista's property name → the material field it gives.
 PROPERTY_FIELDS: dict[str, str] = {
@@ -35,9 +38,15 @@ PROPERTY_FIELDS: dict[str, str] = {
     "specular_color": "specular_color",
 }
 
-#: Properties whose PyVista default differs from the models' (ambient 0, specular 0, power 100,
-#: the specular colour the object's): :func:`pipeline.add_mesh` keeps the models' unless passed.
-PYVISTA_DEFAULTS_DIFFER = ("ambient", "specular", "specular_power", "specular_color")
+#: When the user set each property (PyVista's default otherwise, the model's default then).
+SET_WHEN = {
+    "color": "it is not the theme's colour",
+    "ambient": "above 0",
+    "diffuse": "not 1",
+    "specular": "above 0",
+    "specular_power": "specular is above 0",
+    "specular_color": "specular is above 0",
+}
 
 #: The scene ambient light under an ambient coefficient taken from the property when no
 #: ``ambient=`` light is given: VTK's meaning, an ambient term ``k_a · C_d`` without a light.
@@ -55,6 +64,14 @@ def property_values(prop: vtkProperty) -> dict[str, Any]:
         "specular_power": prop.GetSpecularPower(),
         "specular_color": list(prop.GetSpecularColor()),
     }
+
+
+def user_set(values: dict[str, Any]) -> set[str]:
+    """The property names of ``values`` (:func:`property_values`) a user set (:data:`SET_WHEN`)."""
+    theme = list(pv.global_theme.color.float_rgb)
+    names = {name for name, on in (("color", not np.allclose(values["color"], theme, atol=1e-6)),
+                                   ("ambient", values["ambient"] > 0), ("diffuse", values["diffuse"] != 1.0)) if on}
+    return names | ({"specular", "specular_power", "specular_color"} if values["specular"] > 0 else set())
 
 
 def taken_names(material: Any, skip: frozenset[str] = frozenset()) -> tuple[str, ...]:
@@ -89,14 +106,6 @@ def renamed(exc: PipelineError, names: tuple[str, ...]) -> PipelineError:
                           for p in exc.problems])
 
 
-def model_defaults(material: dict, params: Any, passed: Collection[str]) -> dict:
-    """``material`` with the model's defaults (from the validated ``params``) for the fields of
-    :data:`PYVISTA_DEFAULTS_DIFFER` it leaves out and no keyword in ``passed`` sets."""
-    names = [name for name in taken_names(material) if name in PYVISTA_DEFAULTS_DIFFER and name not in passed]
-    values = {PROPERTY_FIELDS[name]: getattr(params, PROPERTY_FIELDS[name]) for name in names}
-    return {**{k: v.spec if isinstance(v, Color) else v for k, v in values.items()}, **material}
-
-
 @dataclass
 class PropertyDefaults:
     """The settings of an actor's material with the fields it leaves out (``names``, PyVista's)
@@ -108,11 +117,13 @@ class PropertyDefaults:
     values: dict = field(default_factory=dict)  # the property's values the last settings read
 
     def settings(self) -> MaterialSettings:
-        self.values = {name: value for name, value in property_values(self.actor.GetProperty()).items() if name in self.names}
+        now = property_values(self.actor.GetProperty())
+        self.values = {name: now[name] for name in self.names}
+        taken = tuple(name for name in self.names if name in user_set(now))
         given = dict(self.given)
-        if self.names:
-            given["material"] = with_property(given["material"], self.names, self.values)
-        if "ambient" in self.names and "ambient" not in self.given:
+        if taken:
+            given["material"] = with_property(given["material"], taken, self.values)
+        if "ambient" in taken and "ambient" not in self.given:
             given["ambient"] = VTK_AMBIENT
         try:
             return parse_settings(SOURCE, given)

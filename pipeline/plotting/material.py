@@ -10,7 +10,7 @@ from vtkmodules.vtkRenderingCore import VTK_PBR, vtkActor, vtkRenderer
 from pipeline.config.material import parse_settings
 from pipeline.errors import PipelineError, ShaderCompileError
 from pipeline.lighting import get_model
-from pipeline.plotting.actor_property import PropertyDefaults, model_defaults, taken_names
+from pipeline.plotting.actor_property import PropertyDefaults, taken_names
 from pipeline.plotting.actors import check_draws_surfaces, draws_shadows, ensure_normals_passed, mesh_of, warn_shadows
 from pipeline.plotting.arguments import SOURCE, argument_error, check_interpolation, check_interpolation_space
 from pipeline.plotting.bind import AppliedMaterial, applied_to
@@ -171,7 +171,7 @@ def add_mesh(
     ``{"model": "blinn_phong"}``; the other keywords go to :func:`apply_material` (lit by
     the plotter's own lights unless ``lights`` is given), the rest to ``Plotter.add_mesh``:
     its ``color=``, ``specular=``, ``specular_power=``... are the material's defaults, and a
-    field neither gives has a pipeline file's default ("The actor's property").
+    field neither sets has a pipeline file's default ("The actor's property").
     """
     material = {"model": "blinn_phong"} if material is None else material
     check_interpolation(interpolation, "add_mesh")
@@ -192,7 +192,7 @@ def add_mesh(
     add_mesh_kwargs.setdefault("smooth_shading", lit)  # VTK hands normals to the vertex shader only then
     actor = plotter.add_mesh(surface, **add_mesh_kwargs)
     try:
-        apply_material(actor, model_defaults(material, settings.material, add_mesh_kwargs), lights=lights, ambient=ambient, renderer=plotter, color_space=color_space,
+        apply_material(actor, material, lights=lights, ambient=ambient, renderer=plotter, color_space=color_space,
                        two_sided=two_sided, interpolation=interpolation, edges=NO_EDGES,  # drawn below, from ``surface``
                        interpolation_space=interpolation_space)
     except PipelineError as exc:  # named by add_mesh's own arguments
