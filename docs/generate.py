@@ -191,7 +191,7 @@ def property_table() -> str:
     """Which property of a PyVista actor gives which material field (the code's own table)."""
     from pipeline.plotting import actor_property as ap
 
-    rows = "".join(f"| `{name}` | `{field}` | {ap.SET_WHEN[name]} |\n" for name, field in ap.PROPERTY_FIELDS.items())
+    rows = "".join(f"| `{name}` | `{field}` | {ap.SET_WHEN[name][0]} |\n" for name, field in ap.PROPERTY_FIELDS.items())
     return (f"## The actor's property\n\n{docstring(ap)}\n\n| PyVista property | material field | "
             f"taken when |\n|---|---|---|\n{rows}\n")
 

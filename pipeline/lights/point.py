@@ -33,8 +33,9 @@ class PointLight(Light):
     def _glsl_geometry(self, i: int) -> str:
         return (
             f"  vec3 d = sp_L{i}_pos - p;\n"
-            f"  float r = max(length(d), {MIN_LIGHT_DISTANCE:.1e});\n"
-            f"  vec3 l = length(d) > {LIGHT_ON_SURFACE:.1e} * (length(p) + length(sp_L{i}_pos)) ? d / r : vec3(0.0);\n"
+            "  float dist = length(d);\n"
+            f"  float r = max(dist, {MIN_LIGHT_DISTANCE:.1e});\n"
+            f"  vec3 l = dist > {LIGHT_ON_SURFACE:.1e} * (length(p) + length(sp_L{i}_pos)) ? d / r : vec3(0.0);\n"
         )
 
     def _glsl_irradiance(self, i: int) -> str:

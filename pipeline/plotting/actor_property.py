@@ -16,7 +16,7 @@ field in these models, so nothing would honour them.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 import pyvista as pv
@@ -38,14 +38,16 @@ PROPERTY_FIELDS: dict[str, str] = {
     "specular_color": "specular_color",
 }
 
-#: When the user set each property (PyVista's default otherwise, the model's default then).
-SET_WHEN = {
-    "color": "it is not the theme's colour",
-    "ambient": "above 0",
-    "diffuse": "not 1",
-    "specular": "above 0",
-    "specular_power": "specular is above 0",
-    "specular_color": "specular is above 0",
+#: When the user set each property, in words and as a test of the property's values (else it is
+#: PyVista's default, and the model's default stands).
+SET_WHEN: dict[str, tuple[str, Callable[[dict], bool]]] = {
+    "color": ("it is not the theme's colour",
+              lambda v: not np.allclose(v["color"], pv.global_theme.color.float_rgb, atol=1e-6)),
+    "ambient": ("above 0", lambda v: v["ambient"] > 0),
+    "diffuse": ("not 1", lambda v: v["diffuse"] != 1.0),
+    "specular": ("above 0", lambda v: v["specular"] > 0),
+    "specular_power": ("specular is above 0", lambda v: v["specular"] > 0),
+    "specular_color": ("specular is above 0", lambda v: v["specular"] > 0),
 }
 
 #: The scene ambient light under an ambient coefficient taken from the property when no
@@ -64,14 +66,6 @@ def property_values(prop: vtkProperty) -> dict[str, Any]:
         "specular_power": prop.GetSpecularPower(),
         "specular_color": list(prop.GetSpecularColor()),
     }
-
-
-def user_set(values: dict[str, Any]) -> set[str]:
-    """The property names of ``values`` (:func:`property_values`) a user set (:data:`SET_WHEN`)."""
-    theme = list(pv.global_theme.color.float_rgb)
-    names = {name for name, on in (("color", not np.allclose(values["color"], theme, atol=1e-6)),
-                                   ("ambient", values["ambient"] > 0), ("diffuse", values["diffuse"] != 1.0)) if on}
-    return names | ({"specular", "specular_power", "specular_color"} if values["specular"] > 0 else set())
 
 
 def taken_names(material: Any, skip: frozenset[str] = frozenset()) -> tuple[str, ...]:
@@ -119,7 +113,7 @@ class PropertyDefaults:
     def settings(self) -> MaterialSettings:
         now = property_values(self.actor.GetProperty())
         self.values = {name: now[name] for name in self.names}
-        taken = tuple(name for name in self.names if name in user_set(now))
+        taken = tuple(name for name in self.names if SET_WHEN[name][1](now))
         given = dict(self.given)
         if taken:
             given["material"] = with_property(given["material"], taken, self.values)
