@@ -6,8 +6,10 @@ import pyvista as pv
 
 
 def array_names(data: pv.DataSet) -> str:
-    names = list(data.point_data.keys()) + [n for n in data.cell_data.keys() if n not in data.point_data]
-    return ", ".join(names) or "none"
+    """What arrays ``data`` has, point and cell arrays apart: ``point arrays: a, b; cell arrays: none``."""
+    point = ", ".join(data.point_data.keys()) or "none"
+    cell = ", ".join(data.cell_data.keys()) or "none"
+    return f"point arrays: {point}; cell arrays: {cell}"
 
 
 def point_array(data: pv.DataSet, name: str) -> np.ndarray:
@@ -17,4 +19,4 @@ def point_array(data: pv.DataSet, name: str) -> np.ndarray:
         return np.asarray(data.point_data[name])
     if name in data.cell_data:
         return np.asarray(data.cell_data_to_point_data().point_data[name])
-    raise ValueError(f"no point or cell array {name!r}; the data has: {array_names(data)}")
+    raise ValueError(f"no point or cell array {name!r}; the data has {array_names(data)}")

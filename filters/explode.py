@@ -26,7 +26,8 @@ def explode_faces(mesh: pv.PolyData) -> pv.PolyData:
     Every point gets ``point_data["Normals"]`` (its face's unit normal, float32) and
     ``point_data["Centroid"]`` (its face's centroid); every other point array of ``mesh``
     carries its value at the face's centroid (the mean of the three corners; unit direction arrays,
-    :data:`~filters.constants.UNIT_DIRECTION_ARRAYS`, renormalised), so a vertex shader sees the face's own values at each of its corners and
+    :data:`~filters.constants.UNIT_DIRECTION_ARRAYS`, renormalised; 8-bit colours rounded, still
+    8-bit; other integers as float64), so a vertex shader sees the face's own values at each of its corners and
     evaluates the face once; the active texture coordinates stay per corner (a texture varies
     across the face) and active. Cell arrays are kept per triangle, and numeric ones are also
     given at each face's corners as point arrays of the same name (unless a point array has
@@ -56,7 +57,9 @@ def explode_faces(mesh: pv.PolyData) -> pv.PolyData:
         at_centroid = values[triangles].mean(axis=1)
         if name in UNIT_DIRECTION_ARRAYS:
             at_centroid = _unit_rows(at_centroid)
-        out.point_data[name] = np.repeat(at_centroid, 3, axis=0).astype(values.dtype if values.dtype.kind == "f" else np.float64)
+        if values.dtype == np.uint8:  # colours (VTK draws unsigned char arrays as colours, 0–255): still colours
+            at_centroid = np.rint(at_centroid)
+        out.point_data[name] = np.repeat(at_centroid, 3, axis=0).astype(values.dtype if values.dtype.kind == "f" or values.dtype == np.uint8 else np.float64)
     for name in tri.cell_data.keys():
         if name != "Normals":
             values = np.asarray(tri.cell_data[name])

@@ -1,4 +1,6 @@
 """Users' own data sets: every VTK format, grids and volumes, the data filters (docs/filters.md)."""
+from pathlib import Path
+
 import numpy as np
 import pytest
 import pyvista as pv
@@ -7,8 +9,9 @@ from pyvista import examples
 import filters
 import pipeline
 from pipeline import PipelineError
+from pipeline.files.png import read_png
 from pipeline.reference import delta_e, render_reference
-from tests.conftest import interior
+from tests.conftest import interior, run_cli
 
 
 def render_file(path, **obj):
@@ -74,12 +77,63 @@ def distance_volume(tmp_path, n=64):
     return tmp_path / "distance.vti"
 
 
-def test_an_image_volume_needs_a_surface_filter(tmp_path):
+SHIPPED = Path(examples.__file__).parent  # the data files inside the pyvista package
+
+
+@pytest.mark.parametrize("name", ["rectilinear.vtk", "uniform.vtk", "channels.vti"])
+def test_every_grid_renders_as_its_outer_surface_with_its_arrays(name):
+    """pyvista's own files (a rectilinear grid with the cell array 'Random Data', image volumes),
+    shown as PyVista's add_mesh shows them: the outer surface, point and cell arrays kept."""
+    data = pv.read(SHIPPED / name)
+    assert isinstance(data, (pv.RectilinearGrid, pv.ImageData)) and all(d > 1 for d in data.dimensions)
+    scene, image = render_file(SHIPPED / name)
+    mesh, peer = scene.objects[0].mesh, data.extract_surface(algorithm="dataset_surface").triangulate()
+    assert mesh.n_cells == peer.n_cells
+    assert set(data.point_data.keys()) <= set(mesh.point_data.keys()) and set(data.cell_data.keys()) <= set(mesh.cell_data.keys())
+    np.testing.assert_allclose(mesh.bounds, data.bounds, rtol=1e-6, atol=1e-6 * np.ptp(data.bounds))
+    assert covered(image) > 0.05
+
+
+def test_a_grid_coloured_by_a_missing_array_lists_point_and_cell_arrays():
     with pytest.raises(PipelineError) as info:
-        render_file(distance_volume(tmp_path, 8))
-    message = str(info.value)
-    assert "objects[0].source: an image volume (8 x 8 x 8 samples) has no surface to shade" in message
-    assert "contour: {array: NAME" in message and "its arrays: distance" in message
+        render_file(SHIPPED / "rectilinear.vtk", material={"model": "lambert", "color": {"array": "pressure"}})
+    assert ("objects[0].material.color.array: the mesh has no point or cell array 'pressure'; "
+            "it has point arrays: none; cell arrays: Random Data") in str(info.value)
+
+
+def dark_share(image):
+    """The share of the object's pixels (those not the background, the corner's colour) darker than
+    10 levels of 255, and the share of the picture the object covers."""
+    seen = np.any(image != image[0, 0], axis=2)
+    return (image.max(axis=2) < 10)[seen].mean(), seen.mean()
+
+
+def left_handed_grid() -> pv.StructuredGrid:
+    """A structured grid indexed left-handed, so its outer faces wind inwards."""
+    x, y, z = np.meshgrid(np.linspace(1, -1, 10), np.linspace(-1, 1, 10), np.linspace(0, 1, 5), indexing="ij")
+    return pv.StructuredGrid(x * (1 + z), y, z)
+
+
+@pytest.mark.parametrize("name, make, steps", [
+    ("wavelet.vti", pv.Wavelet, "[{contour: {array: RTData, values: [100, 200]}}]"),  # open sheets, seen from both sides
+    ("inward.vts", left_handed_grid, "[]"),
+])
+def test_surfaces_are_lit_on_both_sides_from_the_cli(tmp_path, name, make, steps):
+    """No black regions by default, as VTK's renderer lights them; ``two_sided: false`` keeps the
+    one-sided look (its dark back faces show the check can fail)."""
+    make().save(tmp_path / name)
+    shares = {}
+    for two_sided in (None, False):
+        extra = "" if two_sided is None else "\n    two_sided: false"
+        (tmp_path / "scene.yaml").write_text(
+            f"render: {{size: [200, 160], background: [0.3, 0.3, 0.3]}}\nobjects:\n  - source: {{file: {name}}}\n"
+            f"    filters: {steps}{extra}\n    material: {{model: blinn_phong, color: tan}}\n")
+        out = tmp_path / f"{two_sided}.png"
+        done = run_cli("render", "scene.yaml", "-o", str(out), cwd=tmp_path)
+        assert done.returncode == 0 and done.stderr == "", done.stderr
+        shares[two_sided] = dark_share(read_png(out)[..., :3])
+    (dark, seen), (one_sided_dark, _) = shares[None], shares[False]
+    assert seen > 0.1 and dark < 0.02 and one_sided_dark > 0.3, shares
 
 
 def test_contoured_distance_field_is_the_exact_sphere(tmp_path):
@@ -110,7 +164,7 @@ def test_contour_faces_point_towards_increasing_values():
         assert surface.n_cells == reference.triangulate().n_cells  # VTK's contour, reoriented only
     with pytest.raises(ValueError, match=r"no isosurface of 'distance' at \[5.0\]: its values span"):
         filters.contour(volume, "distance", [5.0])
-    with pytest.raises(ValueError, match="no point or cell array 'pressure'; the data has: distance, inverted"):
+    with pytest.raises(ValueError, match="no point or cell array 'pressure'; the data has point arrays: distance, inverted; cell arrays: none"):
         filters.contour(volume, "pressure", [0.5])
 
 

@@ -162,6 +162,31 @@ def test_a_light_with_mixed_attenuation_is_an_input_error_naming_it():
     pl.close()
 
 
+def test_a_light_given_mixed_attenuation_later_warns_once_naming_it_and_keeps_the_last_lights(capfd):
+    """``L.attenuation_values = (1, 0.5, 0.1)`` after apply_material: at the next render one
+    warning names the light, no traceback from the render callback, the last good picture stays;
+    a readable value again is followed."""
+    pl = plotter(lighting="none")
+    light = positional((0, 0, 1), intensity=4.0)
+    pl.add_light(light)
+    pipeline.apply_material(vtk_lit_sphere(pl, LAMBERT), LAMBERT, renderer=pl)
+    before = shot(pl)
+    light.attenuation_values = (1, 0.5, 0.1)
+    with pytest.warns(RuntimeWarning) as said:
+        during = shot(pl)
+        again = shot(pl)
+    assert [str(w.message) for w in said] == [
+        "apply_material renderer.lights[0]: attenuation values (1, 0.5, 0.1) have no shadepipe falloff: give exactly one "
+        "non-zero, positive term ((1, 0, 0) none, (0, 1, 0) inverse, (0, 0, 1) inverse_square, or a multiple); "
+        "the last good lights are kept"]
+    np.testing.assert_array_equal(during, before)
+    np.testing.assert_array_equal(again, before)
+    light.attenuation_values = (1, 0, 0)  # no falloff: brighter than 1/r² at r ≈ 3
+    assert shot(pl).sum() > before.sum() * 1.2
+    assert "Traceback" not in capfd.readouterr().err
+    pl.close()
+
+
 def test_a_shader_that_fails_to_compile_raises_at_apply_and_leaves_vtks_lighting():
     pl = plotter()
     pl.add_light(pv.Light(light_type="headlight"))

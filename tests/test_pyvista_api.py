@@ -4,7 +4,10 @@ Scene's plotter handed to a user who adds meshes, text and a scalar bar.
 Each API result is compared with the pipeline file that says the same thing: same mesh, same
 camera, same lights, so the same pixels (measured: max 0–1 levels; bound 1, 8-bit rounding).
 """
+from pathlib import Path
+
 import numpy as np
+import pymeshlab
 import pytest
 import pyvista as pv
 
@@ -166,8 +169,8 @@ def test_add_mesh_contours_a_volume_as_a_pipeline_file_does():
     assert (np.sum(surface.point_data["Normals"] * surface.points, axis=1) > 0).all()  # outwards
     set_camera(pl)
     assert (shot(pl).max(axis=-1) > 40).mean() > 0.05
-    with pytest.raises(pipeline.PipelineError, match=r"add_mesh mesh: an image volume \(40 x 40 x 40 samples\) has no surface"):
-        pipeline.add_mesh(pl, grid, {"model": "lambert"})
+    box = pv.wrap(pipeline.add_mesh(pl, grid, {"model": "lambert"}).GetMapper().GetInput())  # no filter: its outer surface
+    assert box.n_cells == grid.extract_surface(algorithm="dataset_surface").triangulate().n_cells and "distance" in box.point_data
     pl.close()
 
 
@@ -185,3 +188,55 @@ def test_add_mesh_input_errors_name_the_argument():
         pipeline.add_mesh(pl, pv.Sphere(), interpolation="smooth")
     assert len(pl.renderer.actors) == 0  # nothing half-added
     pl.close()
+
+
+@pytest.mark.parametrize("model", ["lambert", "blinn_phong"])
+def test_apply_material_lights_an_open_isosurface_on_both_sides_as_pyvista_does(model):
+    """An open isosurface of pv.Wavelet() in a plain PyVista plotter: PyVista alone lights both
+    sides; so does apply_material by default; two_sided=False shows the dark back faces."""
+    sheet = pv.Wavelet().contour([100, 200], scalars="RTData")
+    dark = {}
+    for two_sided in (None, False):
+        pl = pv.Plotter(off_screen=True, window_size=SIZE, lighting="none")
+        pl.add_light(pv.Light(light_type="headlight"))
+        pl.set_background([0.3, 0.3, 0.3])
+        actor = pl.add_mesh(sheet, color="tan")
+        pipeline.apply_material(actor, {"model": model, "color": "tan"}, renderer=pl, edges=NO_EDGES,  # edge lines are black
+                                **({} if two_sided is None else {"two_sided": False}))
+        image = shot(pl)
+        pl.close()
+        seen = np.any(image != image[0, 0], axis=2)
+        dark[two_sided] = (image.max(axis=2) < 10)[seen].mean()
+    assert dark[None] < 0.02 and dark[False] > 0.15, dark
+
+
+AIRPLANE = Path(pymeshlab.__file__).parent / "tests" / "sample_meshes" / "colored_airplane.ply"  # RGBA, some alpha 254
+
+
+def vertex_coloured_shot(mesh, scalars, material=None, **options) -> np.ndarray:
+    pl = pv.Plotter(off_screen=True, window_size=(300, 200))
+    if options.get("interpolation") == "flat":
+        pipeline.add_mesh(pl, mesh, material, scalars=scalars, rgb=True, **options)
+    else:
+        actor = pl.add_mesh(mesh, scalars=scalars, rgb=True)
+        if material is not None:
+            pipeline.apply_material(actor, material, renderer=pl, **options)
+    pl.camera_position = "xy"
+    image = shot(pl)
+    pl.close()
+    return image
+
+
+@pytest.mark.parametrize("scalars", ["RGBA", "RGB"])
+def test_vertex_colours_match_pyvista_rgba_too(scalars):
+    """pymeshlab's coloured airplane, its RGBA (alpha 254 on some vertices, so VTK draws it
+    translucent and back faces show) or RGB alone: lambert in display space is VTK's own
+    lighting, so the picture is PyVista's to the level (one-sided back faces were 25 % darker)."""
+    mesh = pv.read(AIRPLANE)
+    mesh.point_data["RGB"] = np.ascontiguousarray(mesh.point_data["RGBA"][:, :3])
+    peer = vertex_coloured_shot(mesh, scalars)
+    ours = vertex_coloured_shot(mesh, scalars, {"model": "lambert"}, color_space="display")
+    seen = np.any(peer != peer[0, 0], axis=2)
+    assert seen.mean() > 0.02 and np.abs(ours - peer).max() <= 2 and abs(ours[seen].mean() - peer[seen].mean()) < 0.5
+    flat = vertex_coloured_shot(mesh, scalars, {"model": "lambert"}, color_space="display", interpolation="flat")
+    assert abs(flat[seen].mean() - peer[seen].mean()) < 3  # 8-bit colours averaged per face stay colours (were 0–255 floats: white)

@@ -82,7 +82,7 @@ class MaterialSettings(StrictModel):
     ambient: AmbientConfig = AmbientConfig()
     lights: list[LightConfig] | None = None
     filters: list[FilterStep] = Field(default_factory=list)
-    two_sided: bool = False
+    two_sided: bool = True
     material: Material
     edges: EdgesConfig = EdgesConfig()
 

@@ -164,7 +164,7 @@ class ObjectConfig(StrictModel):
     interpolation_space: Literal["perspective", "screen"] = Field(
         "perspective", description="screen: interpolate without perspective correction (GLSL noperspective)"
     )
-    two_sided: bool = False
+    two_sided: bool = Field(True, description="as VTK's renderer: back faces lit with −n; false: one-sided, each face with its own n")
     lights: list[str] | None = Field(None, description="names of the lights that reach this object; omitted = all")
     material: Material = Field(default_factory=lambda: MODELS["lambert"].Params(model="lambert"))
     edges: EdgesConfig = Field(EdgesConfig(), description="default: none; silhouette and crease for gooch and gooch_metal")

@@ -102,7 +102,7 @@ class PointLight(Light):
         nonzero = np.flatnonzero(terms)
         if len(nonzero) != 1 or terms[nonzero[0]] < 0:
             raise ValueError(
-                f"attenuation values {tuple(terms)} have no shadepipe falloff: give exactly one non-zero, positive "
+                f"attenuation values ({', '.join(f'{t:g}' for t in terms)}) have no shadepipe falloff: give exactly one non-zero, positive "
                 "term ((1, 0, 0) none, (0, 1, 0) inverse, (0, 0, 1) inverse_square, or a multiple)"
             )
         return reading.fields() | {"position": list(reading.position), "falloff": FALLOFFS[nonzero[0]],

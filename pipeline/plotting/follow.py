@@ -26,6 +26,7 @@ class Follower:
     shading: ActorShading
     defaults: PropertyDefaults  # the fields the actor's property gives, read again when it changes
     warned_shadows: bool = False  # said once while the renderer draws shadows
+    light_problem: str = ""  # the renderer's lights' last problem, said once until it changes
 
     def on_render(self, renderer: vtkRenderer) -> None:
         """Before ``renderer`` draws: remove the material of an actor no longer in it (or whose
@@ -52,7 +53,13 @@ class Follower:
         if binding.shader.edges != self.shading.shows_edges():  # show_edges switched: VTK's edge uniforms come or go
             binding.install(self.shading.compose(self.shading.lights(renderer)))
         if self.shading.own_lights:
-            self._follow_lights(renderer)
+            try:
+                self._follow_lights(renderer)
+                self.light_problem = ""
+            except PipelineError as exc:  # a light set later that no light type reads: say so, keep the last shader
+                if str(exc) != self.light_problem:
+                    warnings.warn(f"{exc}; the last good lights are kept", RuntimeWarning, stacklevel=1)
+                self.light_problem = str(exc)
 
     def _follow_property(self, renderer: vtkRenderer) -> None:
         """Re-read the fields the property gives; a value the model cannot take is a warning

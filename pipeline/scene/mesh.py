@@ -18,7 +18,6 @@ from pipeline.scene.sources import (
     SourceError,
     check_coordinates,
     check_dataset,
-    is_volume,
     prepared_surface,
     outer_surface,
 )
@@ -94,13 +93,7 @@ def shading_mesh(
     while not isinstance(data, pv.PolyData):  # a grid or volume: its first filters make the surface
         if pending and pending[0][1].kind.accepts_datasets:
             data = run_filter(*pending.pop(0), data)
-        elif is_volume(data):
-            raise SourceError(
-                f"an image volume ({' x '.join(map(str, data.dimensions))} samples) has no surface to shade: add a "
-                f"filter that makes one first, e.g. {{contour: {{array: NAME, values: [...]}}}} (its arrays: "
-                f"{', '.join(data.point_data.keys()) or 'none'})"
-            )
-        else:
+        else:  # every grid, image volumes too: its outer surface, as PyVista's add_mesh shows it
             data = outer_surface(data)
     mesh = prepared_surface(data, normals)
     check_memory(mesh.n_cells, interpolation)

@@ -237,11 +237,6 @@ def check_faces_have_area(mesh: pv.PolyData, block: int = 1 << 16) -> None:
     raise SourceError(f"all {len(faces)} faces of the mesh have zero area")
 
 
-def is_volume(data: pv.DataSet) -> bool:
-    """An image or rectilinear volume (3D cells): its surface would be its bounding box."""
-    return isinstance(data, (pv.ImageData, pv.RectilinearGrid)) and all(d > 1 for d in data.dimensions)
-
-
 def outer_surface(data: pv.DataSet) -> pv.PolyData:
     """The outer surface of a grid (as PyVista's ``add_mesh`` shows it), its arrays kept."""
     return data.extract_surface(pass_pointid=False, pass_cellid=False, algorithm="dataset_surface")

@@ -101,10 +101,9 @@ def map_scalars(cmap: ColorMap, s: np.ndarray, scalar_range: tuple[float, float]
 
 def array_problem(cmap: ColorMap, mesh: pv.DataSet) -> str | None:
     """Why ``mesh`` cannot be coloured by ``cmap`` (missing array, wrong component, no values), or None."""
-    names = list(mesh.point_data.keys()) + [n for n in mesh.cell_data.keys() if n not in mesh.point_data]
-    have = ", ".join(names) or "none"
     if cmap.array not in mesh.point_data and cmap.array not in mesh.cell_data:
-        return f"the mesh has no point or cell array {cmap.array!r}; its arrays: {have}"
+        point, cell = (", ".join(arrays.keys()) or "none" for arrays in (mesh.point_data, mesh.cell_data))
+        return f"the mesh has no point or cell array {cmap.array!r}; it has point arrays: {point}; cell arrays: {cell}"
     values = np.asarray(mesh.point_data[cmap.array] if cmap.array in mesh.point_data else mesh.cell_data[cmap.array])
     if values.dtype.kind not in "fiub":
         return f"array {cmap.array!r} is not numeric ({values.dtype})"
