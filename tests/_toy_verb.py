@@ -28,7 +28,7 @@ class CountPlan(Plan):
 
 def plan(args: argparse.Namespace) -> CountPlan:
     loaded = load_config(args.file)
-    out = Output(Path(args.output), f"-o {args.output}", suffix=".json", force_option=None)
+    out = Output(Path(args.output), f"-o {args.output}", suffix=".json")
     return CountPlan(outputs=[out], inputs=loaded_inputs(loaded), loaded=loaded)
 
 

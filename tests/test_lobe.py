@@ -11,7 +11,7 @@ import pytest
 from pipeline.analysis.lobe import hemisphere, lobe
 from pipeline.cli import main
 from pipeline.errors import PipelineError
-from pipeline.files.outputs import PNG_SIGNATURE
+from pipeline.files.marks import PNG_SIGNATURE
 from pipeline.files.png import read_png
 from pipeline.lighting import merl
 from tests._brdfs import lambert_table
@@ -263,7 +263,7 @@ def test_the_3d_lobe_shows_the_materials_colour(tmp_path, material):
     assert (orange & ~arrow).sum() > 4000
 
 
-NOT_REPLACED = "the output exists and is not a PNG; not replaced (use --force to replace it)"
+NOT_REPLACED = "the output exists and is not a PNG shadepipe wrote; not replaced (use --force to replace it)"
 
 
 @pytest.mark.parametrize("extra, message", [

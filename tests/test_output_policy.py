@@ -3,14 +3,20 @@ path, through a link, by inode), a special file, or a file of another kind; each
 one line, exit 2, before anything renders, and leaves every file as it was."""
 from __future__ import annotations
 
+import io
+import json
 import os
 import stat
+
+import numpy as np
 
 import pytest
 import pyvista as pv
 
 from pipeline.cli import main
+from pipeline.files.marks import is_ours, mark_mesh, marked
 from pipeline.files.outputs import OutputError, write_bytes
+from pipeline.files.png import png_bytes, read_png
 from pipeline.lighting import merl
 from tests._brdfs import lambert_table
 from tests.conftest import run_cli
@@ -128,7 +134,7 @@ def test_batch_never_replaces_a_file_that_is_not_a_png(tmp_path, capsys):
     (tmp_path / "out" / "scene.png").write_text("my notes")
     out = tmp_path / "out"
     refused(capsys, ["batch", str(tmp_path / "scene.yaml"), "-o", str(out)],
-            f"-o {out}: scene.png: the output exists and is not a PNG; not replaced (remove it or choose another name)",
+            f"-o {out}: scene.png: the output exists and is not a PNG shadepipe wrote; not replaced (use --force to replace it)",
             out / "scene.png")
 
 
@@ -238,20 +244,20 @@ def test_package_finds_files_without_importing_anything(tmp_path, package, file,
 #: work; None for a verb that writes no file. A new verb adds its line here.
 EVERY_VERB = {
     "render": (["render", "{scene}", "-o", "{tmp}/notes.png"], "notes.png",
-               "-o {tmp}/notes.png: the output exists and is not a PNG; not replaced (use --force to replace it)"),
+               "-o {tmp}/notes.png: the output exists and is not a PNG shadepipe wrote; not replaced (use --force to replace it)"),
     "validate": None,
     "schema": None,
     "compare": (["compare", "{scene}", "-o", "{tmp}"], "report.json",
-                "-o {tmp}: report.json: the output exists and is not a JSON report; not replaced (remove it or choose another name)"),
-    "tune": (["tune", "{scene}", "--max-error", "1", "-o", "{tmp}/notes.yaml"], "notes.yaml",
+                "-o {tmp}: report.json: the output exists and is not a JSON report shadepipe wrote; not replaced (use --force to replace it)"),
+    "tune": (["tune", "{scene}", "--max-error", "5", "-o", "{tmp}/notes.yaml"], "notes.yaml",
              "-o {tmp}/notes.yaml: the output exists and is not a pipeline file shadepipe tune wrote; not replaced "
-             "(remove it or choose another name)"),
+             "(use --force to replace it)"),
     "batch": (["batch", "{scene}", "-o", "{tmp}"], "s.png",
-              "-o {tmp}: s.png: the output exists and is not a PNG; not replaced (remove it or choose another name)"),
+              "-o {tmp}: s.png: the output exists and is not a PNG shadepipe wrote; not replaced (use --force to replace it)"),
     "sweep": (["sweep", "{scene}", "--set", "objects[0].source.radius=1,2", "-o", "{tmp}"], "sheet.png",
-              "-o {tmp}: sheet.png: the output exists and is not a PNG; not replaced (remove it or choose another name)"),
+              "-o {tmp}: sheet.png: the output exists and is not a PNG shadepipe wrote; not replaced (use --force to replace it)"),
     "lobe": (["lobe", "{scene}", "-o", "{tmp}/notes.png"], "notes.png",
-             "-o {tmp}/notes.png: the output exists and is not a PNG; not replaced (use --force to replace it)"),
+             "-o {tmp}/notes.png: the output exists and is not a PNG shadepipe wrote; not replaced (use --force to replace it)"),
 }
 
 
@@ -277,23 +283,62 @@ def test_every_verb_checks_what_it_writes_before_any_work(verb, tmp_path, capsys
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
 
 
-@pytest.mark.parametrize("suffix, content, replaced", [
-    (".json", b'{"mean": 1}', True),  # a JSON object: a report
-    (".json", b"", False),  # empty: nothing says it is one
-    (".json", b"[1, 2]", False),  # a JSON array is not a report
-    (".vtp", b'<?xml version="1.0"?>\n<VTKFile type="PolyData">', True),
-    (".vtp", b"<html><body>notes</body></html>", False),  # XML-looking, not VTK
+def vtp_bytes(tmp_path, mark: bool) -> bytes:
+    mesh = pv.Sphere(theta_resolution=6, phi_resolution=6)
+    (mark_mesh(mesh) if mark else mesh).save(tmp_path / "m.vtp")
+    return (tmp_path / "m.vtp").read_bytes()
+
+
+def matplotlib_png() -> bytes:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    buffer = io.BytesIO()
+    fig = plt.figure(figsize=(1, 1))
+    fig.savefig(buffer, format="png")
+    plt.close(fig)
+    return buffer.getvalue()
+
+
+@pytest.mark.parametrize("suffix, make, replaced", [
+    (".png", lambda tmp: png_bytes(np.zeros((4, 4, 3), np.uint8)), True),  # shadepipe's: marked
+    (".png", lambda tmp: marked(matplotlib_png(), ".png"), True),  # a plot shadepipe wrote
+    (".png", lambda tmp: matplotlib_png(), False),  # a user's own plot: a PNG, not shadepipe's
+    (".png", lambda tmp: png_bytes(np.zeros((4, 4, 3), np.uint8)).replace(b"shadepipe", b"shadepipf"), False),
+    (".json", lambda tmp: b'{"generator": "shadepipe", "mean": 1}', True),
+    (".json", lambda tmp: b'{"mean": 1}', False),  # a JSON object of someone else's
+    (".json", lambda tmp: b'{"generator": "other tool"}', False),
+    (".json", lambda tmp: b'[{"generator": "shadepipe"}]', False),
+    (".json", lambda tmp: b"", False),
+    (".vtp", lambda tmp: vtp_bytes(tmp, mark=True), True),
+    (".vtp", lambda tmp: vtp_bytes(tmp, mark=False), False),  # a VTK mesh of the user's
+    (".vtp", lambda tmp: b"<html><body>notes</body></html>", False),
+    (".yaml", lambda tmp: b"# shadepipe tune: tuned from scene.yaml\nobjects: []\n", True),
+    (".yaml", lambda tmp: b"objects: []\n# shadepipe tune\n", False),
 ])
-def test_a_file_is_replaced_without_force_only_when_it_looks_like_the_verbs_own(tmp_path, suffix, content, replaced):
+def test_a_file_is_replaced_without_force_only_when_shadepipe_marked_it(tmp_path, suffix, make, replaced):
+    """Replaced without --force: only files carrying shadepipe's mark (a PNG text chunk, a JSON
+    generator key, a VTK field array, the tuned file's first line), not any file of the format."""
     from pipeline.files.outputs import output_problem
 
     target = tmp_path / f"out{suffix}"
-    target.write_bytes(content)
+    target.write_bytes(make(tmp_path))
     problem = output_problem(target, suffix=suffix)
     assert (problem is None) == replaced, problem
     if not replaced:
         assert problem.startswith("the output exists and is not ") and "use --force to replace it" in problem
         assert output_problem(target, suffix=suffix, force=True) is None
+
+
+def test_every_file_written_carries_the_mark_and_still_reads(tmp_path):
+    """The mark does not change what a reader sees: the PNG's pixels, the JSON's other keys."""
+    image = np.arange(48, dtype=np.uint8).reshape(4, 4, 3)
+    write_bytes(tmp_path / "a.png", png_bytes(image))
+    np.testing.assert_array_equal(read_png(tmp_path / "a.png"), image)
+    write_bytes(tmp_path / "r.json", b'{"mean": 1, "objects": [2]}')
+    assert json.loads((tmp_path / "r.json").read_text()) == {"generator": "shadepipe", "mean": 1, "objects": [2]}
+    write_bytes(tmp_path / "p.png", matplotlib_png())
+    assert is_ours(tmp_path / "p.png", ".png") and is_ours(tmp_path / "r.json", ".json")
 
 
 def test_a_name_one_byte_too_long_is_a_message_not_an_os_error(tmp_path):
@@ -308,3 +353,52 @@ def test_batch_never_takes_a_fifo_as_its_output_folder(tmp_path, capsys):
     os.mkfifo(tmp_path / "out")
     refused(capsys, ["batch", str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "out")],
             f"-o {tmp_path / 'out'}: exists and is not a folder", tmp_path / "scene.yaml")
+
+
+@pytest.mark.parametrize("verb", [v for v, case in EVERY_VERB.items() if case is not None])
+def test_every_verb_replaces_a_file_that_is_not_its_own_with_force(verb, tmp_path, capsys):
+    """Every verb that writes takes ``--force``; what it writes then carries shadepipe's mark."""
+    (tmp_path / "s.yaml").write_text(SCENE)
+    argv, name, _ = EVERY_VERB[verb]
+    (tmp_path / name).write_text("my notes")
+    assert main([a.format(scene=tmp_path / "s.yaml", tmp=tmp_path) for a in argv] + ["--force"]) == 0
+    assert is_ours(tmp_path / name, (tmp_path / name).suffix)
+    assert capsys.readouterr().err == ""
+
+
+def test_outputs_never_replace_a_block_of_the_multiblock_the_scene_reads(tmp_path, capsys):
+    """Every block a .vtm names is an input: ``render -o out.png --force`` through a link to
+    one is refused, and so is tune writing a decimated mesh named as one."""
+    (tmp_path / "parts").mkdir()
+    pv.MultiBlock([pv.Sphere(theta_resolution=8, phi_resolution=8), pv.Cube(center=(2, 0, 0))]).save(tmp_path / "parts.vtm")
+    blocks = sorted((tmp_path / "parts").iterdir())
+    assert len(blocks) == 2
+    (tmp_path / "s.yaml").write_text("render: {size: [40, 30]}\nobjects:\n  - source: {file: parts.vtm}\n")
+    os.symlink(blocks[0], tmp_path / "out.png")
+    refused(capsys, ["render", str(tmp_path / "s.yaml"), "-o", str(tmp_path / "out.png"), "--force"],
+            f"-o {tmp_path / 'out.png'}: the output is an input file; choose another name", *blocks, tmp_path / "out.png")
+
+
+def test_compare_and_tune_leave_a_users_files_of_their_format_alone(tmp_path, capsys):
+    """A user's own report.json (a JSON object) in compare's folder and a user's .vtp where tune
+    would write its decimated mesh: refused without --force, byte for byte as they were."""
+    (tmp_path / "s.yaml").write_text(SCENE)
+    (tmp_path / "report.json").write_text('{"my": "results"}')
+    refused(capsys, ["compare", str(tmp_path / "s.yaml"), "-o", str(tmp_path)],
+            f"-o {tmp_path}: report.json: the output exists and is not a JSON report shadepipe wrote; not replaced "
+            "(use --force to replace it)", tmp_path / "report.json")
+    scan = pv.Sphere(theta_resolution=40, phi_resolution=40)
+    for folder in (tmp_path / "first", tmp_path / "second"):
+        folder.mkdir()
+        scan.save(folder / "scan.vtp")
+        (folder / "m.yaml").write_text("render: {size: [60, 40]}\nobjects:\n  - name: scan\n    source: {file: scan.vtp}\n")
+    tune = ["tune", "m.yaml", "--max-error", "50", "-o", "tuned.yaml"]
+    assert main([tune[0], str(tmp_path / "first" / "m.yaml"), *tune[2:5], str(tmp_path / "first" / "tuned.yaml")]) == 0
+    written = [p.name for p in (tmp_path / "first").glob("tuned-scan-*.vtp")]
+    assert len(written) == 1
+    scan.save(tmp_path / "second" / written[0])  # the user's own mesh, under the name tune picks
+    capsys.readouterr()
+    refused(capsys, [tune[0], str(tmp_path / "second" / "m.yaml"), *tune[2:5], str(tmp_path / "second" / "tuned.yaml")],
+            f"-o {tmp_path / 'second' / 'tuned.yaml'}: {written[0]}: the output exists and is not a mesh shadepipe tune wrote; "
+            "not replaced (use --force to replace it)", tmp_path / "second" / written[0])
+    assert not (tmp_path / "second" / "tuned.yaml").exists()

@@ -11,7 +11,7 @@ import pytest
 
 import pipeline
 from pipeline.cli import main
-from pipeline.files.outputs import PNG_SIGNATURE
+from pipeline.files.marks import PNG_SIGNATURE
 from pipeline.files.png import read_png, write_png
 from tests.conftest import run_cli
 
@@ -34,7 +34,7 @@ def test_a_good_render_prints_only_its_result(scene, tmp_path):
 @pytest.mark.parametrize("name, message", [
     ("scene.yaml", "the output must be a .png file, got 'scene.yaml'"),
     ("out.jpg", "the output must be a .png file, got 'out.jpg'"),
-    ("notes.png", "the output exists and is not a PNG; not replaced (use --force to replace it)"),
+    ("notes.png", "the output exists and is not a PNG shadepipe wrote; not replaced (use --force to replace it)"),
     ("missing/out.png", "the output folder {tmp}/missing does not exist"),
     ("folder.png", "the output is a folder"),
 ])
@@ -65,7 +65,7 @@ def test_render_output_in_the_file_is_checked_with_its_line(tmp_path, capsys):
     path = tmp_path / "scene.yaml"
     path.write_text("render:\n  size: [40, 30]\n  output: notes.png\nobjects:\n  - source: {primitive: sphere}\n")
     assert main(["render", str(path)]) == 2
-    assert capsys.readouterr().err == f"{path}:3 render.output: the output exists and is not a PNG; not replaced (use --force to replace it)\n"
+    assert capsys.readouterr().err == f"{path}:3 render.output: the output exists and is not a PNG shadepipe wrote; not replaced (use --force to replace it)\n"
 
 
 def test_png_to_stdout(scene):

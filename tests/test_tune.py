@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -71,7 +72,8 @@ def test_tuned_file_renders_within_budget_of_the_truth(tmp_path):
     ball, scan = data["objects"]
     assert ball["source"]["resolution"] < 64  # Phong-identical well below 64 at 80×60
     faces = int(scan["source"]["file"].removeprefix("tuned-scan-").removesuffix(".vtp"))
-    assert 512 < faces < 3040 and pv.read(tmp_path / scan["source"]["file"]).n_cells < 3040  # written beside the tuned file
+    assert 512 < faces < 3040 and pv.read(tmp_path / scan["source"]["file"]).n_cells == faces  # written beside the tuned file
+    assert f"lambert {faces} faces" in result.stdout or f"phong {faces} faces" in result.stdout or f"gouraud {faces} faces" in result.stdout
     changed = [line for line in text.splitlines() if "resolution:" in line or "source: {file:" in line]
     assert len(changed) == 2 and all("# tune: " in line and "ΔE00 p95 " in line and " ms (was " in line for line in changed)
     # measured here: the tuned file's render against the truth of the input (exact sphere, undecimated scan)
@@ -222,3 +224,21 @@ def test_halvings_end_at_the_file_value():
     assert halvings(400, 3) == [4, 8, 16, 32, 64, 128, 256, 400]
     assert halvings(64, 3) == [4, 8, 16, 32, 64]
     assert halvings(1, 1) == [1] and halvings(4, 3) == [3, 4]
+
+
+def test_the_written_mesh_has_the_faces_the_table_reports_on_pymeshlabs_cow(tmp_path):
+    """pymeshlab's cow (5,804 faces, many creases): decimating towards 4,096 or 2,048 faces keeps
+    every face, so no rung claims those counts; the chosen rung's file has the faces the table and
+    the tuned file's comment report."""
+    import pymeshlab
+
+    cow = Path(pymeshlab.__file__).parent / "tests" / "sample_meshes" / "cow.obj"
+    (tmp_path / "cow.yaml").write_text(f"render: {{size: [80, 60]}}\nobjects:\n  - name: cow\n    source: {{file: {cow}}}\n"
+                                       "    material: {model: lambert, color: tan}\n")
+    result = run_cli("tune", "cow.yaml", "--max-error", "8", "-o", "tuned.yaml", cwd=tmp_path)
+    assert result.returncode == 0 and result.stderr == "", result.stderr
+    source = yaml.safe_load((tmp_path / "tuned.yaml").read_text())["objects"][0]["source"]
+    faces = int(source["file"].removeprefix("tuned-cow-").removesuffix(".vtp"))
+    assert faces < 5804 and pv.read(tmp_path / source["file"]).n_cells == faces
+    assert f" {faces} faces" in result.stdout and not re.search(r" (4096|2048|5804) faces", result.stdout)  # no rung kept every face
+    assert f"decimated to {faces} faces" in (tmp_path / "tuned.yaml").read_text()

@@ -37,14 +37,14 @@ def test_a_registered_verb_is_offered_by_the_command_line(count):
 
 def test_a_registered_verb_runs_and_writes_its_file(count, scene, tmp_path, capsys):
     assert main(["count", str(scene), "-o", str(tmp_path / "n.json")]) == 0
-    assert json.loads((tmp_path / "n.json").read_text()) == {"objects": 2, "lights": 1}
+    assert json.loads((tmp_path / "n.json").read_text()) == {"generator": "shadepipe", "objects": 2, "lights": 1}
     assert capsys.readouterr().out == f"wrote {tmp_path / 'n.json'}\n"
 
 
 @pytest.mark.parametrize("name, message", [
     ("s.json", "the output is an input file; choose another name"),
     ("hard.json", "the output is an input file; choose another name"),
-    ("notes.json", "the output exists and is not a JSON report; not replaced (remove it or choose another name)"),
+    ("notes.json", "the output exists and is not a JSON report shadepipe wrote; not replaced (use --force to replace it)"),
     ("n.png", "the output must be a .json file, got 'n.png'"),
 ])
 def test_what_a_registered_verb_plans_is_checked_before_it_runs(count, scene, tmp_path, capsys, name, message):

@@ -34,7 +34,7 @@ from __future__ import annotations
 import math
 import tempfile
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -234,8 +234,10 @@ def _search_object(loaded: LoadedConfig, obj, camera: Camera, truth, max_error: 
     cfg = obj.config
     candidates = ladder(cfg, obj.mesh.n_cells)
     counts = sorted({c.faces for c in candidates if c.faces})
-    meshes = decimated_meshes(cfg, obj.label, loaded.base_dir, counts, folder) if counts else {}
-    candidates = [c for c in candidates if c.faces is None or c.faces in meshes]  # rungs that decimate further
+    reached = decimated_meshes(cfg, obj.label, loaded.base_dir, counts, folder) if counts else {}
+    candidates = [c if c.faces is None else replace(c, faces=reached[c.faces][0])  # the faces a rung has, not its target
+                  for c in candidates if c.faces is None or c.faces in reached]  # rungs that decimate further
+    meshes = dict(reached.values())
     own = file_candidate(cfg)
     trials: dict[Candidate, Trial] = {}
     scenes: dict[Candidate, Scene] = {}

@@ -12,6 +12,7 @@ import pyvista as pv
 import filters
 from pipeline.analysis.file_names import file_stem
 from pipeline.config.schema import ObjectConfig
+from pipeline.files.marks import mark_mesh
 from pipeline.scene.sources import load_source, prepared_surface, outer_surface
 
 
@@ -20,20 +21,21 @@ def mesh_name(label: str, faces: int) -> str:
     return f"{file_stem(label)}-{faces}.vtp"
 
 
-def decimated_meshes(obj: ObjectConfig, label: str, base_dir: Path, counts: list[int], folder: Path) -> dict[int, str]:
-    """The object's surface decimated to each of ``counts`` faces (finest first, each from the
-    one before), written in ``folder``; the path of each count's file. Where a rung leaves the
-    mesh as it was (the faces left are all kept: boundaries, creases), the coarser rungs would
-    be the same mesh and are left out."""
+def decimated_meshes(obj: ObjectConfig, label: str, base_dir: Path, counts: list[int], folder: Path) -> dict[int, tuple[int, str]]:
+    """The object's surface decimated towards each of ``counts`` faces (finest first, each from
+    the one before), written in ``folder`` and named by the faces it has: for each target, the
+    faces it reached and its file. A rung with no fewer faces than the one before (the faces left
+    are all kept: boundaries, creases) adds nothing and is left out."""
     data = load_source(obj.source, base_dir)
     own_normals = not any(step.name == "normals" for step in obj.filters)  # as the scene keeps a file's normals
     mesh = prepared_surface(data if isinstance(data, pv.PolyData) else outer_surface(data), normals=own_normals)
     paths = {}
-    for faces in sorted(counts, reverse=True):
-        before, mesh = mesh.n_cells, filters.decimate(mesh, faces)
-        if paths and mesh.n_cells == before:
-            break
-        path = folder / mesh_name(label, faces)
-        mesh.save(path)
-        paths[faces] = str(path)
+    for target in sorted(counts, reverse=True):
+        decimated = filters.decimate(mesh, target)
+        if decimated.n_cells >= mesh.n_cells:  # no fewer faces (creases, boundaries): the rung adds nothing
+            continue
+        mesh = decimated
+        path = folder / mesh_name(label, mesh.n_cells)
+        mark_mesh(mesh.copy(deep=False)).save(path)
+        paths[target] = (mesh.n_cells, str(path))
     return paths

@@ -58,7 +58,7 @@ def changes(result: TuneResult, mesh_files: dict[int, str]) -> list[SetValue]:
         if chosen.resolution != own.resolution:
             out.append(SetValue(base + ("source", "resolution"), chosen.resolution, note))
         if chosen.faces is not None:
-            note = f"the file's mesh decimated (quadric edge collapse, target {chosen.faces} faces); {note}"
+            note = f"the file's mesh decimated to {chosen.faces} faces (quadric edge collapse); {note}"
             out.append(SetValue(base + ("source", "file"), mesh_files[o.index], note))
             if _has_package(result, o.index):
                 out.append(SetValue(base + ("source", "package"), None, "the decimated mesh is not in the package"))

@@ -8,8 +8,8 @@ reports) passes :func:`output_problem` before any work starts and is written by
   and by inode, so neither a symbolic nor a hard link to one is written through;
 - never a special file (device, FIFO, socket) or a folder, ``--force`` or not;
 - only the extension the verb writes (``.png``, ``.csv``, ``.json``, ``.yaml`` / ``.yml``, ``.vtp``);
-- an existing regular file is replaced when it holds what the verb writes (a PNG, the lobe's
-  CSV, a JSON object); any other one only with ``--force`` (where the verb has it);
+- an existing regular file is replaced when shadepipe wrote it (its mark,
+  :mod:`pipeline.files.marks`); any other one only with ``--force``;
 - names with a NUL byte, a component over 255 bytes or a path over 4096 bytes are refused
   with a message, not an exception;
 - written to a temporary file in the same folder, then renamed into place, so an interrupted
@@ -23,35 +23,16 @@ import stat
 from pathlib import Path
 from typing import Iterable
 
-PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+from pipeline.files.marks import is_ours, marked
+
 #: The longest name of one folder entry, and of a whole path, that Linux takes (NAME_MAX, PATH_MAX).
 NAME_MAX, PATH_MAX = 255, 4096
 
 
-def _is_png(head: bytes) -> bool:
-    return head.startswith(PNG_SIGNATURE)
-
-
-def _is_csv(head: bytes) -> bool:
-    return head.startswith(b"theta_out_deg,")
-
-
-def _is_json(head: bytes) -> bool:
-    return head.lstrip()[:1] == b"{"
-
-
-def _is_tuned(head: bytes) -> bool:
-    return head.startswith(b"# shadepipe tune")
-
-
-def _is_vtk_xml(head: bytes) -> bool:
-    return head.startswith(b"<?xml") or head.startswith(b"<VTKFile")
-
-
-#: What each extension's file holds, for messages, and how to recognise one shadepipe wrote.
-KINDS = {".png": ("a PNG", _is_png), ".csv": ("the lobe's CSV", _is_csv), ".json": ("a JSON report", _is_json),
-         ".yaml": ("a pipeline file shadepipe tune wrote", _is_tuned), ".yml": ("a pipeline file shadepipe tune wrote", _is_tuned),
-         ".vtp": ("a VTK XML mesh", _is_vtk_xml)}
+#: What each extension's file holds, for messages (shadepipe's own are recognised by their mark).
+KINDS = {".png": "a PNG shadepipe wrote", ".csv": "the lobe's CSV", ".json": "a JSON report shadepipe wrote",
+         ".yaml": "a pipeline file shadepipe tune wrote", ".yml": "a pipeline file shadepipe tune wrote",
+         ".vtp": "a mesh shadepipe tune wrote"}
 
 
 class OutputError(OSError):
@@ -100,17 +81,16 @@ def is_input(path: str | os.PathLike, inputs: Iterable[str | os.PathLike]) -> bo
 
 
 def output_problem(path: str | os.PathLike, inputs: Iterable[str | os.PathLike] = (), force: bool = False,
-                   suffix: str = ".png", force_option: str | None = "--force", folder_made: bool = False) -> str | None:
+                   suffix: str = ".png", folder_made: bool = False) -> str | None:
     """Why ``path`` must not receive the verb's ``suffix`` file, or None (see the module's policy).
 
-    ``force_option`` is the verb's option that replaces a regular file of another content
-    (None where the verb has none: the message then says to remove it); ``folder_made``: the
-    verb makes a missing folder (``-o DIR``), so a missing one is no problem."""
+    ``force`` (the verb's ``--force``) replaces a regular file shadepipe did not write;
+    ``folder_made``: the verb makes a missing folder (``-o DIR``), so a missing one is no problem."""
     problem = name_problem(path)
     if problem:
         return problem
     path = Path(path)
-    what, looks_right = KINDS[suffix]
+    what = KINDS[suffix]
     if path.suffix.lower() != suffix:
         return f"the output must be a {suffix} file, got {path.name!r}"
     if is_input(path, inputs):
@@ -129,13 +109,11 @@ def output_problem(path: str | os.PathLike, inputs: Iterable[str | os.PathLike] 
             return "the output exists and is not a regular file (a device, FIFO or socket); never replaced"
         if not force:
             try:
-                with open(target, "rb") as f:
-                    head = f.read(64)
+                ours = is_ours(target, suffix)
             except OSError as exc:
                 return f"the output exists and cannot be read: {exc.strerror}"
-            if not looks_right(head):
-                how = f"use {force_option} to replace it" if force_option else "remove it or choose another name"
-                return f"the output exists and is not {what}; not replaced ({how})"
+            if not ours:
+                return f"the output exists and is not {what}; not replaced (use --force to replace it)"
     folder = target.parent
     if folder_made and not os.path.lexists(folder):
         return None
@@ -181,7 +159,8 @@ def write_bytes(path: str | os.PathLike, data: bytes, inputs: Iterable[str | os.
     renamed over it, so a reader never sees half a file and an interrupted write leaves the
     old one. Through a symlink the link's target is replaced. A new file gets the umask's
     permissions, a replaced one keeps its mode. A special file, a folder, or one of
-    ``inputs`` is never replaced (:class:`OutputError`)."""
+    ``inputs`` is never replaced (:class:`OutputError`). A PNG or JSON file gets shadepipe's
+    mark (:func:`pipeline.files.marks.marked`)."""
     problem = name_problem(path)
     if problem:
         raise OutputError(problem)
@@ -201,7 +180,7 @@ def write_bytes(path: str | os.PathLike, data: bytes, inputs: Iterable[str | os.
         with os.fdopen(fd, "wb") as f:
             if mode is not None:
                 os.fchmod(f.fileno(), mode)
-            f.write(data)
+            f.write(marked(data, target.suffix.lower()))
         os.replace(tmp, target)
     finally:
         if os.path.lexists(tmp):

@@ -9,11 +9,13 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 
+from pipeline.files.marks import marked
 from pipeline.files.outputs import write_bytes
 
 
 def png_bytes(image: np.ndarray) -> bytes:
-    """An ``(H, W, 3)`` or ``(H, W, 4)`` uint8 image (row 0 at the top) encoded as PNG."""
+    """An ``(H, W, 3)`` or ``(H, W, 4)`` uint8 image (row 0 at the top) encoded as PNG, with
+    shadepipe's mark (:mod:`pipeline.files.marks`)."""
     h, w, c = image.shape
     data = vtkImageData()
     data.SetDimensions(w, h, 1)
@@ -26,7 +28,7 @@ def png_bytes(image: np.ndarray) -> bytes:
     result = writer.GetResult()
     if writer.GetErrorCode() or result is None or result.GetNumberOfTuples() == 0:
         raise OSError("PNG encoding failed")
-    return vtk_to_numpy(result).tobytes()
+    return marked(vtk_to_numpy(result).tobytes(), ".png")
 
 
 def write_png(path: str | Path, image: np.ndarray, inputs=()) -> Path:

@@ -15,6 +15,8 @@ from pipeline.config.lines import load_yaml_with_lines
 from pipeline.config.load import LoadedConfig
 from pipeline.detail.registry import SURFACE_INPUTS
 from pipeline.files.checks import MAX_PIPELINE_FILE_BYTES, read_bounded
+from pipeline.files.mesh_checks import MAX_BLOCK_DEPTH
+from pipeline.files.xml_checks import block_files
 from pipeline.scene.sources import SourceError, package_file
 
 
@@ -30,14 +32,30 @@ def data_inputs(data: Any, base_dir: Path) -> list[Path]:
         if isinstance(source, dict) and isinstance(source.get("file"), str):
             package = source.get("package")
             try:
-                found.append(package_file(package, source["file"]) if isinstance(package, str)
-                             else Path(os.path.abspath(base_dir / source["file"])))
+                found += mesh_files(package_file(package, source["file"]) if isinstance(package, str)
+                                    else Path(os.path.abspath(base_dir / source["file"])))
             except (SourceError, ValueError, OSError):
                 pass
         if isinstance(material, dict) and isinstance(material.get("file"), str):
             found.append(Path(os.path.abspath(base_dir / material["file"])))
         if isinstance(material, dict):
             found += surface_input_files(material.get, base_dir)
+    return found
+
+
+def mesh_files(path: Path, depth: int = 0) -> list[Path]:
+    """``path`` and, for a multiblock file (``.vtm``), every file its blocks name, nested ones too
+    (as deep as the reader's checks go, :data:`~pipeline.files.mesh_checks.MAX_BLOCK_DEPTH`)."""
+    found = [path]
+    if path.suffix.lower() != ".vtm" or depth >= MAX_BLOCK_DEPTH:
+        return found
+    try:
+        with open(path, "rb") as f:
+            data = f.read(MAX_PIPELINE_FILE_BYTES)
+    except OSError:
+        return found
+    for name in block_files(data):
+        found += mesh_files(Path(os.path.abspath(path.parent / name)), depth + 1)
     return found
 
 
@@ -70,7 +88,7 @@ def loaded_inputs(loaded: LoadedConfig) -> list[Path]:
         file, package = getattr(obj.source, "file", None), getattr(obj.source, "package", None)
         if file is not None:
             try:
-                found.append(package_file(package, file) if package else Path(os.path.abspath(loaded.base_dir / file)))
+                found += mesh_files(package_file(package, file) if package else Path(os.path.abspath(loaded.base_dir / file)))
             except SourceError:
                 pass
         table = getattr(obj.material, "file", None)

@@ -13,6 +13,13 @@ def size(text: str) -> tuple[int, int]:
     return int(m[1]), int(m[2])
 
 
+def add_force(p: argparse.ArgumentParser) -> None:
+    """``--force``, which every verb that writes files takes."""
+    p.add_argument("--force", action="store_true",
+                   help="replace existing regular output files that shadepipe did not write (never an input, a link to "
+                   "one, or a special file)")
+
+
 def number(text: str) -> float:
     """``text`` as a float; NaN when it is none, so that every range check refuses it."""
     try:

@@ -11,6 +11,7 @@ from pathlib import Path
 from pipeline.config import LoadedConfig, load_config
 from pipeline.errors import EXIT_INVALID, EXIT_OK, short
 from pipeline.scene.inputs import loaded_inputs
+from pipeline.verbs.arguments import add_force
 from pipeline.verbs.planned import Folder, Output, Plan
 
 #: Largest ``compare --resolutions``: one variant of a sphere at 256, 1024, 2048 took 3.3, 7.8,
@@ -45,6 +46,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--interpolations", type=_names, help="e.g. flat,gouraud,phong (default: as the file says)")
     p.add_argument("--resolutions", type=_counts, help="primitive resolutions to sweep, e.g. 8,16,32")
     p.add_argument("-o", "--output", default=".", help="folder for error maps, report.json and trade.png (created if missing; default: .)")
+    add_force(p)
 
 
 @dataclass(kw_only=True)
@@ -67,7 +69,7 @@ def plan(args: argparse.Namespace) -> ComparePlan:
     textures = bool(compare_textures.textured(loaded))
     names += ["textures.json"] * textures
     outputs = [Folder(args.output, f"-o {args.output}")]
-    outputs += [Output(folder / name, f"-o {args.output}: {name}", suffix=Path(name).suffix, force_option=None, folder_made=True)
+    outputs += [Output(folder / name, f"-o {args.output}: {name}", suffix=Path(name).suffix, force=args.force, folder_made=True)
                 for name in names]
     return ComparePlan(outputs=outputs, inputs=loaded_inputs(loaded), loaded=loaded, spectra=spectra, textures=textures)
 

@@ -13,7 +13,7 @@ from pipeline.config import LoadedConfig, load_config
 from pipeline.errors import EXIT_INVALID, EXIT_OK, PipelineError, Problem
 from pipeline.files.outputs import is_input
 from pipeline.scene.inputs import loaded_inputs
-from pipeline.verbs.arguments import number
+from pipeline.verbs.arguments import add_force, number
 from pipeline.verbs.planned import Check, Output, Plan
 
 HELP = "plot an object's reflectance lobe: polar plot, 3D lobe, CSV"
@@ -47,8 +47,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--csv", metavar="CSV", help="also write theta_out_deg,r,g,b (linear), one row per θo")
     p.add_argument("--step", type=_step, default=1.0, metavar="DEG", help="θo step of the plot and CSV; divides 90 (default 1)")
     p.add_argument("--log", action="store_true", help="polar plot's radius in decades (4 below the peak; zeros at the centre)")
-    p.add_argument("--force", action="store_true",
-                   help="replace existing regular .png and .csv outputs that hold something else (never an input or a special file)")
+    add_force(p)
 
 
 @dataclass(kw_only=True)

@@ -10,7 +10,7 @@ from pipeline.batch.dask_pool import DaskAddressError, check_address
 from pipeline.batch.jobs import Interrupted, Job, render_jobs
 from pipeline.batch.render_worker import Outcome
 from pipeline.errors import EXIT_INTERRUPTED, EXIT_INVALID, short
-from pipeline.verbs.arguments import number, size
+from pipeline.verbs.arguments import add_force, number, size
 from pipeline.verbs.planned import Folder, Output, Plan, Refused
 
 #: ``batch`` and ``sweep``'s default time limit of one scene, seconds: the largest scenes a file may
@@ -35,6 +35,7 @@ def add_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--timeout", type=_seconds, default=SCENE_TIMEOUT_S, metavar="S",
                    help=f"seconds one scene may take before its worker is stopped and the scene reported "
                    f"(default {SCENE_TIMEOUT_S:g}; not with --dask)")
+    add_force(p)
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
 
 
@@ -54,7 +55,7 @@ def check_options(args: argparse.Namespace) -> None:
 def outputs(args: argparse.Namespace, paths: list[Path]) -> list[Folder | Output]:
     """The ``-o DIR`` folder, made before any rendering, and the PNGs written in it."""
     return [Folder(args.output, f"-o {args.output}")] + [
-        Output(path, f"-o {args.output}: {path.name}", force_option=None, folder_made=True) for path in paths]
+        Output(path, f"-o {args.output}: {path.name}", force=args.force, folder_made=True) for path in paths]
 
 
 def render(jobs: list[Job], args: argparse.Namespace, plan: Plan) -> list[Outcome] | int:

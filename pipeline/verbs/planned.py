@@ -24,18 +24,17 @@ class Refused(Exception):
 class Output:
     """One file a verb will write. ``where`` names it in messages (``-o out.png``); ``suffix`` is
     the only extension it may have; an existing regular file of another content is replaced only
-    with ``force`` (the verb's ``force_option``; None where it has none); ``folder_made``: the verb
+    with ``force`` (the verb's ``--force``); ``folder_made``: the verb
     makes its missing folder."""
 
     path: Path
     where: str
     suffix: str = ".png"
     force: bool = False
-    force_option: str | None = "--force"
     folder_made: bool = False
 
     def problem(self, inputs: list[Path]) -> str | None:
-        return output_problem(self.path, inputs, self.force, self.suffix, self.force_option, self.folder_made)
+        return output_problem(self.path, inputs, self.force, self.suffix, self.folder_made)
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,7 @@ from pipeline.errors import EXIT_INVALID, EXIT_OK
 from pipeline.files.png import png_bytes
 from pipeline.scene.inputs import loaded_inputs
 from pipeline.scene.scene import Scene, load
-from pipeline.verbs.arguments import size
+from pipeline.verbs.arguments import add_force, size
 from pipeline.verbs.planned import Output, Plan
 
 HELP = "render a pipeline file to a PNG, off-screen"
@@ -21,8 +21,7 @@ DESCRIPTION = None
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", help="pipeline file (YAML or JSON)")
     p.add_argument("-o", "--output", help="PNG to write, '-' for stdout (default: render.output, else FILE's name with .png)")
-    p.add_argument("--force", action="store_true",
-                   help="replace an existing regular .png file that is not a PNG (never an input, a link to one, or a special file)")
+    add_force(p)
     p.add_argument("--size", type=size, help="WIDTHxHEIGHT, overrides render.size")
     p.add_argument("-v", "--verbose", action="store_true", help="also print what the filters did")
 

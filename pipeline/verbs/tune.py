@@ -14,7 +14,7 @@ from pipeline.config import LoadedConfig, load_config
 from pipeline.errors import EXIT_INVALID, EXIT_OK, short
 from pipeline.files.outputs import make_folder
 from pipeline.scene.inputs import loaded_inputs
-from pipeline.verbs.arguments import number
+from pipeline.verbs.arguments import add_force, number
 from pipeline.verbs.planned import Check, Folder, Output, Plan, refusal
 
 HELP = "the cheapest per-object settings whose render stays within an error budget, measured"
@@ -41,6 +41,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="write the tuned pipeline file: the input's text with each changed key commented "
                    "(default: only print the table)")
     p.add_argument("--report", metavar="DIR", help="folder for a trade plot per object, trade_<object>.png (created if missing)")
+    add_force(p)
 
 
 @dataclass(kw_only=True)
@@ -59,12 +60,12 @@ def plan(args: argparse.Namespace) -> TunePlan:
     if args.output is not None:
         suffix = Path(args.output).suffix.lower() if Path(args.output).suffix.lower() in (".yaml", ".yml") else ".yaml"
         where = f"-o {args.output}".replace("\0", "\\0")
-        outputs += [Output(Path(args.output), where, suffix=suffix, force_option=None),
+        outputs += [Output(Path(args.output), where, suffix=suffix, force=args.force),
                     Check(where, lambda: _moved_problem(args, loaded))]
     plots = [tune_report.plot_name(o.name or f"objects[{i}]") for i, o in enumerate(loaded.config.objects)]
     if args.report is not None:
         outputs.append(Folder(args.report, f"--report {args.report}", made_first=False))
-        outputs += [Output(Path(args.report) / n, f"--report {args.report}: {n}", force_option=None, folder_made=True) for n in plots]
+        outputs += [Output(Path(args.report) / n, f"--report {args.report}: {n}", force=args.force, folder_made=True) for n in plots]
     return TunePlan(outputs=outputs, inputs=loaded_inputs(loaded), loaded=loaded, plots=plots)
 
 
@@ -77,7 +78,7 @@ def run(args: argparse.Namespace, plan: TunePlan) -> int:
         out = Path(args.output)
         for k, path in tune_report.decimated(result).items():
             meshes[k] = (out.with_name(f"{out.stem}-{Path(path).name}"), path)
-        late = [Output(target, f"-o {args.output}: {target.name}", suffix=".vtp", force_option=None) for target, _ in meshes.values()]
+        late = [Output(target, f"-o {args.output}: {target.name}", suffix=".vtp", force=args.force) for target, _ in meshes.values()]
         problem = refusal(late, plan.inputs)
         if problem:
             print(problem, file=sys.stderr)
