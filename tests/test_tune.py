@@ -242,3 +242,21 @@ def test_the_written_mesh_has_the_faces_the_table_reports_on_pymeshlabs_cow(tmp_
     assert faces < 5804 and pv.read(tmp_path / source["file"]).n_cells == faces
     assert f" {faces} faces" in result.stdout and not re.search(r" (4096|2048|5804) faces", result.stdout)  # no rung kept every face
     assert f"decimated to {faces} faces" in (tmp_path / "tuned.yaml").read_text()
+
+
+def test_objects_whose_names_clean_alike_keep_their_own_meshes_and_plots(tmp_path):
+    """``part a`` and ``part/a`` both clean to ``part_a``: each gets its own decimated mesh (its
+    own shape, not the other's) and its own trade plot."""
+    bumpy_scan(tmp_path / "scan.ply")
+    pv.Cube().triangulate().subdivide(4).save(tmp_path / "box.ply")
+    (tmp_path / "s.yaml").write_text(
+        "render: {size: [80, 60]}\nlights: [{type: directional, direction: [-1, -1, -1]}]\nobjects:\n"
+        "  - {name: part a, source: {file: scan.ply}, transform: {translate: [-0.7, 0, 0]}}\n"
+        "  - {name: part/a, source: {file: box.ply}, transform: {translate: [0.7, 0, 0]}}\n")
+    result = run_cli("tune", "s.yaml", "--max-error", "6", "-o", "tuned.yaml", "--report", "plots", cwd=tmp_path)
+    assert result.returncode == 0 and result.stderr == "", result.stderr
+    scan, box = (yaml.safe_load((tmp_path / "tuned.yaml").read_text())["objects"][k]["source"]["file"] for k in (0, 1))
+    assert scan.startswith("tuned-part_a-0-") and box.startswith("tuned-part_a-1-")  # both decimated, apart
+    for written, original in ((scan, "scan.ply"), (box, "box.ply")):  # each the object's own shape
+        np.testing.assert_allclose(pv.read(tmp_path / written).bounds, pv.read(tmp_path / original).bounds, atol=0.05)
+    assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == ["trade_part_a-0.png", "trade_part_a-1.png"]

@@ -99,6 +99,9 @@ MUTATIONS = [
     Mutation("plan.write no longer refuses an input (only the plan's check guards it)",
              "pipeline/verbs/planned.py", "return write_bytes(path, data, self.inputs)", "return write_bytes(path, data)"),
     # --- pipeline/files/outputs.py ---------------------------------------------------------
+    Mutation("tune: labels that clean alike share one stem (one object's mesh and plot over the other's)",
+             "pipeline/analysis/file_names.py", "name = stem if shared[stem.casefold()] == 1 else f\"{stem}-{i}\"",
+             "name = stem"),
     # --- pipeline/files/marks.py -----------------------------------------------------------
     Mutation("marks: any VTK XML mesh taken as tune's (its field array not looked for)",
              "pipeline/files/marks.py", "and fields >= 0 and f'Name=\"{VTK_FIELD}\"'.encode() in header", "and True"),

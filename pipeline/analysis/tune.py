@@ -40,6 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.analysis.compare import Timing, measure, timings
+from pipeline.analysis.file_names import unique_stems
 from pipeline.analysis.compare_spectral import has_spectra, with_bands
 from pipeline.analysis.tune_candidates import INTERPOLATIONS, Candidate, apply, file_candidate, ladder
 from pipeline.analysis.tune_measure import METRICS, PinnedScene, object_stats, truth_of, with_objects
@@ -181,8 +182,8 @@ def search(loaded: LoadedConfig, max_error: float, metric: str = "p95") -> TuneR
     viewer_trials, viewer = search_viewer(loaded, truth, max_error, metric)
     loaded = with_viewer(loaded, viewer)
     objects, renderer = [], ""
-    for obj in scene.objects:
-        tuned, renderer = _search_object(loaded, obj, camera, truth, max_error, metric, Path(folder.name))
+    for obj, stem in zip(scene.objects, unique_stems([o.label for o in scene.objects])):
+        tuned, renderer = _search_object(loaded, obj, stem, camera, truth, max_error, metric, Path(folder.name))
         objects.append(tuned)
     tuned = with_objects(loaded, [apply(o.config, t.chosen.candidate, t.meshes) for o, t in zip(scene.objects, objects)])
     moved = not _same_camera(load(tuned).camera(), camera)
@@ -228,13 +229,14 @@ def tune(spec, max_error: float, metric: str = "p95") -> tuple[Scene, TuneResult
     return load(result.tuned), result
 
 
-def _search_object(loaded: LoadedConfig, obj, camera: Camera, truth, max_error: float, metric: str,
+def _search_object(loaded: LoadedConfig, obj, stem: str, camera: Camera, truth, max_error: float, metric: str,
                    folder: Path) -> tuple[ObjectTune, str]:
-    """One object's candidates, drawn alone through the scene's camera (the module's step 2)."""
+    """One object's candidates, drawn alone through the scene's camera (the module's step 2);
+    ``stem``: the object's own in file names."""
     cfg = obj.config
     candidates = ladder(cfg, obj.mesh.n_cells)
     counts = sorted({c.faces for c in candidates if c.faces})
-    reached = decimated_meshes(cfg, obj.label, loaded.base_dir, counts, folder) if counts else {}
+    reached = decimated_meshes(cfg, stem, loaded.base_dir, counts, folder) if counts else {}
     candidates = [c if c.faces is None else replace(c, faces=reached[c.faces][0])  # the faces a rung has, not its target
                   for c in candidates if c.faces is None or c.faces in reached]  # rungs that decimate further
     meshes = dict(reached.values())

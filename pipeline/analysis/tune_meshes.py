@@ -21,7 +21,7 @@ def mesh_name(label: str, faces: int) -> str:
     return f"{file_stem(label)}-{faces}.vtp"
 
 
-def decimated_meshes(obj: ObjectConfig, label: str, base_dir: Path, counts: list[int], folder: Path) -> dict[int, tuple[int, str]]:
+def decimated_meshes(obj: ObjectConfig, stem: str, base_dir: Path, counts: list[int], folder: Path) -> dict[int, tuple[int, str]]:
     """The object's surface decimated towards each of ``counts`` faces (finest first, each from
     the one before), written in ``folder`` and named by the faces it has: for each target, the
     faces it reached and its file. A rung with no fewer faces than the one before (the faces left
@@ -35,7 +35,7 @@ def decimated_meshes(obj: ObjectConfig, label: str, base_dir: Path, counts: list
         if decimated.n_cells >= mesh.n_cells:  # no fewer faces (creases, boundaries): the rung adds nothing
             continue
         mesh = decimated
-        path = folder / mesh_name(label, mesh.n_cells)
+        path = folder / mesh_name(stem, mesh.n_cells)
         mark_mesh(mesh.copy(deep=False)).save(path)
         paths[target] = (mesh.n_cells, str(path))
     return paths

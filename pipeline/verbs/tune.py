@@ -10,6 +10,7 @@ from pathlib import Path
 
 import yaml
 
+from pipeline.analysis.file_names import unique_stems
 from pipeline.config import LoadedConfig, load_config
 from pipeline.errors import EXIT_INVALID, EXIT_OK, short
 from pipeline.files.outputs import make_folder
@@ -62,7 +63,7 @@ def plan(args: argparse.Namespace) -> TunePlan:
         where = f"-o {args.output}".replace("\0", "\\0")
         outputs += [Output(Path(args.output), where, suffix=suffix, force=args.force),
                     Check(where, lambda: _moved_problem(args, loaded))]
-    plots = [tune_report.plot_name(o.name or f"objects[{i}]") for i, o in enumerate(loaded.config.objects)]
+    plots = [tune_report.plot_name(s) for s in unique_stems([o.name or f"objects[{i}]" for i, o in enumerate(loaded.config.objects)])]
     if args.report is not None:
         outputs.append(Folder(args.report, f"--report {args.report}", made_first=False))
         outputs += [Output(Path(args.report) / n, f"--report {args.report}: {n}", force=args.force, folder_made=True) for n in plots]
