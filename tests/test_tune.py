@@ -260,3 +260,17 @@ def test_objects_whose_names_clean_alike_keep_their_own_meshes_and_plots(tmp_pat
     for written, original in ((scan, "scan.ply"), (box, "box.ply")):  # each the object's own shape
         np.testing.assert_allclose(pv.read(tmp_path / written).bounds, pv.read(tmp_path / original).bounds, atol=0.05)
     assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == ["trade_part_a-0.png", "trade_part_a-1.png"]
+
+
+def test_a_pipeline_file_with_a_utf8_bom_is_tuned_and_swept(tmp_path):
+    """A BOM (as Windows editors write) is no part of the first key: tune's edited file loads and
+    keeps the user's text; sweep renders its grid."""
+    (tmp_path / "s.yaml").write_bytes("\ufeff# mine\nrender: {size: [40, 30]}\nobjects:\n  - source: {primitive: sphere, resolution: 64}\n"
+                                      .encode("utf-8"))
+    tuned = run_cli("tune", "s.yaml", "--max-error", "3", "-o", "tuned.yaml", cwd=tmp_path)
+    assert tuned.returncode == 0 and tuned.stderr == "", tuned.stderr
+    text = (tmp_path / "tuned.yaml").read_text(encoding="utf-8")
+    assert "\ufeff" not in text and "# mine\nrender: {size: [40, 30]}" in text
+    assert pipeline.load(tmp_path / "tuned.yaml").config.objects[0].source.resolution < 64
+    swept = run_cli("sweep", "s.yaml", "--set", "objects[0].source.radius=0.5,1", "-o", "out", "-q", cwd=tmp_path)
+    assert swept.returncode == 0 and swept.stderr == "", swept.stderr

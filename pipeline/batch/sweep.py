@@ -129,7 +129,7 @@ def variants(file: str | Path, settings: list[Setting]) -> list[Variant]:
     except PipelineError as exc:  # a base that fails validation is fine: the variants may fix it
         if any(not p.path for p in exc.problems):
             raise
-    data, lines = load_yaml_with_lines(Path(file).read_text(encoding="utf-8"))
+    data, lines = load_yaml_with_lines(Path(file).read_text(encoding="utf-8-sig"))
     for st in settings:
         set_field(copy.deepcopy(data), st.path, st.values[0], st.text)  # check the path once, up front
     count = math.prod(len(st.values) for st in settings)

@@ -54,7 +54,7 @@ def load_config(spec: str | os.PathLike | dict) -> LoadedConfig:
     path = Path(spec)
     source = str(spec).replace("\0", "\\0")  # a NUL byte would reach the terminal in every message
     try:
-        text = read_bounded(path, MAX_PIPELINE_FILE_BYTES, "pipeline file").decode("utf-8")
+        text = read_bounded(path, MAX_PIPELINE_FILE_BYTES, "pipeline file").decode("utf-8-sig")
     except FileCheckError as exc:
         raise PipelineError([Problem(source, "", str(exc))]) from None
     except UnicodeDecodeError as exc:

@@ -74,7 +74,7 @@ def file_inputs(file: str | os.PathLike) -> list[Path]:
     """A pipeline file and the files it names (as far as it can be read)."""
     path = Path(file)
     try:
-        data, _ = load_yaml_with_lines(read_bounded(path, MAX_PIPELINE_FILE_BYTES, "pipeline file").decode("utf-8"))
+        data, _ = load_yaml_with_lines(read_bounded(path, MAX_PIPELINE_FILE_BYTES, "pipeline file").decode("utf-8-sig"))
     except Exception:  # unreadable, not YAML, refused: such a file names nothing we could protect
         data = None
     return [path] + data_inputs(data, Path(os.path.abspath(path)).parent)

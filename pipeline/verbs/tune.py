@@ -87,7 +87,7 @@ def run(args: argparse.Namespace, plan: TunePlan) -> int:
     text = None
     if args.output:
         names = {k: target.name for k, (target, _) in meshes.items()}
-        text = tune_report.tuned_text(Path(args.file).read_text(encoding="utf-8"), result, names)
+        text = tune_report.tuned_text(Path(args.file).read_text(encoding="utf-8-sig"), result, names)
     print(result.table())
     try:
         for target, path in meshes.values():
@@ -131,5 +131,5 @@ def _relative_files(loaded: LoadedConfig) -> list[str]:
             for value in node:
                 walk(value)
 
-    walk(yaml.safe_load(Path(loaded.source).read_text(encoding="utf-8")))
+    walk(yaml.safe_load(Path(loaded.source).read_text(encoding="utf-8-sig")))
     return found
