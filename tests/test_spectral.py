@@ -336,3 +336,21 @@ def test_an_ultraviolet_lamp_is_black_in_rgb_never_nan():
         warnings.simplefilter("error")
         color = parse_color({"spectrum": {"wavelengths": [320, 330, 340], "values": [0, 1, 0]}})
     assert color.linear == (0.0, 0.0, 0.0) and color.encoded == (0.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("lo, hi, seen", [(300, 360, "3.7e-06"), (300, 450, "0.56"), (700, 780, "0.058")])
+def test_a_range_the_observer_barely_sees_is_an_input_error_not_magenta(tmp_path, lo, hi, seen):
+    """Normalised to Y = 1, a range holding almost none of ȳ draws noise blown up to saturated
+    colour (and a shader of infinities where it holds none); a UV range reaching into the visible
+    is fine."""
+    path = tmp_path / "s.yaml"
+    for r, ok in (([lo, hi], False), ([300, 730], True)):
+        path.write_text(f"render: {{size: [40, 30], spectral: {{bands: 8, range: {r}}}}}\nobjects:\n  - source: {{primitive: plane}}\n")
+        done = run_cli("validate", path)
+        assert (done.returncode == 0) == ok, done.stderr
+    assert done.stderr == ""
+    path.write_text(f"render: {{size: [40, 30], spectral: {{bands: 8, range: [{lo}, {hi}]}}}}\nobjects:\n  - source: {{primitive: plane}}\n")
+    done = run_cli("render", path, "-o", tmp_path / "out.png")
+    assert done.returncode == 2 and not (tmp_path / "out.png").exists()
+    assert done.stderr == (f"{path}:1 render.spectral.range: the observer sees almost nothing in [{lo}, {hi}] nm ({seen} % of "
+                           "its luminance sensitivity, at least 1 %; it is zero below 360 nm): reach into 420–680 nm\n")

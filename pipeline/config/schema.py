@@ -20,7 +20,7 @@ from pipeline.lighting.fluorescence import has_power
 from pipeline.lights import LIGHT_TYPES, DirectionalLight, Light
 from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, Positive, StrictModel, Vec3
-from pipeline.values.spectra import BAND_RANGE, RANGE_LIMITS, VISIBLE
+from pipeline.values.spectra import BAND_RANGE, MIN_SEEN, RANGE_LIMITS, VISIBLE, seen_share
 
 #: Models whose objects draw silhouette and crease edges by default (technical illustration).
 OUTLINED_MODELS = tuple(name for name, model in MODELS.items() if model.outlines)
@@ -33,7 +33,8 @@ class SpectralConfig(StrictModel):
     bands: int = Field(ge=BAND_RANGE[0], le=BAND_RANGE[1], description="equal bands over the range")
     range: tuple[int, int] = Field(
         VISIBLE, strict=False, description=f"[lo, hi] nm, {RANGE_LIMITS[0]} <= lo < hi <= {RANGE_LIMITS[1]}: below 380 "
-        "for UV light to excite fluorescence (the observer sees nothing below 360)")
+        "for UV light to excite fluorescence (the observer sees nothing below 360); it must hold at least "
+        f"{100 * MIN_SEEN:g} % of the observer's luminance sensitivity ȳ")
 
     @field_validator("range")
     @classmethod
@@ -43,6 +44,10 @@ class SpectralConfig(StrictModel):
             raise ValueError(f"expected [lo, hi] with {lo} <= lo < hi <= {hi} nm, got {list(v)}")
         if v[1] - v[0] < 30:
             raise ValueError(f"the range must span at least 30 nm, got {list(v)}")
+        seen = seen_share(*v)
+        if seen < MIN_SEEN:
+            raise ValueError(f"the observer sees almost nothing in {list(v)} nm ({100 * seen:.2g} % of its luminance "
+                             f"sensitivity, at least {100 * MIN_SEEN:g} %; it is zero below 360 nm): reach into 420–680 nm")
         return v
 
 

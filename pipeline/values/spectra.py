@@ -47,6 +47,9 @@ VISIBLE, RANGE_LIMITS = (380, 730), (300, 780)
 #: An emission whose luminous efficacy is below this fraction of D65's is normalised by its
 #: radiant power, not its luminance (module docstring).
 DARK_EFFICACY = 0.01
+#: The least share of the observer's luminance sensitivity (Σ ȳ over 300–780 nm) that
+#: ``render.spectral.range`` must hold: below it a picture normalised to Y = 1 is noise.
+MIN_SEEN = 0.01
 #: Band counts accepted by ``render.spectral.bands``.
 BAND_RANGE = (3, 96)
 OBSERVER = "CIE 1931 2 Degree Standard Observer"
@@ -88,6 +91,12 @@ def _aligned(sd, beyond: str = "zero") -> np.ndarray:
 def observer() -> np.ndarray:
     """CIE 1931 2° colour-matching functions at :data:`GRID`, ``(481, 3)`` (zero below 360 nm)."""
     return _aligned(colour_science().MSDS_CMFS[OBSERVER])
+
+
+def seen_share(lo: int, hi: int) -> float:
+    """The share of Σ ȳ (CIE 1931 2°, over :data:`GRID`) that lies from ``lo`` to ``hi`` nm."""
+    y = observer()[:, 1]
+    return float(y[grid_rows(lo, hi)].sum() / y.sum())
 
 
 @lru_cache(maxsize=1)
