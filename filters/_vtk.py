@@ -47,3 +47,11 @@ def copy_attributes(source: pv.DataSetAttributes, target: pv.DataSetAttributes, 
         active = source.GetAttribute(kind)
         if active is not None and active.GetName():
             target.SetActiveAttribute(active.GetName(), kind)
+
+
+def drop_normals(data: pv.DataSet) -> pv.DataSet:
+    """``data`` without its point and cell ``Normals`` (a filter moved or added points they no
+    longer fit; shading computes them anew), in place; returns it."""
+    data.point_data.pop("Normals", None)
+    data.cell_data.pop("Normals", None)
+    return data

@@ -29,3 +29,8 @@ TANGENT_ARRAYS = ("Tangent", "curvature_max", "curvature_min")
 #: (``explode_faces``). ``Tangent`` is not: its length can carry a weight (gooch_metal's curvature
 #: fade), so a face takes the field's mean at its centroid, as Phong interpolation would there.
 UNIT_DIRECTION_ARRAYS = ("curvature_max", "curvature_min")
+
+#: Tubes drawn around lines (slice, streamlines, feature_edges, tube) whose radius is not given
+#: are this fraction of the data's bounding-box diagonal thick in radius: about 3 pixels when the
+#: data fills a 600-pixel view.
+TUBE_RADIUS = 0.005

@@ -15,8 +15,10 @@ from pydantic import BaseModel, Field, model_validator
 from pydantic.fields import FieldInfo
 
 import filters
+from filters.constants import TUBE_RADIUS
+from filters.glyph import GEOMETRY
 from pipeline.errors import short
-from pipeline.values.fields import StrictModel, Vec3
+from pipeline.values.fields import Direction, DirectionOrName, StrictModel, Vec3
 
 if TYPE_CHECKING:
     import pyvista as pv
@@ -103,6 +105,138 @@ class TextureMapParams(StrictModel):
         return self
 
 
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+#: A plane's normal as PyVista takes it: ``[x, y, z]`` or an axis name.
+PlaneNormal = DirectionOrName("x", "y", "z", "-x", "-y", "-z")
+
+
+class TubeFields(StrictModel):
+    """How lines are drawn: as tubes, since only surfaces are shaded."""
+
+    radius: float | None = Field(None, gt=0, allow_inf_nan=False,
+                                 description=f"tube radius, world units; omitted: {TUBE_RADIUS:g} × the data's diagonal")
+    n_sides: int = Field(20, ge=3, le=360, description="sides around each tube")
+
+
+class ClipPlane(StrictModel):
+    normal: PlaneNormal = Field("x", description="[x, y, z] or x, y, z, -x, -y, -z")
+    origin: Vec3 | None = Field(None, description="a point of the plane; omitted: the data's centre")
+
+
+class ClipBox(StrictModel):
+    bounds: tuple[Finite, Finite, Finite, Finite, Finite, Finite] = Field(
+        strict=False, description="[x_min, x_max, y_min, y_max, z_min, z_max]")
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if any(self.bounds[2 * i] > self.bounds[2 * i + 1] for i in range(3)):
+            raise ValueError("bounds must be [x_min, x_max, y_min, y_max, z_min, z_max], each min <= its max")
+        return self
+
+
+class ClipScalar(StrictModel):
+    scalars: str = Field(description="point array of one component")
+    value: Finite = Field(0.0, description="where the cut lies")
+
+
+class ClipParams(StrictModel):
+    """A cut (filters.clip): exactly one of plane, box, scalar."""
+
+    plane: ClipPlane | None = None
+    box: ClipBox | None = None
+    scalar: ClipScalar | None = None
+    invert: bool = Field(True, description="true (PyVista's default) keeps what lies behind the plane, outside the box, "
+                                           "below the value")
+    crinkle: bool = Field(False, description="keep whole cells instead of cutting them (plane, box)")
+
+    @model_validator(mode="after")
+    def _one_cut(self):
+        if sum(getattr(self, name) is not None for name in ("plane", "box", "scalar")) != 1:
+            raise ValueError("give exactly one cut: plane, box or scalar")
+        return self
+
+
+class SliceParams(TubeFields):
+    normal: PlaneNormal = Field("x", description="[x, y, z] or x, y, z, -x, -y, -z")
+    origin: Vec3 | None = Field(None, description="a point of the plane; omitted: the data's centre")
+
+
+class WarpByScalarParams(StrictModel):
+    scalars: str = Field(description="point array of one component")
+    factor: Finite = Field(1.0, description="points move factor × scalars")
+    normal: Direction | None = Field(None, description="the direction they move in; omitted: each point's normal "
+                                                       "(+z without normals)")
+
+
+class WarpByVectorParams(StrictModel):
+    vectors: str = Field(description="point array of three components (a displacement)")
+    factor: Finite = Field(1.0, description="points move factor × vectors")
+
+
+class CellDataToPointDataParams(StrictModel):
+    pass_cell_data: bool = Field(False, description="keep the cell arrays too")
+
+
+class PointDataToCellDataParams(StrictModel):
+    pass_point_data: bool = Field(False, description="keep the point arrays too")
+    categorical: bool = Field(False, description="a cell takes the value most of its points hold, not their mean")
+
+
+class GlyphParams(StrictModel):
+    geom: Literal[tuple(GEOMETRY)] = Field("arrow", description="the shape put at every point")  # type: ignore[valid-type]
+    orient: str | None = Field(None, description="vector array the shapes turn along (+x to it); omitted: not turned")
+    scale: str | None = Field(None, description="array the shapes are sized by (a vector's length); omitted: all factor")
+    factor: float = Field(1.0, gt=0, allow_inf_nan=False, description="size of a shape of scale 1, world units")
+    tolerance: float | None = Field(None, ge=0, le=1, allow_inf_nan=False,
+                                    description="merge points closer than this fraction of the diagonal first")
+
+
+class StreamlinesParams(TubeFields):
+    vectors: str = Field(description="point array of three components")
+    points: list[Vec3] | None = Field(None, min_length=1, max_length=100_000, description="seed points")
+    pointa: Vec3 | None = Field(None, description="one end of a line of seeds")
+    pointb: Vec3 | None = Field(None, description="its other end")
+    n_points: int = Field(100, ge=1, le=100_000, description="the line's seeds are n_points + 1, evenly spaced")
+    integration_direction: Literal["both", "forward", "backward"] = "both"
+    max_length: float | None = Field(None, gt=0, allow_inf_nan=False,
+                                     description="longest streamline; omitted: 4 × the data's diagonal")
+
+    @model_validator(mode="after")
+    def _seeds(self):
+        if (self.pointa is None) != (self.pointb is None):
+            raise ValueError("pointa and pointb go together")
+        if (self.points is None) == (self.pointa is None):
+            raise ValueError("give seeds: points, or pointa and pointb")
+        return self
+
+
+class TubeParams(TubeFields):
+    capping: bool = Field(True, description="close the tubes' ends")
+
+
+class ConnectivityParams(StrictModel):
+    extraction_mode: Literal["all", "largest"] = Field("all", description="all regions, or the one of most cells")
+
+
+class SubdivideParams(StrictModel):
+    nsub: int = Field(ge=1, le=8, description="times every triangle is split into four")
+    subfilter: Literal["linear", "butterfly", "loop"] = Field("linear", description="linear keeps the shape; "
+                                                                                    "butterfly and loop round it")
+
+
+class FillHolesParams(StrictModel):
+    hole_size: float = Field(gt=0, allow_inf_nan=False,
+                             description="holes whose boundary fits in a sphere of this radius are closed")
+
+
+class FeatureEdgesParams(TubeFields):
+    feature_angle: float = Field(30.0, ge=0, le=180, allow_inf_nan=False, description="degrees")
+    boundary_edges: bool = Field(True, description="edges of one face")
+    non_manifold_edges: bool = Field(True, description="edges of three or more faces")
+    feature_edges: bool = Field(True, description="faces meeting at more than feature_angle")
+    manifold_edges: bool = Field(False, description="every edge of two faces (PyVista's default is true)")
+
+
 @dataclass(frozen=True)
 class FilterKind:
     """One kind of filter: everything the pipeline asks of it."""
@@ -130,6 +264,21 @@ FILTERS: dict[str, FilterKind] = {
     "elevation": FilterKind(ElevationParams, filters.elevation),
     "texture_map": FilterKind(TextureMapParams, filters.texture_map),
     "decimate": FilterKind(DecimateParams, filters.decimate),
+    "clip": FilterKind(ClipParams, filters.clip, accepts_datasets=True, changes_shape=True),
+    "slice": FilterKind(SliceParams, filters.slice, accepts_datasets=True, changes_shape=True),
+    "warp_by_scalar": FilterKind(WarpByScalarParams, filters.warp_by_scalar, accepts_datasets=True, changes_shape=True),
+    "warp_by_vector": FilterKind(WarpByVectorParams, filters.warp_by_vector, accepts_datasets=True, changes_shape=True),
+    "cell_data_to_point_data": FilterKind(CellDataToPointDataParams, filters.cell_data_to_point_data,
+                                          accepts_datasets=True),
+    "point_data_to_cell_data": FilterKind(PointDataToCellDataParams, filters.point_data_to_cell_data,
+                                          accepts_datasets=True),
+    "glyph": FilterKind(GlyphParams, filters.glyph, accepts_datasets=True, changes_shape=True),
+    "streamlines": FilterKind(StreamlinesParams, filters.streamlines, accepts_datasets=True, changes_shape=True),
+    "tube": FilterKind(TubeParams, filters.tube, accepts_datasets=True, changes_shape=True),
+    "connectivity": FilterKind(ConnectivityParams, filters.connectivity, accepts_datasets=True, changes_shape=True),
+    "subdivide": FilterKind(SubdivideParams, filters.subdivide, changes_shape=True),
+    "fill_holes": FilterKind(FillHolesParams, filters.fill_holes, changes_shape=True),
+    "feature_edges": FilterKind(FeatureEdgesParams, filters.feature_edges, changes_shape=True),
 }
 
 

@@ -74,9 +74,10 @@ def shading_mesh(
     Returns the mesh and, when the material colours by an array, that array's scalar range (its
     ``range``, else its min/max before flat shading averages values per face).
 
-    A grid's or volume's first dataset filters (contour, threshold, extract_surface) make its
-    surface, else a grid's outer surface is taken. Normals the surface brings are made unit
-    length, or dropped when a ``normals`` filter replaces them. The other filters run after the
+    A grid's or volume's first dataset filters (contour, clip, slice, glyph, ...) make its
+    surface, else a grid's outer surface is taken; a surface of only lines has its first ones
+    (tube) run too. Normals the surface brings are made unit length, or dropped when a
+    ``normals`` filter replaces them. The other filters run after the
     transform, so ``clean``'s tolerance is in world units and creases are judged on the shape
     the user sees.
     Smooth (gouraud, phong) lit objects get vertex normals if their filters left none; flat
@@ -90,9 +91,11 @@ def shading_mesh(
     data = data.copy(deep=False)  # prepared_surface sets a surface's normals in place
     if not isinstance(data, pv.PolyData):
         check_dataset(data)
-    while not isinstance(data, pv.PolyData):  # a grid or volume: its first filters make the surface
+    while not has_faces(data):  # a grid, a volume, lines: its first filters make the surface
         if pending and pending[0][1].kind.accepts_datasets:
             data = run_filter(*pending.pop(0), data)
+        elif isinstance(data, pv.PolyData):  # only lines or points: prepared_surface says what to do
+            break
         else:  # every grid, image volumes too: its outer surface, as PyVista's add_mesh shows it
             data = outer_surface(data)
     mesh = prepared_surface(data, normals)
@@ -127,6 +130,11 @@ def shading_mesh(
     if "Normals" in mesh.point_data:
         mesh.point_data.active_normals_name = "Normals"
     return mesh, scalar_range
+
+
+def has_faces(data: pv.DataSet) -> bool:
+    """Whether ``data`` is a surface with faces (polygons or strips), as shading needs."""
+    return isinstance(data, pv.PolyData) and data.GetPolys().GetNumberOfCells() + data.n_strips > 0
 
 
 def run_filter(j: int, step: FilterStep, data: pv.DataSet) -> pv.DataSet:
