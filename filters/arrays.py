@@ -47,3 +47,8 @@ def bounds_text(data: pv.DataSet) -> str:
     """``data``'s bounds as a user reads them: ``x -10..10, y -10..10, z -10..10``."""
     b = data.bounds
     return ", ".join(f"{axis} {b[2 * i]:g}..{b[2 * i + 1]:g}" for i, axis in enumerate("xyz"))
+
+
+def point_text(value) -> str:
+    """A point or direction as a user reads it, ``(7, 0, 0)``; a name (``x``) as it is."""
+    return value if isinstance(value, str) else "(" + ", ".join(f"{float(c):g}" for c in value) + ")"

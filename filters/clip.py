@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pyvista as pv
 
-from filters.arrays import array_names, bounds_text, checked_array
+from filters.arrays import array_names, bounds_text, checked_array, point_text
 
 
 def clip(data: pv.DataSet, plane: dict | None = None, box: dict | None = None, scalar: dict | None = None,
@@ -26,10 +26,10 @@ def clip(data: pv.DataSet, plane: dict | None = None, box: dict | None = None, s
         raise ValueError("clip takes exactly one of plane, box, scalar")
     if plane is not None:
         kept = data.clip(normal=plane["normal"], origin=plane.get("origin"), invert=invert, crinkle=crinkle)
-        cut = f"the plane {plane['normal']} through {plane.get('origin') or tuple(data.center)}"
+        cut = f"the plane {point_text(plane['normal'])} through {point_text(plane.get('origin') or data.center)}"
     elif box is not None:
         kept = data.clip_box(list(box["bounds"]), invert=invert, crinkle=crinkle)
-        cut = f"the box {list(box['bounds'])}"
+        cut = f"the box {point_text(box['bounds'])}"
     else:
         checked_array(data, scalar["scalars"], (1,), points=True)
         kept = data.clip_scalar(scalars=scalar["scalars"], value=scalar["value"], invert=invert)

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import pyvista as pv
 
-from filters.arrays import array_names, bounds_text
+from filters.arrays import array_names, bounds_text, point_text
 from filters.tube import default_radius, with_tubes
 
 
@@ -16,6 +16,6 @@ def slice(data: pv.DataSet, normal="x", origin=None, radius: float | None = None
     sides. Raises ``ValueError`` when the plane misses the data."""
     cut = data.slice(normal=normal, origin=origin)
     if cut.n_cells == 0:
-        raise ValueError(f"the plane {normal} through {origin or tuple(data.center)} misses the data "
+        raise ValueError(f"the plane {point_text(normal)} through {point_text(origin or data.center)} misses the data "
                          f"(bounds {bounds_text(data)}; {array_names(data)})")
     return with_tubes(cut, default_radius(data) if radius is None else radius, n_sides)
