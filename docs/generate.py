@@ -152,10 +152,13 @@ def filters_page() -> str:
     out = '<a id="filterstep"></a>\n# Filters: `objects[].filters`\n\n' + (
         "A list run in order, each entry a mapping with one key, the filter's name (`- clean: {}`; a bare name "
         f"works too). Filters that take any dataset ({datasets}) run on a grid or volume "
-        "itself, before the object's transform; the rest run on the surface, in world space, after it.\n\n")
+        "itself (or on a file of only lines), before the object's transform; the rest run on the surface, in world "
+        "space, after it. Only surfaces are shaded, so lines a filter makes (a surface's slice, streamlines, feature "
+        "edges) are drawn as tubes, and a filter that moves points (warp_by_scalar, warp_by_vector, subdivide) drops "
+        "the normals they no longer fit: the object gets new ones, as one without normals does.\n\n")
     for name, kind in FILTERS.items():
         out += section(kind.params.__name__, name, docstring(kind.run).split("\n\n")[0])
-    for name, title in TEXTURE_MAPS.items():
+    for name, title in FILTER_PARTS.items():
         out += section(name, title)
     return out
 
@@ -214,11 +217,11 @@ def schema_groups(config, title: str) -> dict[str, str]:
 
 
 #: Nested field groups, each documented on the page of the fields that hold them: each surface
-#: input's (pipeline.detail.registry), and the texture_map filter's.
+#: input's (pipeline.detail.registry), and each filter's (texture_map's projections, clip's cuts).
 SURFACE_DETAIL = {name: title for kind in SURFACE_INPUTS for name, title in schema_groups(kind.Config, kind.field).items()}
-TEXTURE_MAPS = {"PlaneMapParams": "texture_map.plane", "SphereMapParams": "texture_map.sphere",
-                "CylinderMapParams": "texture_map.cylinder"}
-PAGE_OF.update({name: "models.md" for name in SURFACE_DETAIL} | {name: "filters.md" for name in TEXTURE_MAPS})
+FILTER_PARTS = {name: title for step, kind in FILTERS.items() for name, title in schema_groups(kind.params, step).items()
+                if name != kind.params.__name__}
+PAGE_OF.update({name: "models.md" for name in SURFACE_DETAIL} | {name: "filters.md" for name in FILTER_PARTS})
 
 
 def pages() -> dict[str, str]:

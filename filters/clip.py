@@ -9,15 +9,11 @@ from filters.arrays import array_names, bounds_text, checked_array, point_text
 
 def clip(data: pv.DataSet, plane: dict | None = None, box: dict | None = None, scalar: dict | None = None,
          invert: bool = True, crinkle: bool = False) -> pv.DataSet:
-    """Return the part of ``data`` one cut keeps, the one given, with all its arrays:
-
-    - ``plane: {normal, origin}`` (PyVista's ``clip``): ``invert`` true keeps what lies behind
-      the plane (against its normal); ``origin`` omitted: the data's centre.
-    - ``box: {bounds}`` (``clip_box``): ``invert`` true keeps what lies outside the box.
-    - ``scalar: {scalars, value}`` (``clip_scalar``): ``invert`` true keeps where the point
-      array ``scalars`` is below ``value``.
-
-    ``crinkle`` keeps whole cells instead of cutting them (plane and box). A grid's result is an
+    """Return the part of ``data`` that one cut keeps, with all its arrays: a ``plane`` (PyVista's
+    ``clip``; ``invert`` true keeps what lies behind it, against its normal), a ``box``
+    (``clip_box``; ``invert`` true keeps what lies outside it) or a ``scalar`` value
+    (``clip_scalar``; ``invert`` true keeps where the point array is below it). ``crinkle``
+    keeps whole cells instead of cutting them (plane and box). A grid's result is an
     unstructured grid (a scene takes its outer surface), a surface's a surface. Raises
     ``ValueError`` for a missing or non-scalar array and for a cut that keeps nothing.
     """

@@ -19,10 +19,10 @@ GEOMETRY: dict[str, Callable[[], pv.PolyData]] = {
 
 def glyph(data: pv.DataSet, geom: str = "arrow", orient: str | None = None, scale: str | None = None,
           factor: float = 1.0, tolerance: float | None = None) -> pv.PolyData:
-    """Return a ``geom`` (:data:`GEOMETRY`) at every point of ``data`` (PyVista's ``glyph``):
-    turned along the vector array ``orient`` (omitted: not turned), sized ``factor`` times the
-    array ``scale`` (a vector's length; omitted: all ``factor``), carrying the data's point arrays
-    at its point. ``tolerance`` (a fraction of the data's diagonal) first merges points closer
+    """Return a ``geom`` (an arrow, a sphere or a cone, about one unit long) at every point of
+    ``data`` (PyVista's ``glyph``), turned along the vector array ``orient`` (omitted: not
+    turned), sized ``factor`` times the array ``scale`` (a vector's length; omitted: all
+    ``factor``), carrying the data's point arrays at its point. ``tolerance`` (a fraction of the data's diagonal) first merges points closer
     than it, for fewer glyphs. The shape's normals are dropped; shading computes them. Raises
     ``ValueError`` for a missing array, an ``orient`` that is not a vector, or no points.
     """

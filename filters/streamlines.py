@@ -11,7 +11,7 @@ def streamlines(data: pv.DataSet, vectors: str, points=None, pointa=None, pointb
                 integration_direction: str = "both", max_length: float | None = None,
                 radius: float | None = None, n_sides: int = 20) -> pv.PolyData:
     """Return the streamlines of the point array ``vectors`` (VTK's stream tracer, Runge-Kutta 4-5,
-    as PyVista's ``streamlines``) from seeds, either ``points`` or ``n_points`` + 1 evenly spaced
+    as PyVista's ``streamlines``) from starting points, either ``points`` or ``n_points`` + 1 evenly spaced
     on the line ``pointa → pointb``, traced ``integration_direction`` (``both``, ``forward``,
     ``backward``) up to ``max_length`` each (omitted: 4 times the data's diagonal, PyVista's), as
     tubes of ``radius`` (omitted: :data:`~filters.constants.TUBE_RADIUS` of the data's diagonal)
@@ -20,10 +20,10 @@ def streamlines(data: pv.DataSet, vectors: str, points=None, pointa=None, pointb
     """
     checked_array(data, vectors, (3,), points=True)
     if (points is None) == (pointa is None or pointb is None):
-        raise ValueError("streamlines take seeds: either points or pointa and pointb")
-    seeds = pv.PolyData(points) if points is not None else pv.Line(pointa, pointb, resolution=n_points)
+        raise ValueError("streamlines take starting points: either points or pointa and pointb")
+    starts = pv.PolyData(points) if points is not None else pv.Line(pointa, pointb, resolution=n_points)
     work = data.copy(deep=False)  # PyVista's streamlines set the active arrays of its input
-    lines = work.streamlines_from_source(seeds, vectors, integration_direction=integration_direction,
+    lines = work.streamlines_from_source(starts, vectors, integration_direction=integration_direction,
                                          max_length=max_length)
     if lines.n_lines == 0:
         raise ValueError(f"no streamline: no seed lies in the data where {vectors!r} is not zero "

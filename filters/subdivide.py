@@ -14,8 +14,8 @@ def subdivide(mesh: pv.PolyData, nsub: int, subfilter: str = "linear") -> pv.Pol
     """Return ``mesh`` (triangulated) with every triangle split into four ``nsub`` times (PyVista's
     ``subdivide``): ``linear`` keeps the shape (new points at edge midpoints), ``butterfly``
     (Dyn et al. 1990, interpolating) and ``loop`` (Loop 1987, approximating) round it. Normals it
-    carried are dropped; shading computes them anew. Raises ``ValueError`` beyond
-    :data:`MAX_FACES` triangles."""
+    carried are dropped; shading computes them anew. Raises ``ValueError`` beyond 2²⁴
+    (:data:`MAX_FACES`) triangles."""
     tri = _vtk.triangles(mesh)
     if tri.n_cells * 4**nsub > MAX_FACES:
         raise ValueError(f"{nsub} subdivisions of {tri.n_cells} triangles make {tri.n_cells * 4**nsub} triangles, "

@@ -214,7 +214,7 @@ def test_the_command_says_where_in_one_line(tmp_path):
 @pytest.mark.parametrize("step, message", [
     ({"clip": {"plane": {}, "box": {"bounds": BOX}}}, "give exactly one cut: plane, box or scalar"),
     ({"clip": {"box": {"bounds": [1, 0, 0, 1, 0, 1]}}}, "each min <= its max"),
-    ({"streamlines": {"vectors": "gradient"}}, "give seeds: points, or pointa and pointb"),
+    ({"streamlines": {"vectors": "gradient"}}, "give starting points: points, or pointa and pointb"),
     ({"glyph": {"geom": "teapot"}}, "'arrow', 'sphere' or 'cone'"),
     ({"subdivide": {"nsub": 0}}, "subdivide.nsub: must be >= 1"),
 ])

@@ -69,7 +69,7 @@ def test_the_schema_and_errors_know_a_registered_filter(tmp_path, toy):
         pipeline.load(scene_file(tmp_path, factor=0))
     assert [str(p) for p in info.value.problems] == [
         f"{tmp_path / 'scaled.yaml'}:5 objects[0].filters[0].scale.factor: must be > 0.0, got 0"]
-    with pytest.raises(PipelineError, match="unknown filter 'twist'; choose from clean, .*, decimate, scale$"):
+    with pytest.raises(PipelineError, match="unknown filter 'twist'; choose from clean, .*, feature_edges, scale$"):
         pipeline.load({"objects": [{"source": {"primitive": "sphere"}, "filters": ["twist"]}]})
     with pytest.raises(ValueError, match="already registered"):
         register_filter("scale", FilterKind(ScaleParams, scale))

@@ -110,12 +110,10 @@ Finite = Annotated[float, Field(allow_inf_nan=False)]
 PlaneNormal = DirectionOrName("x", "y", "z", "-x", "-y", "-z")
 
 
-class TubeFields(StrictModel):
-    """How lines are drawn: as tubes, since only surfaces are shaded."""
-
-    radius: float | None = Field(None, gt=0, allow_inf_nan=False,
-                                 description=f"tube radius, world units; omitted: {TUBE_RADIUS:g} × the data's diagonal")
-    n_sides: int = Field(20, ge=3, le=360, description="sides around each tube")
+#: Lines are drawn as tubes (only surfaces are shaded): their radius and sides.
+TubeRadius = Annotated[float | None, Field(gt=0, allow_inf_nan=False,
+                                           description=f"tube radius, world units; omitted: {TUBE_RADIUS:g} × the data's diagonal")]
+TubeSides = Annotated[int, Field(ge=3, le=360, description="sides around each tube")]
 
 
 class ClipPlane(StrictModel):
@@ -156,9 +154,11 @@ class ClipParams(StrictModel):
         return self
 
 
-class SliceParams(TubeFields):
+class SliceParams(StrictModel):
     normal: PlaneNormal = Field("x", description="[x, y, z] or x, y, z, -x, -y, -z")
     origin: Vec3 | None = Field(None, description="a point of the plane; omitted: the data's centre")
+    radius: TubeRadius = None
+    n_sides: TubeSides = 20
 
 
 class WarpByScalarParams(StrictModel):
@@ -191,26 +191,30 @@ class GlyphParams(StrictModel):
                                     description="merge points closer than this fraction of the diagonal first")
 
 
-class StreamlinesParams(TubeFields):
+class StreamlinesParams(StrictModel):
     vectors: str = Field(description="point array of three components")
-    points: list[Vec3] | None = Field(None, min_length=1, max_length=100_000, description="seed points")
-    pointa: Vec3 | None = Field(None, description="one end of a line of seeds")
+    points: list[Vec3] | None = Field(None, min_length=1, max_length=100_000, description="starting points")
+    pointa: Vec3 | None = Field(None, description="one end of a line of starting points")
     pointb: Vec3 | None = Field(None, description="its other end")
-    n_points: int = Field(100, ge=1, le=100_000, description="the line's seeds are n_points + 1, evenly spaced")
+    n_points: int = Field(100, ge=1, le=100_000, description="the line's starting points are n_points + 1, evenly spaced")
     integration_direction: Literal["both", "forward", "backward"] = "both"
     max_length: float | None = Field(None, gt=0, allow_inf_nan=False,
                                      description="longest streamline; omitted: 4 × the data's diagonal")
+    radius: TubeRadius = None
+    n_sides: TubeSides = 20
 
     @model_validator(mode="after")
     def _seeds(self):
         if (self.pointa is None) != (self.pointb is None):
             raise ValueError("pointa and pointb go together")
         if (self.points is None) == (self.pointa is None):
-            raise ValueError("give seeds: points, or pointa and pointb")
+            raise ValueError("give starting points: points, or pointa and pointb")
         return self
 
 
-class TubeParams(TubeFields):
+class TubeParams(StrictModel):
+    radius: TubeRadius = None
+    n_sides: TubeSides = 20
     capping: bool = Field(True, description="close the tubes' ends")
 
 
@@ -229,12 +233,14 @@ class FillHolesParams(StrictModel):
                              description="holes whose boundary fits in a sphere of this radius are closed")
 
 
-class FeatureEdgesParams(TubeFields):
+class FeatureEdgesParams(StrictModel):
     feature_angle: float = Field(30.0, ge=0, le=180, allow_inf_nan=False, description="degrees")
     boundary_edges: bool = Field(True, description="edges of one face")
     non_manifold_edges: bool = Field(True, description="edges of three or more faces")
     feature_edges: bool = Field(True, description="faces meeting at more than feature_angle")
     manifold_edges: bool = Field(False, description="every edge of two faces (PyVista's default is true)")
+    radius: TubeRadius = None
+    n_sides: TubeSides = 20
 
 
 @dataclass(frozen=True)
