@@ -6,7 +6,10 @@ render from a fresh clone; run this to make them again):
   ``displacement``: Euler–Bernoulli deflection under a tip load, ``w(x) = P x²(3L − x)/(6EI)``
   (vectors along −z, P/(6EI) = 0.01 per unit length³), and the points moved by it;
 - ``blobs.vti``: a 64³ image volume of ``field``, a smooth sum of three Gaussian blobs, whose
-  isosurface ``configs/isosurface.yaml`` pulls out.
+  isosurface ``configs/isosurface.yaml`` pulls out;
+- ``wavelet.vti``: VTK's wavelet source (``pv.Wavelet``, 21³ points, point array ``RTData``)
+  with its gradient as point array ``gradient`` (VTK's gradient filter), for
+  ``configs/clipped_warped_glyphs.yaml``.
 
 Run: ``python configs/data/make_data.py``.
 """
@@ -49,10 +52,15 @@ def blobs() -> pv.ImageData:
     return volume
 
 
+def wavelet() -> pv.ImageData:
+    return pv.Wavelet().compute_derivative(scalars="RTData", gradient="gradient")
+
+
 def main() -> None:
     hills().save(HERE / "hills.vtp")
     beam().save(HERE / "beam.vtu")
     blobs().save(HERE / "blobs.vti")
+    wavelet().save(HERE / "wavelet.vti")
 
 
 if __name__ == "__main__":
