@@ -228,3 +228,13 @@ def test_a_surface_without_lines_or_feature_edges_says_so(tmp_path):
                           ({"feature_edges": {}}, "objects[0].filters[0].feature_edges: the surface has no such edge")):
         with pytest.raises(PipelineError, match=re.escape(message)):
             pipeline.load({"objects": [{"source": {"primitive": "sphere"}, "filters": [step]}]})
+
+
+def test_a_file_of_lines_is_shaded_with_its_tubes_own_normals(tmp_path):
+    lines = pv.read(NUT).slice(normal="z")
+    lines.save(tmp_path / "lines.vtp")
+    scene = pipeline.load({"objects": [{"source": {"file": str(tmp_path / "lines.vtp")}, "filters": [{"tube": {}}]}]})
+    mesh = scene.objects[0].mesh
+    peer = lines.strip(join=True, max_length=lines.n_cells + 1).tube(radius=TUBE_RADIUS * lines.length).triangulate()
+    assert mesh.n_points == peer.n_points  # smooth round tubes: no crease split them
+    np.testing.assert_allclose(mesh.point_data["Normals"], peer.point_data["TubeNormals"], atol=1e-6)
