@@ -99,8 +99,7 @@ PEERS = {
              lambda d: tubes(d, 0.4, n_sides=6, capping=False)),
     "subdivide, loop": (SPHERE, [{"subdivide": {"nsub": 1, "subfilter": "loop"}}], lambda d: d.subdivide(1, subfilter="loop")),
     "subdivide, butterfly": (NUT, [{"subdivide": {"nsub": 2, "subfilter": "butterfly"}}], lambda d: d.subdivide(2, subfilter="butterfly")),
-    "fill_holes": (SPHERE, [{"clip": {"plane": {"normal": "z", "origin": [0, 0, 0.3]}}}, {"fill_holes": {"hole_size": 1}}],
-                   lambda d: d.clip(normal="z", origin=(0, 0, 0.3)).fill_holes(1)),
+    "fill_holes": (SHIPPED / "airplane.ply", [{"fill_holes": {"hole_size": 100}}], lambda d: d.fill_holes(100)),
     "feature_edges": (NUT, [{"feature_edges": {"feature_angle": 40}}],
                       lambda d: tubes(d.extract_feature_edges(40, manifold_edges=False), TUBE_RADIUS * d.length)),
 }
@@ -111,8 +110,10 @@ def test_each_filter_gives_pyvistas_surface(tmp_path, name):
     make, steps, peer_of = PEERS[name]
     data = pv.read(make) if isinstance(make, Path) else make()
     source = make if isinstance(make, Path) else data
-    mesh = scene_mesh(tmp_path, source, steps)
-    assert_same_surface(mesh, shown(peer_of(data)))
+    mesh, peer = scene_mesh(tmp_path, source, steps), shown(peer_of(data))
+    assert_same_surface(mesh, peer)
+    before = shown(data)  # the filter changed what is shown
+    assert mesh.n_points != before.n_points or mesh.n_cells != before.n_cells or not np.allclose(mesh.points, before.points)
 
 
 def test_data_conversions_average_as_pyvista_does(tmp_path):

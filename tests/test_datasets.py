@@ -63,7 +63,7 @@ def test_triangle_strips_render_and_lines_or_points_say_what_to_do(tmp_path):
     assert scene.objects[0].mesh.is_all_triangles and covered(image) > 0.03
     pv.Spline(np.c_[np.linspace(0, 1, 9), np.zeros(9), np.zeros(9)]).save(tmp_path / "line.vtp")
     pv.PolyData(np.random.default_rng(0).random((30, 3))).save(tmp_path / "cloud.vtp")
-    for name, kind, hint in (("line.vtp", "lines", "tube()"), ("cloud.vtp", "points", "delaunay_2d()")):
+    for name, kind, hint in (("line.vtp", "lines", "- tube: {}"), ("cloud.vtp", "points", "delaunay_2d()")):
         with pytest.raises(PipelineError) as info:
             render_file(tmp_path / name)
         assert f"objects[0].source: the mesh has only {kind}, and shadepipe shades surfaces" in str(info.value)

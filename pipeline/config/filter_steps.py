@@ -24,6 +24,9 @@ if TYPE_CHECKING:
     import pyvista as pv
 
 
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+
+
 class CleanParams(StrictModel):
     tolerance: float = Field(0.0, ge=0, allow_inf_nan=False, description="merge distance, world units")
 
@@ -39,12 +42,12 @@ class CurvatureParams(StrictModel):
 
 class ContourParams(StrictModel):
     array: str = Field(description="point array of the data (a volume, a grid or a surface)")
-    values: list[Annotated[float, Field(allow_inf_nan=False)]] = Field(min_length=1, max_length=256, description="isovalues")
+    values: list[Finite] = Field(min_length=1, max_length=256, description="isovalues")
 
 
 class ThresholdParams(StrictModel):
     array: str = Field(description="point or cell array")
-    range: tuple[Annotated[float, Field(allow_inf_nan=False)], Annotated[float, Field(allow_inf_nan=False)]] = Field(
+    range: tuple[Finite, Finite] = Field(
         strict=False, description="[lo, hi]: cells whose values lie in it are kept"
     )
 
@@ -105,7 +108,6 @@ class TextureMapParams(StrictModel):
         return self
 
 
-Finite = Annotated[float, Field(allow_inf_nan=False)]
 #: A plane's normal as PyVista takes it: ``[x, y, z]`` or an axis name.
 PlaneNormal = DirectionOrName("x", "y", "z", "-x", "-y", "-z")
 

@@ -196,7 +196,8 @@ def check_mesh(mesh: pv.PolyData) -> None:
     if mesh.GetPolys().GetNumberOfCells() + mesh.GetStrips().GetNumberOfCells() == 0:
         kinds = " and ".join(k for k, n in (("lines", mesh.n_lines), ("points", mesh.n_verts)) if n)
         raise SourceError(f"the mesh has only {kinds}, and shadepipe shades surfaces: "
-                          "make one first (e.g. PyVista's tube() for lines, delaunay_2d() or a contour for points)")
+                          "make one first (e.g. a filter step `- tube: {}` for lines; PyVista's delaunay_2d() or a "
+                          "contour for points)")
     for kind, cells in (("face", mesh.GetPolys()), ("strip", mesh.GetStrips()), ("line", mesh.GetLines()), ("vertex", mesh.GetVerts())):
         ids = vtk_to_numpy(cells.GetConnectivityArray()) if cells.GetNumberOfCells() else np.empty(0, dtype=np.int64)
         if ids.size and (ids.min() < 0 or ids.max() >= mesh.n_points):
