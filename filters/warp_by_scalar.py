@@ -3,14 +3,13 @@ from __future__ import annotations
 
 import pyvista as pv
 
-from filters import _vtk
 from filters.arrays import checked_array
 
 
 def warp_by_scalar(data: pv.DataSet, scalars: str, factor: float = 1.0, normal=None) -> pv.DataSet:
     """Return ``data`` with each point moved by ``factor × scalars`` along its normal, or along
     ``normal`` when given (VTK's warp-scalar filter; a data set without point normals moves
-    along +z). Normals it carried are dropped (they no longer fit), so shading computes them
-    anew. Raises ``ValueError`` unless ``scalars`` is a point array of one component."""
+    along +z). VTK's filter drops the point normals (they no longer fit), so shading
+    computes them anew. Raises ``ValueError`` unless ``scalars`` is a point array of one component."""
     checked_array(data, scalars, (1,), points=True)
-    return _vtk.drop_normals(data.warp_by_scalar(scalars=scalars, factor=factor, normal=normal))
+    return data.warp_by_scalar(scalars=scalars, factor=factor, normal=normal)

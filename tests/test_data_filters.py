@@ -101,7 +101,9 @@ PEERS = {
     "subdivide, butterfly": (NUT, [{"subdivide": {"nsub": 2, "subfilter": "butterfly"}}], lambda d: d.subdivide(2, subfilter="butterfly")),
     "fill_holes": (SHIPPED / "airplane.ply", [{"fill_holes": {"hole_size": 100}}], lambda d: d.fill_holes(100)),
     "feature_edges": (NUT, [{"feature_edges": {"feature_angle": 40}}],
-                      lambda d: tubes(d.extract_feature_edges(40, manifold_edges=False), TUBE_RADIUS * d.length)),
+                      lambda d: tubes(d.extract_feature_edges(40), TUBE_RADIUS * d.length)),
+    "feature_edges, every edge": (SPHERE, [{"feature_edges": {"feature_edges": False, "radius": 1, "n_sides": 3}}],
+                                  lambda d: tubes(d.extract_feature_edges(feature_edges=False), 1, n_sides=3)),
 }
 
 

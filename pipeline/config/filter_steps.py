@@ -156,9 +156,7 @@ class ClipParams(StrictModel):
         return self
 
 
-class SliceParams(StrictModel):
-    normal: PlaneNormal = Field("x", description="[x, y, z] or x, y, z, -x, -y, -z")
-    origin: Vec3 | None = Field(None, description="a point of the plane; omitted: the data's centre")
+class SliceParams(ClipPlane):
     radius: TubeRadius = None
     n_sides: TubeSides = 20
 
@@ -240,7 +238,7 @@ class FeatureEdgesParams(StrictModel):
     boundary_edges: bool = Field(True, description="edges of one face")
     non_manifold_edges: bool = Field(True, description="edges of three or more faces")
     feature_edges: bool = Field(True, description="faces meeting at more than feature_angle")
-    manifold_edges: bool = Field(False, description="every edge of two faces (PyVista's default is true)")
+    manifold_edges: bool = Field(True, description="every edge of two faces, when feature_edges is false (VTK's rule)")
     radius: TubeRadius = None
     n_sides: TubeSides = 20
 
