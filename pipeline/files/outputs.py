@@ -9,7 +9,8 @@ reports) passes :func:`output_problem` before any work starts and is written by
 - never a special file (device, FIFO, socket) or a folder, ``--force`` or not;
 - only the extension the verb writes (``.png``, ``.csv``, ``.json``, ``.yaml`` / ``.yml``, ``.vtp``);
 - an existing regular file is replaced when it holds what the verb writes (a PNG, the lobe's
-  CSV, a JSON object); any other one only with ``--force`` (where the verb has it);
+  CSV, a JSON object); any other one only with ``--force`` (where the verb has it); a file the
+  user is meant to edit (``init``'s starter file) only with ``--force``, whatever it holds;
 - names with a NUL byte, a component over 255 bytes or a path over 4096 bytes are refused
   with a message, not an exception;
 - written to a temporary file in the same folder, then renamed into place, so an interrupted
@@ -100,12 +101,14 @@ def is_input(path: str | os.PathLike, inputs: Iterable[str | os.PathLike]) -> bo
 
 
 def output_problem(path: str | os.PathLike, inputs: Iterable[str | os.PathLike] = (), force: bool = False,
-                   suffix: str = ".png", force_option: str | None = "--force", folder_made: bool = False) -> str | None:
+                   suffix: str = ".png", force_option: str | None = "--force", folder_made: bool = False,
+                   replaces_own: bool = True) -> str | None:
     """Why ``path`` must not receive the verb's ``suffix`` file, or None (see the module's policy).
 
     ``force_option`` is the verb's option that replaces a regular file of another content
     (None where the verb has none: the message then says to remove it); ``folder_made``: the
-    verb makes a missing folder (``-o DIR``), so a missing one is no problem."""
+    verb makes a missing folder (``-o DIR``), so a missing one is no problem; ``replaces_own``
+    False: an existing file is replaced only with ``force``, even one the verb wrote."""
     problem = name_problem(path)
     if problem:
         return problem
@@ -127,6 +130,8 @@ def output_problem(path: str | os.PathLike, inputs: Iterable[str | os.PathLike] 
             return "the output is a folder"
         if not stat.S_ISREG(st.st_mode):
             return "the output exists and is not a regular file (a device, FIFO or socket); never replaced"
+        if not force and not replaces_own:
+            return f"the output exists; not replaced (use {force_option} to replace it)"
         if not force:
             try:
                 with open(target, "rb") as f:

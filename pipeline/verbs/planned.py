@@ -25,7 +25,7 @@ class Output:
     """One file a verb will write. ``where`` names it in messages (``-o out.png``); ``suffix`` is
     the only extension it may have; an existing regular file of another content is replaced only
     with ``force`` (the verb's ``force_option``; None where it has none); ``folder_made``: the verb
-    makes its missing folder."""
+    makes its missing folder; ``replaces_own`` False: any existing file only with ``force``."""
 
     path: Path
     where: str
@@ -33,9 +33,11 @@ class Output:
     force: bool = False
     force_option: str | None = "--force"
     folder_made: bool = False
+    replaces_own: bool = True
 
     def problem(self, inputs: list[Path]) -> str | None:
-        return output_problem(self.path, inputs, self.force, self.suffix, self.force_option, self.folder_made)
+        return output_problem(self.path, inputs, self.force, self.suffix, self.force_option, self.folder_made,
+                              self.replaces_own)
 
 
 @dataclass(frozen=True)
@@ -77,6 +79,12 @@ class Plan:
     def write(self, path: str | os.PathLike, data: bytes) -> Path:
         """Write ``data`` to ``path`` atomically, never over one of the inputs."""
         return write_bytes(path, data, self.inputs)
+
+
+def yaml_suffix(path: str) -> str:
+    """The suffix a pipeline file written to ``path`` must have: its own when .yaml or .yml, else .yaml."""
+    suffix = Path(path).suffix.lower()
+    return suffix if suffix in (".yaml", ".yml") else ".yaml"
 
 
 def refusal(outputs: list[Planned], inputs: list[Path]) -> str | None:

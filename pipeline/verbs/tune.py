@@ -15,7 +15,7 @@ from pipeline.errors import EXIT_INVALID, EXIT_OK, short
 from pipeline.files.outputs import make_folder
 from pipeline.scene.inputs import loaded_inputs
 from pipeline.verbs.arguments import number
-from pipeline.verbs.planned import Check, Folder, Output, Plan, refusal
+from pipeline.verbs.planned import Check, Folder, Output, Plan, refusal, yaml_suffix
 
 HELP = "the cheapest per-object settings whose render stays within an error budget, measured"
 DESCRIPTION = ("Per object, try interpolations and a ladder of primitive resolutions or mesh decimations "
@@ -57,9 +57,8 @@ def plan(args: argparse.Namespace) -> TunePlan:
     loaded = load_config(args.file)
     outputs = []
     if args.output is not None:
-        suffix = Path(args.output).suffix.lower() if Path(args.output).suffix.lower() in (".yaml", ".yml") else ".yaml"
         where = f"-o {args.output}".replace("\0", "\\0")
-        outputs += [Output(Path(args.output), where, suffix=suffix, force_option=None),
+        outputs += [Output(Path(args.output), where, suffix=yaml_suffix(args.output), force_option=None),
                     Check(where, lambda: _moved_problem(args, loaded))]
     plots = [tune_report.plot_name(o.name or f"objects[{i}]") for i, o in enumerate(loaded.config.objects)]
     if args.report is not None:
