@@ -233,12 +233,14 @@ def test_package_finds_files_without_importing_anything(tmp_path, package, file,
 
 # -- every verb -----------------------------------------------------------------------------
 
-#: Per verb, a command line (``{scene}``: a one-sphere s.yaml, ``{tmp}``: its folder) whose output
+#: Per verb, a command line (``{scene}``: a one-sphere s.yaml, ``{tmp}``: its folder, with a sphere m.vtp) whose output
 #: ``{tmp}/NAME`` exists holding something else, and the one line that refuses it before any
 #: work; None for a verb that writes no file. A new verb adds its line here.
 EVERY_VERB = {
     "render": (["render", "{scene}", "-o", "{tmp}/notes.png"], "notes.png",
                "-o {tmp}/notes.png: the output exists and is not a PNG; not replaced (use --force to replace it)"),
+    "init": (["init", "{tmp}/m.vtp", "-o", "{tmp}/notes.yaml"], "notes.yaml",
+             "-o {tmp}/notes.yaml: the output exists; not replaced (use --force to replace it)"),
     "validate": None,
     "schema": None,
     "compare": (["compare", "{scene}", "-o", "{tmp}"], "report.json",
@@ -264,6 +266,7 @@ def test_every_verb_has_a_case():
 @pytest.mark.parametrize("verb", EVERY_VERB)
 def test_every_verb_checks_what_it_writes_before_any_work(verb, tmp_path, capsys):
     (tmp_path / "s.yaml").write_text(SCENE)
+    pv.Sphere(theta_resolution=8, phi_resolution=8).save(tmp_path / "m.vtp")
     before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
     case = EVERY_VERB[verb]
     if case is None:  # writes nothing at all

@@ -32,7 +32,7 @@ def files(folder):
 
 
 def test_a_registered_verb_is_offered_by_the_command_line(count):
-    assert "{render,validate,schema,compare,tune,batch,sweep,lobe,count}" in parser().format_usage()
+    assert "{render,init,validate,schema,compare,tune,batch,sweep,lobe,count}" in parser().format_usage()
 
 
 def test_a_registered_verb_runs_and_writes_its_file(count, scene, tmp_path, capsys):

@@ -1,4 +1,4 @@
-"""``shadepipe render``: one pipeline file to a PNG (or stdout), off-screen."""
+"""``shadepipe render``: one pipeline file, or a data file's quick look, to a PNG (or stdout), off-screen."""
 from __future__ import annotations
 
 import argparse
@@ -13,18 +13,21 @@ from pipeline.scene.inputs import loaded_inputs
 from pipeline.scene.scene import Scene, load
 from pipeline.verbs.arguments import size
 from pipeline.verbs.planned import Output, Plan
+from pipeline.verbs.quick_look import add_flags, is_data_file, quick_look, refuse_flags
 
-HELP = "render a pipeline file to a PNG, off-screen"
-DESCRIPTION = None
+HELP = "render a pipeline file, or a quick look of a data or mesh file, to a PNG, off-screen"
+DESCRIPTION = ("FILE is a pipeline file, or a data or mesh file (.vtu .vtp .vts .vtr .vti .vtm .vtk .ply .obj .stl .off): "
+               "its quick look, the pipeline file `shadepipe init` writes for it rendered with no file written.")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("file", help="pipeline file (YAML or JSON)")
+    p.add_argument("file", help="pipeline file (YAML or JSON), or a data or mesh file")
     p.add_argument("-o", "--output", help="PNG to write, '-' for stdout (default: render.output, else FILE's name with .png)")
     p.add_argument("--force", action="store_true",
                    help="replace an existing regular .png file that is not a PNG (never an input, a link to one, or a special file)")
     p.add_argument("--size", type=size, help="WIDTHxHEIGHT, overrides render.size")
     p.add_argument("-v", "--verbose", action="store_true", help="also print what the filters did")
+    add_flags(p)
 
 
 @dataclass(kw_only=True)
@@ -37,7 +40,11 @@ class RenderPlan(Plan):
 def plan(args: argparse.Namespace) -> RenderPlan:
     """The scene, loaded, and its PNG (none for ``-o -``)."""
     start = time.perf_counter()
-    scene = load(args.file)
+    if is_data_file(args.file):
+        scene = quick_look(args)
+    else:
+        refuse_flags(args)
+        scene = load(args.file)
     out = None if args.output == "-" else _output_path(args, scene)
     outputs = [] if out is None else [Output(out, _output_where(args, scene), force=args.force)]
     return RenderPlan(outputs=outputs, inputs=loaded_inputs(scene.loaded), scene=scene, out=out, start=start)
