@@ -19,7 +19,7 @@ SHADEPIPE = str(Path(sys.executable).with_name("shadepipe"))
 
 
 def commands(out: Path) -> list[list[str]]:
-    """Every verb, on every example where it takes one file."""
+    """Every verb, on every example where it takes one file; the quick look and init on a shipped data file."""
     first = [c for c in CONFIGS if c.stem in ("lambert_sphere", "bunny", "colorchecker", "gooch_nut")]
     runs = [["schema"]]
     runs += [["validate", str(c)] for c in CONFIGS]
@@ -34,7 +34,27 @@ def commands(out: Path) -> list[list[str]]:
               "-o", str(out / "sweep")]]
     runs += [["lobe", str(ROOT / "configs" / name), "-o", str(out / f"lobe_{Path(name).stem}.png"), "--csv",
               str(out / f"lobe_{Path(name).stem}.csv")] for name in ("metal_vs_plastic.yaml", "measured_vs_analytic.yaml")]
+    hexbeam = hexbeam_file()
+    runs += [["render", hexbeam, "-o", str(out / "quick_look.png")],
+             ["render", hexbeam, "--scalars", "sample_point_scalars", "--view", "xy", "-o", str(out / "quick_scalars.png")],
+             ["init", hexbeam, "-o", str(out / "hexbeam.yaml"), "--scalars", "sample_cell_scalars"],
+             ["render", str(out / "hexbeam.yaml"), "-o", str(out / "hexbeam_init.png")]]
     return runs
+
+
+def hexbeam_file() -> str:
+    """A data file PyVista ships (an unstructured grid with point and cell arrays)."""
+    import pyvista.examples
+
+    return str(Path(pyvista.examples.__file__).with_name("hexbeam.vtk"))
+
+
+#: The images the quick look and the rendered init file must leave (a zero exit alone could hide none written).
+QUICK_LOOK_IMAGES = ("quick_look.png", "quick_scalars.png", "hexbeam_init.png")
+
+
+def is_png(path: Path) -> bool:
+    return path.is_file() and path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def main() -> int:
@@ -50,8 +70,11 @@ def main() -> int:
             print(f"{'FAIL' if bad else 'ok  '} {time.perf_counter() - start:6.1f} s  shadepipe {shown}")
             if bad:
                 print(f"    exit {result.returncode}\n    stdout: {result.stdout[-2000:]}\n    stderr: {result.stderr[-2000:]}")
+        missing = [name for name in QUICK_LOOK_IMAGES if not is_png(out / name)]
+        if missing:
+            print(f"FAIL quick look images missing or not PNGs: {', '.join(missing)}")
     print(f"first hour: {len(commands(Path('.'))) - failures} commands clean, {failures} not")
-    return 1 if failures else 0
+    return 1 if failures or missing else 0
 
 
 if __name__ == "__main__":
