@@ -159,3 +159,23 @@ def test_data_flags_with_a_pipeline_file_are_refused(scene, tmp_path):
     assert result.returncode == 2 and result.stderr == (
         f"{scene}: init starts from a data or mesh file (.ply .obj .stl .vtk .vtp .vtu .vts .vtr .vti .vtm .off)\n")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml"]
+
+
+def test_init_lists_vector_text_and_unprintable_arrays():
+    from pipeline.verbs.init import summary
+
+    mesh = pv.Plane(i_resolution=1, j_resolution=1)
+    mesh.point_data.clear()
+    mesh.point_data["u"] = np.array([[3, 4, 0], [0, 0, 0], [1, 0, 0], [0, -2, 0]], dtype=np.float32)
+    mesh.point_data["t"] = np.array([np.nan, -1.5, 2e-7, np.inf])
+    mesh.cell_data["label"] = np.array(["a"])
+    mesh.cell_data["bad\nname"] = np.array([np.nan])
+    assert summary(mesh, "p.vtp")[2:] == [
+        "PolyData: 4 points, 1 cell", "bounds: x -0.5..0.5, y -0.5..0.5, z 0..0",
+        "point arrays (name: components, range, type):",
+        "  u: 3 components, magnitude 0..5, float32",  # |(3, 4, 0)| = 5: what colouring by it maps
+        "  t: 1 component, -1.5..2e-07, float64",  # NaN and inf left out
+        "cell arrays (name: components, range, type):",
+        "  label: 1 component, no range, text",
+        "  'bad\\nname': 1 component, no finite values, float64",  # a newline would end the comment
+        "colour by one: material.color: {array: NAME, cmap: viridis} (or init --scalars NAME)"]

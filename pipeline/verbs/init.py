@@ -64,7 +64,7 @@ def summary(data: pv.DataSet, name: str) -> list[str]:
     """What a user needs to write the file's scene: the data's kind, counts, bounds and arrays."""
     b = data.bounds
     lines = [f"shadepipe init: a starter pipeline file for {printable(name)} (every field: docs/pipeline-file.md)", "",
-             f"{type(data).__name__}: {data.n_points} points, {data.n_cells} cells",
+             f"{type(data).__name__}: {counted(data.n_points, 'point')}, {counted(data.n_cells, 'cell')}",
              "bounds: " + ", ".join(f"{axis} {number(b[2 * k])}..{number(b[2 * k + 1])}" for k, axis in enumerate("xyz"))]
     for kind, arrays in (("point", data.point_data), ("cell", data.cell_data)):
         lines.append(f"{kind} arrays (name: components, range, type):" if arrays.keys() else f"{kind} arrays: none")
@@ -76,7 +76,9 @@ def summary(data: pv.DataSet, name: str) -> list[str]:
 def array_line(values: np.ndarray) -> str:
     """An array's components, range (of the magnitude, for vectors: what colouring maps) and type."""
     width = 1 if values.ndim == 1 else values.shape[1]
-    components = f"{width} component" + ("s" if width != 1 else "")
+    components = counted(width, "component")
+    if values.dtype.kind in "OSU":
+        return f"{components}, no range, text"
     if not np.issubdtype(values.dtype, np.number) or np.issubdtype(values.dtype, np.complexfloating):
         return f"{components}, no range, {values.dtype}"
     s = values.astype(np.float64) if width == 1 else np.linalg.norm(values.astype(np.float64), axis=1)
@@ -90,6 +92,11 @@ def camera_lines(camera: Camera, size: tuple[int, int]) -> list[str]:
     return ["", f"the fitted camera at {size[0]}x{size[1]}; to pin it, put this line in place of camera: below",
             f"camera: {{position: {vec(camera.position)}, focal_point: {vec(camera.focal_point)}, "
             f"view_up: {vec(camera.view_up)}}}", ""]
+
+
+def counted(n: int, what: str) -> str:
+    """``n what``, plural unless n is 1."""
+    return f"{n} {what}" + ("" if n == 1 else "s")
 
 
 def vec(values) -> str:
