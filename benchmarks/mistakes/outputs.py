@@ -119,7 +119,7 @@ MUTATIONS = [
              "else values[:, 0].astype(np.float64)"),
     Mutation("init: NaN and inf kept in an array's range",
              "pipeline/verbs/init.py", "s = s[np.isfinite(s)]", "s = s[~np.isnan(s)]"),
-    Mutation("planned outputs: replaces_own not handed to the policy (init replaces a file that looks like tune's)",
+    Mutation("planned outputs: replaces_own not handed to the policy (init refuses an existing file only when it is not like tune's)",
              "pipeline/verbs/planned.py", "self.folder_made,\n                              self.replaces_own)",
              "self.folder_made)"),
     # --- pipeline/files/outputs.py ---------------------------------------------------------

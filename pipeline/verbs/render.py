@@ -11,12 +11,13 @@ from pipeline.errors import EXIT_INVALID, EXIT_OK
 from pipeline.files.png import png_bytes
 from pipeline.scene.inputs import loaded_inputs
 from pipeline.scene.scene import Scene, load
+from pipeline.scene.sources import MESH_EXTENSIONS
 from pipeline.verbs.arguments import size
 from pipeline.verbs.planned import Output, Plan
 from pipeline.verbs.quick_look import add_flags, is_data_file, quick_look, refuse_flags
 
 HELP = "render a pipeline file, or a quick look of a data or mesh file, to a PNG, off-screen"
-DESCRIPTION = ("FILE is a pipeline file, or a data or mesh file (.vtu .vtp .vts .vtr .vti .vtm .vtk .ply .obj .stl .off): "
+DESCRIPTION = (f"FILE is a pipeline file, or a data or mesh file ({' '.join(MESH_EXTENSIONS)}): "
                "its quick look, the pipeline file `shadepipe init` writes for it rendered with no file written.")
 
 
