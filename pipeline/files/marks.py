@@ -4,7 +4,7 @@
 - PNG: a ``tEXt`` chunk (the PNG standard's textual data) ``Software`` = ``shadepipe``, right after IHDR;
 - JSON: the object's first key, ``"generator": "shadepipe"``;
 - VTK XML (``.vtp``): a field array named ``shadepipe`` (:func:`mark_mesh`, before saving);
-- the tuned pipeline file: its first line, ``# shadepipe tune``;
+- the pipeline files tune and init write: their first line, ``# shadepipe tune`` / ``# shadepipe init``;
 - the lobe's CSV: its header, ``theta_out_deg,...``.
 
 A file of the right format without the mark (a user's own PNG, a JSON of another tool) is
@@ -82,8 +82,8 @@ RECOGNISE = {
     ".png": _png_marked,
     ".json": _json_marked,
     ".vtp": _vtk_marked,
-    ".yaml": lambda head: head.startswith(b"# shadepipe tune"),
-    ".yml": lambda head: head.startswith(b"# shadepipe tune"),
+    ".yaml": lambda head: head.startswith((b"# shadepipe tune", b"# shadepipe init")),
+    ".yml": lambda head: head.startswith((b"# shadepipe tune", b"# shadepipe init")),
     ".csv": lambda head: head.startswith(b"theta_out_deg,"),
 }
 

@@ -9,7 +9,8 @@ reports) passes :func:`output_problem` before any work starts and is written by
 - never a special file (device, FIFO, socket) or a folder, ``--force`` or not;
 - only the extension the verb writes (``.png``, ``.csv``, ``.json``, ``.yaml`` / ``.yml``, ``.vtp``);
 - an existing regular file is replaced when shadepipe wrote it (its mark,
-  :mod:`pipeline.files.marks`); any other one only with ``--force``;
+  :mod:`pipeline.files.marks`); any other one only with ``--force``; a file the user is meant
+  to edit (``init``'s starter file) only with ``--force``, whatever it holds;
 - names with a NUL byte, a component over 255 bytes or a path over 4096 bytes are refused
   with a message, not an exception;
 - written to a temporary file in the same folder, then renamed into place, so an interrupted
@@ -81,11 +82,12 @@ def is_input(path: str | os.PathLike, inputs: Iterable[str | os.PathLike]) -> bo
 
 
 def output_problem(path: str | os.PathLike, inputs: Iterable[str | os.PathLike] = (), force: bool = False,
-                   suffix: str = ".png", folder_made: bool = False) -> str | None:
+                   suffix: str = ".png", folder_made: bool = False, replaces_own: bool = True) -> str | None:
     """Why ``path`` must not receive the verb's ``suffix`` file, or None (see the module's policy).
 
     ``force`` (the verb's ``--force``) replaces a regular file shadepipe did not write;
-    ``folder_made``: the verb makes a missing folder (``-o DIR``), so a missing one is no problem."""
+    ``folder_made``: the verb makes a missing folder (``-o DIR``), so a missing one is no problem;
+    ``replaces_own`` False: an existing file is replaced only with ``force``, even one shadepipe wrote."""
     problem = name_problem(path)
     if problem:
         return problem
@@ -107,6 +109,8 @@ def output_problem(path: str | os.PathLike, inputs: Iterable[str | os.PathLike] 
             return "the output is a folder"
         if not stat.S_ISREG(st.st_mode):
             return "the output exists and is not a regular file (a device, FIFO or socket); never replaced"
+        if not force and not replaces_own:
+            return "the output exists; not replaced (use --force to replace it)"
         if not force:
             try:
                 ours = is_ours(target, suffix)
