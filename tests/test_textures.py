@@ -11,7 +11,7 @@ from scipy import ndimage
 
 import filters
 import pipeline
-from pipeline.detail.texels import mip_pyramid
+from pipeline.detail.texels import STRIP_ROWS, mip_levels
 from pipeline.reference import render_reference
 from tests.conftest import material_error, run_cli
 
@@ -354,11 +354,16 @@ def test_a_mip_level_is_the_mean_of_its_blocks_even_with_an_odd_side():
     column joins the block before it, as a block of three), by hand; a constant image stays
     constant at every level."""
     image = np.arange(15, dtype=np.float64).reshape(3, 5, 1).repeat(3, axis=2)
-    level1 = mip_pyramid(image)[1]
+    level1 = mip_levels(image)[0]
     rows = image.mean(axis=0)  # the three rows join one block (the odd last row with the block before it)
     expected = [rows[0:2].mean(axis=0), rows[2:5].mean(axis=0)]
-    np.testing.assert_allclose(level1[0], expected)
-    assert all(np.allclose(level, 0.25) for level in mip_pyramid(np.full((7, 5, 3), 0.25)))
+    np.testing.assert_allclose(level1[0], expected, rtol=1e-7)  # held as float32
+    assert all(np.allclose(level, 0.25) for level in mip_levels(np.full((7, 5, 3), 0.25)))
+    # level 1 is made a strip of rows at a time: an odd last row past the strips joins the last block
+    tall = np.arange(2 * STRIP_ROWS + 1, dtype=np.float64)[:, None, None].repeat(2, axis=1).repeat(3, axis=2)
+    column = mip_levels(tall)[0][:, 0, 0]
+    expected = np.append(np.arange(STRIP_ROWS - 1) * 2 + 0.5, (2 * STRIP_ROWS - 2 + 2 * STRIP_ROWS - 1 + 2 * STRIP_ROWS) / 3)
+    np.testing.assert_allclose(column, expected, rtol=1e-7)
 
 
 def test_texture_map_sphere_runs_u_from_0_to_1_and_back_with_no_seam():

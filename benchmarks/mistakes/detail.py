@@ -54,7 +54,7 @@ MUTATIONS = [
     Mutation("nearest/linear texture table always sRGB-decoded, also in display mode (GPU)", TEXTURE_GLSL,
              "else [texels.values(color_space)]", 'else [texels.values("linear")]'),
     Mutation("normal and height map tables sRGB-decoded as if colours (GPU)", TEXTURE_GLSL,
-             "return texels.linear_data().astype(np.float32)", 'return texels.values("linear").astype(np.float32)'),
+             "return texels.linear_data().float32()", 'return texels.values("linear").float32()'),
     # -- texel images ----------------------------------------------------------------------------
     Mutation("image textures upside down: the file's top row taken as v = 0", TEXELS,
              "return cls(np.ascontiguousarray(pixels[::-1]))", "return cls(np.ascontiguousarray(pixels))"),
@@ -62,8 +62,8 @@ MUTATIONS = [
              "palette = np.stack([colors[0].pixel(), colors[1].pixel()])",
              "palette = np.stack([colors[1].pixel(), colors[0].pixel()])"),
     Mutation("texels not sRGB-decoded in linear mode: textures too bright in the midtones", TEXELS,
-             '        return srgb_to_linear(encoded) if color_space == "linear" else encoded',
-             "        return encoded"),
+             '    return srgb_to_linear(encoded) if color_space == "linear" else encoded',
+             "    return encoded"),
     Mutation("mip pyramid: an odd last row or column's block of three divided by two (too bright)", TEXELS,
              "image = summed / counts.reshape(shape)", "image = summed / 2.0"),
     # -- material.texture -------------------------------------------------------------------------

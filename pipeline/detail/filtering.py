@@ -85,8 +85,7 @@ def bilinear_gradient(image: np.ndarray, uv: np.ndarray, wrap: str) -> np.ndarra
     i0, j0 = _cell(st, w, h)
     i = [_index(i0, w, wrap), _index(i0 + 1, w, wrap)]
     j = [_index(j0, h, wrap), _index(j0 + 1, h, wrap)]
-    c = image[..., 0]
-    h00, h10, h01, h11 = c[j[0], i[0]], c[j[0], i[1]], c[j[1], i[0]], c[j[1], i[1]]
+    h00, h10, h01, h11 = (image[j[b], i[a], 0] for b, a in ((0, 0), (0, 1), (1, 0), (1, 1)))
     du = w * ((h10 - h00) * (1 - fv) + (h11 - h01) * fv)
     dv = h * ((h01 - h00) * (1 - fu) + (h11 - h10) * fu)
     return np.stack([du, dv], axis=1)

@@ -9,21 +9,22 @@ from pathlib import Path
 from pydantic import ValidationInfo
 
 from pipeline.detail.texels import Texels
-from pipeline.files.checks import FileCheckError
+from pipeline.detail.texture_budget import check_texture_size
+from pipeline.files.checks import shown
 from pipeline.files.image import read_image
 
 
 def checked_image(cls, value: str | None, info: ValidationInfo) -> str | None:
-    """A ``file`` field's validator: the absolute path of an image file that reads and passes its
-    header check (relative to the pipeline file's folder, the validation context's ``base_dir``)."""
+    """A ``file`` field's validator: the absolute path of an image file that reads, passes its
+    checks and fits in memory as a texture (relative to the pipeline file's folder, the validation context's ``base_dir``)."""
     if value is None:
         return None
     base = (info.context or {}).get("base_dir") or Path.cwd()
     path = os.path.abspath(Path(base) / value)  # not resolve(): a symlink loop raises there
     try:
-        image_texels(path)
-    except FileCheckError as exc:
-        raise ValueError(f"{value}: {exc}") from None
+        check_texture_size(*image_texels(path).size, "texture image")
+    except ValueError as exc:  # FileCheckError too
+        raise ValueError(f"{shown(value)}: {exc}") from None
     return path
 
 

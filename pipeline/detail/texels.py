@@ -6,6 +6,11 @@ the picture) and column 0 at ``u = 0``. Texel ``(i, j)`` covers ``u ∈ [i/W, (i
 ``v ∈ [j/H, (j+1)/H)``; its centre is at ``((i + ½)/W, (j + ½)/H)``, as in OpenGL. Level
 ``k + 1`` of the mip pyramid is the mean of 2 × 2 blocks of level ``k`` (the last odd row or
 column joins the block before it), down to one texel.
+
+Memory: the image stays 8-bit. Level 0 is decoded per lookup (:class:`Decoded`: a 256-entry
+table, float64, only the texels asked for); levels from 1 on are computed in float64, a strip
+of :data:`STRIP_ROWS` level-0 rows at a time, and held as float32, as the GPU reads them (a
+third of level 0's texels, 4 bytes a channel).
 """
 from __future__ import annotations
 
@@ -18,6 +23,34 @@ from pipeline.values.colors import Color, srgb_to_linear
 
 #: Texels a side of one checker square.
 CHECKER_TEXELS = 64
+#: Level-0 rows decoded at a time (float64) while level 1 of the mip pyramid is made.
+STRIP_ROWS = 256
+
+
+class Decoded:
+    """Level 0 of an 8-bit image as float64 values through a 256-entry table, decoded per lookup:
+    ``decoded[j, i]`` indexes the 8-bit texels, then the table (no float64 copy of the image)."""
+
+    def __init__(self, data: np.ndarray, table: np.ndarray):
+        self.data, self.table = data, table
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return self.data.shape
+
+    def __getitem__(self, index) -> np.ndarray:
+        return self.table[self.data[index]]
+
+    def float32(self) -> np.ndarray:
+        """The whole level as float32, as the GPU reads it (the float64 values rounded once)."""
+        return self.table.astype(np.float32)[self.data]
+
+
+def _decode_table(color_space: str) -> np.ndarray:
+    """The 256 float64 values of the 8-bit codes in the shading colour space: decoded
+    (``linear``), as stored (``display``), or as data (``data``: normal and height maps)."""
+    encoded = np.arange(256, dtype=np.float64) / 255.0
+    return srgb_to_linear(encoded) if color_space == "linear" else encoded
 
 
 @dataclass(frozen=True, eq=False)
@@ -36,23 +69,22 @@ class Texels:
         """``(W, H)``."""
         return self.data.shape[1], self.data.shape[0]
 
-    def linear_data(self) -> np.ndarray:
-        """Texel values as data, float64 ``texel / 255`` (normal and height maps: not sRGB)."""
-        return self.data.astype(np.float64) / 255.0
+    def linear_data(self) -> Decoded:
+        """Texel values as data, float64 ``texel / 255`` per lookup (normal and height maps: not sRGB)."""
+        return Decoded(self.data, _decode_table("data"))
 
-    def values(self, color_space: str) -> np.ndarray:
-        """Texel values in the shading colour space, float64: decoded (``linear``) or as stored (``display``)."""
-        encoded = self.data.astype(np.float64) / 255.0
-        return srgb_to_linear(encoded) if color_space == "linear" else encoded
+    def values(self, color_space: str) -> Decoded:
+        """Texel values in the shading colour space, float64 per lookup: decoded (``linear``) or as stored (``display``)."""
+        return Decoded(self.data, _decode_table(color_space))
 
     @cached_property
     def _levels(self) -> dict:
         return {}
 
-    def levels(self, color_space: str) -> list[np.ndarray]:
-        """The mip pyramid of :meth:`values`, level 0 first."""
+    def levels(self, color_space: str) -> list:
+        """The mip pyramid of :meth:`values`, level 0 first (:class:`Decoded`), then float32 arrays."""
         if color_space not in self._levels:
-            self._levels[color_space] = mip_pyramid(self.values(color_space))
+            self._levels[color_space] = [self.values(color_space), *mip_levels(self.values(color_space))]
         return self._levels[color_space]
 
 
@@ -87,24 +119,38 @@ def height_noise(frequency: int, amplitude: float, seed: int) -> Texels:
     return Texels(np.repeat(np.rint(height * 255).astype(np.uint8)[..., None], 3, axis=2))
 
 
-def mip_pyramid(level0: np.ndarray) -> list[np.ndarray]:
-    """Levels ``0 … L−1`` of an ``(H, W, 3)`` image, each the mean of 2 × 2 blocks of the one before."""
-    levels = [level0]
-    while max(levels[-1].shape[:2]) > 1:
-        levels.append(_halve(levels[-1]))
+def mip_levels(level0: Decoded) -> list[np.ndarray]:
+    """Levels ``1 … L−1`` (float32) of an ``(H, W, 3)`` image, each the mean of 2 × 2 blocks of
+    the one before, computed in float64; none for a single texel."""
+    h = level0.shape[0]
+    if max(level0.shape[:2]) == 1:
+        return []
+    starts = list(range(0, h, STRIP_ROWS))  # STRIP_ROWS is even: strips halve on their own
+    if len(starts) > 1 and h - starts[-1] == 1:  # a lone odd last row joins the strip before it
+        starts.pop()
+    ends = starts[1:] + [h]
+    level = np.concatenate([_halve(level0[a:b]) for a, b in zip(starts, ends)])
+    levels = [level.astype(np.float32)]
+    while max(level.shape[:2]) > 1:
+        level = _halve(level)
+        levels.append(level.astype(np.float32))
     return levels
 
 
 def _halve(image: np.ndarray) -> np.ndarray:
+    """The mean of 2 × 2 blocks, float64: rows first, then columns."""
     for axis in (0, 1):
         n = image.shape[axis]
         if n == 1:
             continue
         half = n // 2
-        bins = np.minimum(np.arange(n) // 2, half - 1)  # an odd last row/column joins the block before it
-        counts = np.bincount(bins, minlength=half).astype(np.float64)
-        summed = np.zeros(image.shape[:axis] + (half,) + image.shape[axis + 1:])
-        np.add.at(summed, (slice(None),) * axis + (bins,), image)
+        first = np.take(image, np.arange(0, 2 * half, 2), axis=axis)
+        summed = first + np.take(image, np.arange(1, 2 * half, 2), axis=axis)
+        counts = np.full(half, 2.0)
+        if n % 2:  # an odd last row/column joins the block before it
+            last = (slice(None),) * axis + (slice(half - 1, half),)
+            summed[last] += np.take(image, [n - 1], axis=axis)
+            counts[-1] = 3.0
         shape = [1] * image.ndim
         shape[axis] = half
         image = summed / counts.reshape(shape)

@@ -24,6 +24,7 @@ from pipeline.detail.filtering import bilinear, mip_level, mipmapped, nearest
 from pipeline.detail.images import checked_image, image_texels
 from pipeline.detail.kind import StagePoints, SurfaceInput, SurfaceInputError
 from pipeline.detail.texels import CHECKER_TEXELS, Texels, checker
+from pipeline.detail.texture_budget import check_texture_size
 from pipeline.detail.texture_glsl import TABLE, texel_glsl, texel_table
 from pipeline.values.colormap import ColorMap
 from pipeline.values.fields import ColorField, FileName, StrictModel
@@ -37,6 +38,11 @@ class CheckerConfig(StrictModel):
         (8, 8), strict=False, description=f"[nu, nv]: squares along u and v ({CHECKER_TEXELS} texels each)")
     colors: tuple[ColorField, ColorField] = Field(("black", "white"), strict=False, validate_default=True,
                                                    description="[c0, c1]: square (i, j) has colour c[(i + j) mod 2]")
+
+    @model_validator(mode="after")
+    def _fits(self):
+        check_texture_size(self.squares[0] * CHECKER_TEXELS, self.squares[1] * CHECKER_TEXELS, "checker image")
+        return self
 
 
 class TextureConfig(StrictModel):

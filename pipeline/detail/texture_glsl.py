@@ -91,7 +91,7 @@ vec2 sp_map_gradient(ivec3 level, vec2 uv) {
 
 def data_table(texels: Texels) -> np.ndarray:
     """A normal or height map's table: ``texel / 255``, no mip levels."""
-    return texels.linear_data().astype(np.float32)
+    return texels.linear_data().float32()
 
 
 def data_lookup_glsl(prefix: str, shape: tuple[int, int], gradient: bool = False) -> str:
@@ -102,17 +102,17 @@ def data_lookup_glsl(prefix: str, shape: tuple[int, int], gradient: bool = False
     return f"const ivec3 {prefix}_levels[1] = ivec3[1](ivec3(0, {w}, {h}));\n" + code.replace("sp_map", prefix)
 
 
-def texel_levels(texels: Texels, filter_: str, color_space: str) -> list[np.ndarray]:
+def texel_levels(texels: Texels, filter_: str, color_space: str) -> list:
     """The levels a lookup with ``filter_`` reads: every mip level, or level 0 alone."""
     return texels.levels(color_space) if filter_ == "mipmap" else [texels.values(color_space)]
 
 
 def texel_table(texels: Texels, filter_: str, color_space: str) -> np.ndarray:
-    """The table the lookup reads: its levels side by side (row 0 at v = 0)."""
+    """The table the lookup reads (float32): its levels side by side (row 0 at v = 0)."""
     levels = texel_levels(texels, filter_, color_space)
     table = np.zeros((levels[0].shape[0], sum(level.shape[1] for level in levels), 3), dtype=np.float32)
     for (offset, w, h), level in zip(_layout(levels), levels):
-        table[:h, offset:offset + w] = level
+        table[:h, offset:offset + w] = level if isinstance(level, np.ndarray) else level.float32()
     return table
 
 

@@ -42,6 +42,8 @@ def regular_file_size(path: Path, what: str = "file") -> int:
         raise FileMissing(f"{what} not found") from None
     except OSError as exc:  # ELOOP (a symlink loop), EACCES, ENAMETOOLONG, ...
         raise FileCheckError(f"cannot open the {what}: {exc.strerror or exc}") from None
+    except UnicodeEncodeError:  # a lone surrogate that is no undecodable byte (os.fsencode fails)
+        raise FileCheckError(f"the {what}'s name holds a character this file system cannot encode") from None
     except ValueError:  # the OS cannot even be asked
         raise FileCheckError(f"the {what}'s name contains a NUL byte") from None
     if stat.S_ISDIR(st.st_mode):
@@ -49,6 +51,15 @@ def regular_file_size(path: Path, what: str = "file") -> int:
     if not stat.S_ISREG(st.st_mode):
         raise FileCheckError(f"the {what} is not a regular file (a device, FIFO or socket)")
     return st.st_size
+
+
+def shown(name: str) -> str:
+    """``name`` as text every stream can write: bytes the file system's encoding could not decode
+    (lone surrogates, as ``os.fsdecode`` makes them) escaped as ``\\xff``, other surrogates as ``\\udXXX``."""
+    try:
+        return os.fsencode(name).decode("utf-8", "backslashreplace")
+    except UnicodeError:
+        return name.encode("utf-8", "backslashreplace").decode("utf-8")
 
 
 def read_bounded(path: Path, limit: int, what: str) -> bytes:

@@ -12,13 +12,14 @@ from pipeline.plotting.actors import mesh_of
 from pipeline.shaders.composed import UV
 from pipeline.detail.texels import Texels
 from pipeline.detail.texture import TextureInput
+from pipeline.detail.texture_budget import check_texture_size
 
 
 def actor_texture(actor: vtkActor) -> TextureInput | None:
     """The actor's ``vtkTexture`` as a texture input: its image (8-bit, row 0 at v = 0, as VTK
     stores it), ``repeat`` or ``clamp`` as it repeats, and its filter (``mipmap`` when it
     mipmaps, ``linear`` when it interpolates, else ``nearest``); None without one.
-    Raises ``ValueError`` for an image that is not 8-bit."""
+    Raises ``ValueError`` for an image that is not 8-bit, or too large to shade here."""
     texture = actor.GetTexture()
     if texture is None or texture.GetInput() is None:
         return None
@@ -27,6 +28,7 @@ def actor_texture(actor: vtkActor) -> TextureInput | None:
     if scalars is None:
         return None
     w, h, _ = image.GetDimensions()
+    check_texture_size(w, h, "actor's texture")
     data = vtk_to_numpy(scalars).reshape(h, w, -1)
     if data.dtype != np.uint8:
         raise ValueError(f"the actor's texture holds {data.dtype} texels; shadepipe reads 8-bit sRGB texels")
