@@ -41,9 +41,14 @@ class Decoded:
     def __getitem__(self, index) -> np.ndarray:
         return self.table[self.data[index]]
 
-    def float32(self) -> np.ndarray:
-        """The whole level as float32, as the GPU reads it (the float64 values rounded once)."""
-        return self.table.astype(np.float32)[self.data]
+    def float32(self, out: np.ndarray | None = None) -> np.ndarray:
+        """The whole level as float32, as the GPU reads it (the float64 values rounded once), into
+        ``out`` when given (a strip of :data:`STRIP_ROWS` rows at a time: no whole-level temporary)."""
+        out = np.empty(self.data.shape, np.float32) if out is None else out
+        table = self.table.astype(np.float32)
+        for start in range(0, self.data.shape[0], STRIP_ROWS):
+            out[start:start + STRIP_ROWS] = table[self.data[start:start + STRIP_ROWS]]
+        return out
 
 
 def _decode_table(color_space: str) -> np.ndarray:
@@ -144,12 +149,11 @@ def _halve(image: np.ndarray) -> np.ndarray:
         if n == 1:
             continue
         half = n // 2
-        first = np.take(image, np.arange(0, 2 * half, 2), axis=axis)
-        summed = first + np.take(image, np.arange(1, 2 * half, 2), axis=axis)
+        lead = (slice(None),) * axis
+        summed = image[lead + (slice(0, 2 * half, 2),)] + image[lead + (slice(1, 2 * half, 2),)]
         counts = np.full(half, 2.0)
         if n % 2:  # an odd last row/column joins the block before it
-            last = (slice(None),) * axis + (slice(half - 1, half),)
-            summed[last] += np.take(image, [n - 1], axis=axis)
+            summed[lead + (slice(half - 1, half),)] += image[lead + (slice(n - 1, n),)]
             counts[-1] = 3.0
         shape = [1] * image.ndim
         shape[axis] = half

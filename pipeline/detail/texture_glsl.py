@@ -112,7 +112,10 @@ def texel_table(texels: Texels, filter_: str, color_space: str) -> np.ndarray:
     levels = texel_levels(texels, filter_, color_space)
     table = np.zeros((levels[0].shape[0], sum(level.shape[1] for level in levels), 3), dtype=np.float32)
     for (offset, w, h), level in zip(_layout(levels), levels):
-        table[:h, offset:offset + w] = level if isinstance(level, np.ndarray) else level.float32()
+        if isinstance(level, np.ndarray):
+            table[:h, offset:offset + w] = level
+        else:
+            level.float32(out=table[:h, offset:offset + w])
     return table
 
 
