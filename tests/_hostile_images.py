@@ -69,3 +69,12 @@ def cases() -> dict[str, tuple[str, bytes, str]]:
         "jpeg-segment-one-past-end": ("comment.jpg", short_comment, "the JPEG's segment at byte 2 runs past the end"),
         "jpeg-thousands-of-scans": ("scans.jpg", many_scans_jpeg(), "the JPEG has more than 100 scans"),
     }
+
+
+def interlaced_png(pixels: np.ndarray) -> bytes:
+    """An 8-bit RGB PNG of ``pixels`` ``(H, W, 3)`` in Adam7 passes (Pillow writes none)."""
+    h, w = pixels.shape[:2]
+    passes = ((0, 0, 8, 8), (4, 0, 8, 8), (0, 4, 4, 8), (2, 0, 4, 4), (0, 2, 2, 4), (1, 0, 2, 2), (0, 1, 1, 2))
+    raw = b"".join(b"\0" + row.tobytes() for x0, y0, dx, dy in passes if x0 < w and y0 < h
+                   for row in pixels[y0::dy, x0::dx])
+    return png(struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 1), zlib.compress(raw))

@@ -1,5 +1,5 @@
 """Property: whatever a VTK XML file (``.vtu .vts .vtr .vti .vtp``), a multiblock
-``.vtm`` with its blocks, an OBJ/OFF or a MERL file holds, ``shadepipe render`` ends in exit 0
+``.vtm`` with its blocks, an OBJ/OFF, a MERL file or a texture image (PNG, JPEG) holds, ``shadepipe render`` ends in exit 0
 with an image that is not one flat colour, or in exit 2 with located lines; never a signal, a
 traceback, a hang or a partial file.
 
@@ -23,12 +23,13 @@ from hypothesis import strategies as st
 
 from pipeline.lighting import merl
 from tests._brdfs import lambert_table
+from tests._hostile_images import good_jpeg, good_png
 from tests._hostile_cases import vtk_xml
 from tests.test_fuzz import FUZZ, SIZE, check_outcome, run_render
 
 FUZZ_FILES = settings(FUZZ, max_examples=int(os.environ.get("SHADEPIPE_FUZZ_EXAMPLES", 6)))
 XML_KINDS = [".vtu-ascii", ".vtu-raw", ".vtu-binary", ".vts-ascii", ".vtr-raw", ".vti-ascii", ".vtp-binary",
-             ".vtm", ".obj", ".off", ".merl"]
+             ".vtm", ".obj", ".off", ".merl", ".png", ".jpg"]
 
 
 def _dataset(suffix: str) -> pv.DataSet:
@@ -71,6 +72,8 @@ def _files(kind: str) -> tuple[str, dict[str, bytes]]:
         lines = ["OFF", f"{mesh.n_points} {mesh.n_cells} 0"] + [" ".join(f"{c:.6g}" for c in p) for p in mesh.points]
         lines += ["3 " + " ".join(map(str, f)) for f in mesh.regular_faces]
         return "m.off", {"m.off": ("\n".join(lines) + "\n").encode()}
+    if kind in (".png", ".jpg"):
+        return "t" + kind, {"t" + kind: good_png() if kind == ".png" else good_jpeg()}
     if kind == ".merl":
         with tempfile.TemporaryDirectory() as tmp:
             merl.write(Path(tmp) / "t.binary", lambert_table([0.8, 0.6, 0.3]))
@@ -130,6 +133,8 @@ def _mutate(data: bytes, mutation) -> bytes:
 @example(kind=".vtm", target=0, mutation=("none",))  # the valid files render, run every time
 @example(kind=".vtu-raw", target=0, mutation=("none",))
 @example(kind=".off", target=0, mutation=("number", 0, b"0"))  # found: an OFF of 0 vertices was a traceback
+@example(kind=".png", target=0, mutation=("truncate", 0.6))  # texture images too
+@example(kind=".jpg", target=0, mutation=("flip", [(0.5, 255), (0.51, 217)]))
 def test_any_grid_multiblock_obj_off_or_merl_file(kind, target, mutation):
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
@@ -140,6 +145,8 @@ def test_any_grid_multiblock_obj_off_or_merl_file(kind, target, mutation):
             (folder / path).write_bytes(_mutate(data, mutation) if path == spoiled else data)
         if kind == ".merl":
             body = f"  - source: {{primitive: sphere, resolution: 16}}\n    material: {{model: measured, file: {name}}}\n"
+        elif kind in (".png", ".jpg"):
+            body = f"  - source: {{primitive: plane}}\n    material: {{model: lambert, texture: {{file: {name}}}}}\n"
         else:
             body = f"  - source: {{file: {name}}}\n" + ("    filters: [{extract_surface: {}}]\n" if kind[:4] in (".vti", ".vtr") else "")
         scene = folder / "scene.yaml"

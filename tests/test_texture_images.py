@@ -14,7 +14,7 @@ from PIL import Image
 
 import pipeline
 from pipeline.files.png import read_png
-from tests._hostile_images import cases
+from tests._hostile_images import PIXELS, cases, interlaced_png
 from tests.conftest import cli_env, run_cli
 
 GIB = 2**30
@@ -138,3 +138,13 @@ def test_a_name_with_a_lone_surrogate_is_a_located_error(tmp_path):
     for name in ("gone\udcff.png", "odd\ud800.png"):
         with pytest.raises(pipeline.PipelineError, match=r"objects\[0\]\.material\.texture\.file: (gone\\xff|odd\\ud800)\.png: "):
             pipeline.load({"objects": [{"source": {"primitive": "plane"}, "material": {"model": "unlit", "texture": {"file": name}}}]})
+
+
+@pytest.mark.parametrize("shape", [(64, 64), (5, 3), (1, 9)])
+def test_an_interlaced_png_reads_as_it_was_written(tmp_path, shape):
+    """Adam7 passes hold fewer rows than the image; the row check counts each pass's."""
+    from pipeline.files.image import read_image
+
+    pixels = PIXELS[:shape[0], :shape[1]]
+    (tmp_path / "i.png").write_bytes(interlaced_png(pixels))
+    np.testing.assert_array_equal(read_image(tmp_path / "i.png"), pixels)
