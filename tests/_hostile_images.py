@@ -56,6 +56,9 @@ def cases() -> dict[str, tuple[str, bytes, str]]:
     bad_crc[60] ^= 0x10  # a byte of IDAT's compressed data
     jpeg = good_jpeg()
     short_comment = b"\xff\xd8\xff\xfe" + struct.pack(">H", 20) + b"x" * 17  # its length runs one byte past the end
+    empty_scan = jpeg[: jpeg.index(b"\xff\xda") + 2 + struct.unpack(">H", jpeg[jpeg.index(b"\xff\xda") + 2:][:2])[0]]
+    from pipeline.files.jpeg_checks import MAX_JPEG_SEGMENTS
+    from pipeline.files.png_checks import MAX_PNG_CHUNKS
     return {
         "one-row-of-64": ("rows.png", png(rgb, one_row), "holds 193 bytes of rows; its header promises 12352"),
         "palette-without-plte": ("palette.png", png(palette, indices), "a palette image with no PLTE chunk"),
@@ -68,6 +71,11 @@ def cases() -> dict[str, tuple[str, bytes, str]]:
                       "the JPEG has 4 colour components; textures are grey or RGB"),
         "jpeg-segment-one-past-end": ("comment.jpg", short_comment, "the JPEG's segment at byte 2 runs past the end"),
         "jpeg-thousands-of-scans": ("scans.jpg", many_scans_jpeg(), "the JPEG has more than 100 scans"),
+        "jpeg-scan-without-data": ("empty.jpg", empty_scan + b"\xff\xd9", "holds no compressed data"),
+        "jpeg-too-many-segments": ("comments.jpg", jpeg[:2] + b"\xff\xfe\x00\x02" * MAX_JPEG_SEGMENTS + jpeg[2:],
+                                   f"the JPEG has more than {MAX_JPEG_SEGMENTS} segments"),
+        "png-too-many-chunks": ("chunks.png", png(rgb, whole, chunk(b"prIv", b"") * MAX_PNG_CHUNKS),
+                                f"the PNG has more than {MAX_PNG_CHUNKS} chunks"),
     }
 
 

@@ -8,6 +8,8 @@ from benchmarks.mistakes import Mutation
 FILTERING = "pipeline/detail/filtering.py"
 TEXTURE_GLSL = "pipeline/detail/texture_glsl.py"
 TEXELS = "pipeline/detail/texels.py"
+BUDGET = "pipeline/detail/texture_budget.py"
+ACTOR_TEXTURE = "pipeline/plotting/actor_texture.py"
 TEXTURE = "pipeline/detail/texture.py"
 NORMAL_MAP = "pipeline/detail/normal_map.py"
 BUMP = "pipeline/detail/bump.py"
@@ -66,6 +68,12 @@ MUTATIONS = [
              "    return encoded"),
     Mutation("mip pyramid: an odd last row or column's block of three divided by two (too bright)", TEXELS,
              "image = summed / counts.reshape(shape)", "image = summed / 2.0"),
+    Mutation("mip pyramid: a lone odd last row past the strips halved on its own (an extra row)", TEXELS,
+             "if len(starts) > 1 and h - starts[-1] == 1:", "if False:"),
+    Mutation("texture budget: the memory left never compared, a 4096² texture dies of memory", BUDGET,
+             "if need > left:", "if need > left + 2**40:"),
+    Mutation("texture budget: a PyVista texture wider than the GL table passes", ACTOR_TEXTURE,
+             '    check_texture_size(w, h, "actor\'s texture")\n', ""),
     # -- material.texture -------------------------------------------------------------------------
     Mutation("mipmap level from the x step alone, the y step ignored (reference)", TEXTURE,
              "mip_level(steps[0], steps[1], self.texels.size)", "mip_level(steps[0], steps[0], self.texels.size)"),
@@ -148,6 +156,8 @@ COVERAGE = {
     FILTERING: ["tests/test_surface_maps.py", "tests/test_textures.py", "tests/test_spectral_textures.py"],
     TEXTURE_GLSL: ["tests/test_textures.py", "tests/test_surface_maps.py"],
     TEXELS: ["tests/test_textures.py", "tests/test_surface_maps.py", "tests/test_spectral_textures.py"],
+    BUDGET: ["tests/test_texture_images.py"],
+    ACTOR_TEXTURE: ["tests/test_texture_images.py", "tests/test_actor_textures.py"],
     TEXTURE: ["tests/test_textures.py", "tests/test_hostile_values.py", "tests/test_spectral_textures.py",
               "tests/test_actor_textures.py"],
     NORMAL_MAP: ["tests/test_surface_maps.py"],
