@@ -382,3 +382,19 @@ def test_a_texture_map_plane_in_line_with_its_origin_is_refused(tmp_path):
     err = material_error(tmp_path, "{model: lambert, texture: {checker: {}}}",
                          object_keys=f"    filters: [{{texture_map: {{plane: {plane}}}}}]\n")
     assert "objects[0].filters[0].texture_map" in err and "must not be in line with its origin" in err
+
+
+def test_pixel_steps_pair_columns_as_gl_quads_and_fall_back_at_an_edge():
+    """GL's dFdx takes the difference across the pixel's 2 × 2 quad (columns 0-1, 2-3, ...); a
+    pixel whose quad partner is off the surface takes its other neighbour's difference. u = x²
+    makes each pairing give a different number."""
+    from pipeline.detail.steps import pixel_steps
+
+    x = np.arange(6.0)
+    uv = np.zeros((2, 6, 2))
+    uv[..., 0] = x ** 2
+    dx, _ = pixel_steps(uv)
+    np.testing.assert_array_equal(dx[0, :, 0], [1, 1, 5, 5, 9, 9])  # quads (0, 1), (2, 3), (4, 5)
+    uv[:, 3] = np.nan  # column 3 off the surface: column 2 has no quad partner, nor one ahead
+    dx, _ = pixel_steps(uv)
+    np.testing.assert_array_equal(dx[0, :, 0], [1, 1, 3, 0, 9, 9])  # column 2: 4 − 1, backwards

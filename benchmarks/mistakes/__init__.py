@@ -24,8 +24,6 @@ class Mutation:
 #: Mutations the last full campaign left alive (benchmarks/RESULTS.md): a test that kills each is
 #: open work. CI's rotating share leaves them out; the full campaign still tries them.
 KNOWN_SURVIVORS: frozenset[str] = frozenset({
-    "mipmap steps: x quads paired from column 1, not 0, unlike GL's dFdx (reference)",
-    "mipmap steps: no fallback to the backward neighbour at a surface's edge (reference)",
     "extract_surface: VTK's geometry filter instead of the dataset surface filter PyVista shows",
     "G-buffer: a cell array's face id truncated, not rounded (a face takes its neighbour's colour)",
     'compare, textures: a pixel counts for an object that covers only part of it',
@@ -37,9 +35,6 @@ KNOWN_SURVIVORS: frozenset[str] = frozenset({
     "XML check: a cell array's tuples not counted (one tuple assumed)",
     'XML check: a compression header may claim one block more than the bytes describe',
     'multiblock check: one level deeper than MAX_BLOCK_DEPTH passes',
-    'image check: 1-, 2- and 4-bit PNGs pass',
-    'image check: a CMYK JPEG passes (its colours converted by guesswork)',
-    'image check: a JPEG segment may run two bytes past the end',
 })
 
 
