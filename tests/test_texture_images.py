@@ -39,52 +39,6 @@ def big_texture() -> np.ndarray:
     return np.repeat(np.repeat(QUADRANTS, SIDE // 2, axis=0), SIDE // 2, axis=1)
 
 
-def test_a_4096_texture_renders_under_3_gib(tmp_path):
-    """PNG (mipmapped) and JPEG, through the command a user runs: the picture is the texture's four
-    quadrants (row 0 of the file at the top)."""
-    Image.fromarray(big_texture()).save(tmp_path / "big.png", compress_level=1)
-    Image.fromarray(big_texture()).save(tmp_path / "big.jpg", quality=95)
-    for name, extra in (("big.png", ""), ("big.jpg", ", filter: nearest")):
-        (tmp_path / "s.yaml").write_text(PLANE.format(texture=f"{{file: {name}{extra}}}"))
-        result = run_capped("-m", "pipeline.cli", "render", "s.yaml", "-o", "out.png", cap=3 * GIB, cwd=tmp_path)
-        assert result.returncode == 0 and result.stderr == "", result.stderr[-2000:]
-        image = read_png(tmp_path / "out.png").astype(int)
-        for (r, c), colour in np.ndenumerate(np.zeros((2, 2))):
-            quadrant = image[16 * r + 4:16 * r + 12, 16 * c + 4:16 * c + 12]
-            assert np.abs(quadrant - QUADRANTS[r, c]).max() <= 3, (name, r, c)  # JPEG: a few levels
-
-
-CHECKER_AND_PYVISTA = """
-import numpy as np, pyvista as pv, pipeline
-scene = pipeline.load({"render": {"size": [32, 32]}, "objects": [{"source": {"primitive": "plane"},
-    "material": {"model": "unlit", "texture": {"checker": {"squares": [64, 64]}, "filter": "nearest"}}}]})
-assert scene.render().std() > 0
-pl = pv.Plotter(off_screen=True, window_size=(32, 32))
-texels = np.array([[[255, 0, 0], [0, 0, 255]]], np.uint8).repeat(2048, axis=1).repeat(4096, axis=0)
-actor = pl.add_mesh(pv.Plane(i_resolution=1, j_resolution=1), texture=pv.Texture(texels))
-pl.camera_position = "xy"
-pipeline.apply_material(actor, {"model": "unlit"}, renderer=pl)
-pl.render()
-image = pl.screenshot(return_img=True)
-print(image[16, 9].tolist(), image[16, 23].tolist())
-"""
-
-
-def test_a_4096_checker_and_pyvista_texture_render_under_3_gib():
-    result = run_capped("-c", CHECKER_AND_PYVISTA, cap=3 * GIB)
-    assert result.returncode == 0, result.stderr[-2000:]
-    assert result.stdout.split("\n")[-2] == "[255, 0, 0] [0, 0, 255]", result.stdout
-
-
-def test_a_texture_larger_than_the_memory_left_is_a_located_error(tmp_path):
-    Image.fromarray(big_texture()).save(tmp_path / "big.png", compress_level=1)
-    (tmp_path / "s.yaml").write_text(PLANE.format(texture="{file: big.png}"))
-    result = run_capped("-m", "pipeline.cli", "render", "s.yaml", "-o", "out.png", cap=3 * GIB // 2, cwd=tmp_path)
-    assert result.returncode == 2 and not (tmp_path / "out.png").exists(), result.stderr[-2000:]
-    assert result.stderr.startswith("s.yaml:5 objects[0].material.texture.file: big.png: the texture image (4096 x 4096 "
-                                    "texels) needs 1024 MiB to shade, more than the ") and result.stderr.count("\n") == 1
-
-
 def test_a_pyvista_texture_wider_than_the_gl_table_is_an_error():
     import pyvista as pv
 
@@ -148,3 +102,51 @@ def test_an_interlaced_png_reads_as_it_was_written(tmp_path, shape):
     pixels = PIXELS[:shape[0], :shape[1]]
     (tmp_path / "i.png").write_bytes(interlaced_png(pixels))
     np.testing.assert_array_equal(read_image(tmp_path / "i.png"), pixels)
+
+
+# -- the big ones (a 4096² texture each: about 8 s a render on 2 cores) --------------------------
+
+def test_a_4096_texture_renders_under_3_gib(tmp_path):
+    """PNG (mipmapped) and JPEG, through the command a user runs: the picture is the texture's four
+    quadrants (row 0 of the file at the top)."""
+    Image.fromarray(big_texture()).save(tmp_path / "big.png", compress_level=1)
+    Image.fromarray(big_texture()).save(tmp_path / "big.jpg", quality=95)
+    for name, extra in (("big.png", ""), ("big.jpg", ", filter: nearest")):
+        (tmp_path / "s.yaml").write_text(PLANE.format(texture=f"{{file: {name}{extra}}}"))
+        result = run_capped("-m", "pipeline.cli", "render", "s.yaml", "-o", "out.png", cap=3 * GIB, cwd=tmp_path)
+        assert result.returncode == 0 and result.stderr == "", result.stderr[-2000:]
+        image = read_png(tmp_path / "out.png").astype(int)
+        for r, c in np.ndindex(2, 2):
+            quadrant = image[16 * r + 4:16 * r + 12, 16 * c + 4:16 * c + 12]
+            assert np.abs(quadrant - QUADRANTS[r, c]).max() <= 3, (name, r, c)  # JPEG: a few levels
+
+
+CHECKER_AND_PYVISTA = """
+import numpy as np, pyvista as pv, pipeline
+scene = pipeline.load({"render": {"size": [32, 32]}, "objects": [{"source": {"primitive": "plane"},
+    "material": {"model": "unlit", "texture": {"checker": {"squares": [64, 64]}, "filter": "nearest"}}}]})
+assert scene.render().std() > 0
+pl = pv.Plotter(off_screen=True, window_size=(32, 32))
+texels = np.array([[[255, 0, 0], [0, 0, 255]]], np.uint8).repeat(2048, axis=1).repeat(4096, axis=0)
+actor = pl.add_mesh(pv.Plane(i_resolution=1, j_resolution=1), texture=pv.Texture(texels))
+pl.camera_position = "xy"
+pipeline.apply_material(actor, {"model": "unlit"}, renderer=pl)
+pl.render()
+image = pl.screenshot(return_img=True)
+print(image[16, 9].tolist(), image[16, 23].tolist())
+"""
+
+
+def test_a_4096_checker_and_pyvista_texture_render_under_3_gib():
+    result = run_capped("-c", CHECKER_AND_PYVISTA, cap=3 * GIB)
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert result.stdout.split("\n")[-2] == "[255, 0, 0] [0, 0, 255]", result.stdout
+
+
+def test_a_texture_larger_than_the_memory_left_is_a_located_error(tmp_path):
+    Image.fromarray(big_texture()).save(tmp_path / "big.png", compress_level=1)
+    (tmp_path / "s.yaml").write_text(PLANE.format(texture="{file: big.png}"))
+    result = run_capped("-m", "pipeline.cli", "render", "s.yaml", "-o", "out.png", cap=3 * GIB // 2, cwd=tmp_path)
+    assert result.returncode == 2 and not (tmp_path / "out.png").exists(), result.stderr[-2000:]
+    assert result.stderr.startswith("s.yaml:5 objects[0].material.texture.file: big.png: the texture image (4096 x 4096 "
+                                    "texels) needs 1024 MiB to shade, more than the ") and result.stderr.count("\n") == 1

@@ -18,6 +18,7 @@ twin) and one line in :mod:`~pipeline.detail.registry`.
 - :mod:`~pipeline.detail.filtering`: float64 wrap and nearest / bilinear / mipmap lookups.
 - :mod:`~pipeline.detail.texture_glsl`: the GLSL of the lookups and the tables they read.
 - :mod:`~pipeline.detail.images`: image files read and checked once.
+- :mod:`~pipeline.detail.texture_budget`: a texture's size against the GL table and the memory left.
 - :mod:`~pipeline.detail.steps`: per-pixel steps of texture coordinates (mipmap).
 
 May import: pipeline.errors, pipeline.files, pipeline.values.
