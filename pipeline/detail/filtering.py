@@ -8,7 +8,9 @@
   steps of ``(u·W, v·H)``; bilinear in levels ``⌊λ⌋`` and ``⌊λ⌋ + 1``, blended linearly
   (OpenGL's ``LINEAR_MIPMAP_LINEAR``); ``λ ≤ 0`` is bilinear in level 0.
 
-Texel layout: :mod:`pipeline.detail.texels`.
+Texel layout: :mod:`pipeline.detail.texels`. An ``image`` is an ``(H, W, 3)`` array or a
+:class:`~pipeline.detail.texels.Decoded` level: only the texels a lookup reads are indexed, so an
+8-bit image becomes float64 texel by texel.
 """
 from __future__ import annotations
 
