@@ -176,7 +176,9 @@ def python_page() -> str:
     from pipeline.analysis import lobe, tune
     from pipeline.scene.scene import Scene
 
-    out = "# Python\n\n" + docstring(pipeline) + "\n\n"
+    import shadepipe
+
+    out = "# Python\n\n" + docstring(pipeline) + "\n\n## Import\n\n" + docstring(shadepipe) + "\n\n"
     for title, obj in (("pipeline.load", pipeline.load), ("Scene", Scene), ("Scene.render", Scene.render),
                        ("Scene.plotter", Scene.plotter), ("Scene.camera", Scene.camera),
                        ("pipeline.apply_material", pipeline.apply_material),

@@ -9,7 +9,9 @@ import argparse
 import errno
 import gc
 import os
+import signal
 import sys
+import threading
 
 from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID
 from pipeline.verbs import VERBS
@@ -37,7 +39,13 @@ def _dispatch(args: argparse.Namespace) -> int:
     if problem:
         print(problem, file=sys.stderr)
         return EXIT_INVALID
-    return verb.run(args, plan)
+    try:
+        return verb.run(args, plan)
+    except KeyboardInterrupt:
+        removed = plan.remove_created()
+        print("interrupted; " + (f"the {removed} new file(s) it had written removed" if removed else "nothing written"),
+              file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 def _stdout_gone() -> None:
@@ -51,10 +59,18 @@ def _stdout_gone() -> None:
             pass
 
 
+def _interrupt(signum, frame) -> None:
+    raise KeyboardInterrupt
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run one command; its exit status. ``argv`` None means the process's own arguments."""
+    """Run one command; its exit status. ``argv`` None means the process's own arguments (then
+    SIGTERM interrupts as SIGINT does: temporary files and new outputs are removed)."""
     args = parser().parse_args(argv)
     import pipeline  # sets up the off-screen window before VTK loads
+
+    if argv is None and threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _interrupt)
 
     try:
         status = _dispatch(args)

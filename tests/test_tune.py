@@ -8,6 +8,10 @@ from __future__ import annotations
 
 import math
 import re
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +28,7 @@ from pipeline.analysis.tune_scene import with_viewer
 from pipeline.cli import main
 from pipeline.config import load_config
 from pipeline.reference import delta_e, render_reference
-from tests.conftest import interior, run_cli
+from tests.conftest import cli_env, interior, run_cli
 
 SCENE = """\
 # a ball and a scan: the user's comment stays
@@ -274,3 +278,43 @@ def test_a_pipeline_file_with_a_utf8_bom_is_tuned_and_swept(tmp_path):
     assert pipeline.load(tmp_path / "tuned.yaml").config.objects[0].source.resolution < 64
     swept = run_cli("sweep", "s.yaml", "--set", "objects[0].source.radius=0.5,1", "-o", "out", "-q", cwd=tmp_path)
     assert swept.returncode == 0 and swept.stderr == "", swept.stderr
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_a_signal_during_the_search_leaves_no_temporary_meshes_and_no_output(tmp_path, signum):
+    """SIGTERM as SIGINT: exit 130, one line, no tuned file, and the temporary folder of
+    decimated meshes gone (TMPDIR is the test's own, so any leftover is seen)."""
+    pv.Sphere(theta_resolution=160, phi_resolution=160).save(tmp_path / "scan.vtp")
+    (tmp_path / "m.yaml").write_text("render: {size: [80, 60]}\nobjects:\n  - name: scan\n    source: {file: scan.vtp}\n")
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    env = cli_env() | {"TMPDIR": str(temp)}
+    proc = subprocess.Popen([sys.executable, "-m", "pipeline.cli", "tune", "m.yaml", "--max-error", "0.2", "-o", "tuned.yaml"],
+                            cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while not any(p.name.startswith("shadepipe-tune-") for p in temp.iterdir()) and time.monotonic() < deadline:
+        time.sleep(0.05)  # until the search has made its folder of meshes
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130 and err == "interrupted; nothing written\n", err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.yaml", "scan.vtp", "tmp"] and list(temp.iterdir()) == []
+
+
+def test_an_interrupt_while_writing_removes_the_new_files_it_wrote(tmp_path, capsys, monkeypatch):
+    """Interrupted between the decimated mesh and the tuned file: the mesh it had just written is
+    removed again (an output set is whole or absent)."""
+    bumpy_scan(tmp_path / "scan.ply")
+    (tmp_path / "s.yaml").write_text(SCENE)
+    from pipeline.verbs.planned import Plan
+
+    write = Plan.write
+
+    def interrupted_second_write(self, path, data):
+        if self.created:
+            raise KeyboardInterrupt
+        return write(self, path, data)
+
+    monkeypatch.setattr(Plan, "write", interrupted_second_write)
+    assert main(["tune", str(tmp_path / "s.yaml"), "--max-error", "1", "-o", str(tmp_path / "tuned.yaml")]) == 130
+    assert capsys.readouterr().err == "interrupted; the 1 new file(s) it had written removed\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml", "scan.ply"]

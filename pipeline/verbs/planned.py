@@ -9,7 +9,7 @@ output policy of :mod:`pipeline.files.outputs` over them, stops at the first ref
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Union
 
@@ -73,10 +73,28 @@ class Plan:
 
     outputs: list[Planned]
     inputs: list[Path]
+    created: list[Path] = field(default_factory=list)  # files this run made that were not there before
 
     def write(self, path: str | os.PathLike, data: bytes) -> Path:
         """Write ``data`` to ``path`` atomically, never over one of the inputs."""
-        return write_bytes(path, data, self.inputs)
+        new = not os.path.lexists(path)
+        written = write_bytes(path, data, self.inputs)
+        if new:
+            self.created.append(Path(path))
+        return written
+
+    def remove_created(self) -> int:
+        """Remove the files this run created (an interrupted verb leaves none of its new files
+        behind; a file it replaced is the new one); how many were removed."""
+        removed = 0
+        for path in self.created:
+            try:
+                os.unlink(path)
+                removed += 1
+            except OSError:
+                pass
+        self.created.clear()
+        return removed
 
 
 def yaml_suffix(path: str) -> str:
