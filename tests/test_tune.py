@@ -27,6 +27,7 @@ from pipeline.analysis.tune_candidates import apply, halvings, ladder
 from pipeline.analysis.tune_scene import with_viewer
 from pipeline.cli import main
 from pipeline.config import load_config
+from pipeline.files.png import write_png
 from pipeline.reference import delta_e, render_reference
 from tests.conftest import cli_env, interior, run_cli
 
@@ -318,3 +319,20 @@ def test_an_interrupt_while_writing_removes_the_new_files_it_wrote(tmp_path, cap
     assert main(["tune", str(tmp_path / "s.yaml"), "--max-error", "1", "-o", str(tmp_path / "tuned.yaml")]) == 130
     assert capsys.readouterr().err == "interrupted; the 1 new file(s) it had written removed\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml", "scan.ply"]
+
+
+def test_a_normal_mapped_object_is_tuned_among_the_settings_it_can_take(tmp_path):
+    """A normal map needs per-pixel shading: flat and gouraud are skipped, not the user's error;
+    the tuned file keeps phong and loads."""
+    texels = np.full((32, 32, 3), (128, 128, 255), np.uint8)
+    texels[::4] = (200, 128, 220)  # ridges: a normal map that changes the picture
+    write_png(tmp_path / "ridges.png", texels)
+    (tmp_path / "s.yaml").write_text(
+        "render: {size: [80, 60]}\nobjects:\n  - source: {primitive: sphere, resolution: 32}\n"
+        "    filters: [{texture_map: {sphere: {}}}]\n    material: {model: phong, normal_map: {file: ridges.png}}\n")
+    result = run_cli("tune", "s.yaml", "--max-error", "3", "-o", "tuned.yaml", cwd=tmp_path)
+    assert result.returncode == 0 and result.stderr == "", result.stderr
+    rows = [line for line in result.stdout.splitlines() if line.startswith("objects[0] ")]
+    assert rows and all(" phong" in row for row in rows)
+    tuned = pipeline.load(tmp_path / "tuned.yaml").config.objects[0]
+    assert tuned.interpolation == "phong" and tuned.source.resolution < 32

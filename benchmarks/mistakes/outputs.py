@@ -126,6 +126,9 @@ MUTATIONS = [
     Mutation("tune: labels that clean alike share one stem (one object's mesh and plot over the other's)",
              "pipeline/analysis/file_names.py", "name = stem if shared[stem.casefold()] == 1 else f\"{stem}-{i}\"",
              "name = stem"),
+    Mutation("tune: a candidate the object cannot be drawn with (normal map, flat) reported as the user's error",
+             "pipeline/analysis/tune.py", "                if c == own:  # the file's own setting loaded before: any error is real",
+             "                if True:"),
     # --- pipeline/files/marks.py -----------------------------------------------------------
     Mutation("marks: any VTK XML mesh taken as tune's (its field array not looked for)",
              "pipeline/files/marks.py", "and fields >= 0 and f'Name=\"{VTK_FIELD}\"'.encode() in header", "and True"),

@@ -244,9 +244,16 @@ def _search_object(loaded: LoadedConfig, obj, stem: str, camera: Camera, truth, 
     trials: dict[Candidate, Trial] = {}
     scenes: dict[Candidate, Scene] = {}
 
-    def evaluate(c: Candidate) -> Trial:
+    def evaluate(c: Candidate) -> Trial | None:
+        """``c`` measured; None where the object cannot be drawn so (a normal map under flat
+        shading, a rung decimated to nothing): a setting to skip, not the user's error."""
         if c not in trials:
-            scene = PinnedScene(load(with_objects(loaded, [apply(cfg, c, meshes)])), camera)
+            try:
+                scene = PinnedScene(load(with_objects(loaded, [apply(cfg, c, meshes)])), camera)
+            except PipelineError:
+                if c == own:  # the file's own setting loaded before: any error is real
+                    raise
+                return None
             image, overlay = measure(scene)
             trials[c] = Trial(c, *object_stats(image, overlay, truth, obj.index), triangles=scene.objects[0].mesh.n_cells)
             scenes[c] = scene
@@ -254,7 +261,8 @@ def _search_object(loaded: LoadedConfig, obj, stem: str, camera: Camera, truth, 
 
     for interpolation in dict.fromkeys(c.interpolation for c in candidates):
         for c in (c for c in candidates if c.interpolation == interpolation):  # coarsest first
-            if evaluate(c).error(metric) <= max_error:
+            trial = evaluate(c)
+            if trial is not None and trial.error(metric) <= max_error:
                 break  # the finer rungs cost more
     evaluate(own)  # the file's own setting, for comparison
     timed, renderer = timings(list(scenes.values()))
