@@ -97,7 +97,7 @@ MUTATIONS = [
     Mutation("planned outputs: a folder the verb makes as it writes is made before the work (a failed run leaves it)",
              "pipeline/verbs/planned.py", "if isinstance(folder, Folder) and folder.made_first:", "if isinstance(folder, Folder):"),
     Mutation("plan.write no longer refuses an input (only the plan's check guards it)",
-             "pipeline/verbs/planned.py", "return write_bytes(path, data, self.inputs)", "return write_bytes(path, data)"),
+             "pipeline/verbs/planned.py", "written = write_bytes(path, data, self.inputs)", "written = write_bytes(path, data)"),
     # --- the quick look and init ----------------------------------------------------------
     Mutation("quick look: --cmap ignored (always viridis)",
              "pipeline/verbs/quick_look.py", 'material["color"] = {"array": args.scalars, "cmap": args.cmap or "viridis"}',
