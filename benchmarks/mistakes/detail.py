@@ -131,8 +131,7 @@ MUTATIONS = [
              "np.broadcast_to(np.linalg.inv(linear).T @ (size * np.eye(3)[k])"),
     # -- colour by data ------------------------------------------------------------------------------
     Mutation("colormap entry rounded instead of floored (reference)", COLORMAP,
-             "np.floor((np.nan_to_num(s, nan=lo) - lo) / (hi - lo) * n)",
-             "np.rint((np.nan_to_num(s, nan=lo) - lo) / (hi - lo) * n)"),
+             "np.floor((t - lo) / (hi - lo) * n)", "np.rint((t - lo) / (hi - lo) * n)"),
     Mutation("colormap: the NaN colour given linear and then decoded again, too dark (reference)", COLORMAP,
              "encoded[np.isnan(s)] = cmap.nan_color.pixel() / 255.0",
              "encoded[np.isnan(s)] = np.asarray(cmap.nan_color.linear)"),
@@ -142,6 +141,18 @@ MUTATIONS = [
              "if cmap.range is None and finite.min() == finite.max():", "if finite.min() == finite.max():"),
     Mutation("colormap: a component one past the array's last accepted", COLORMAP,
              "cmap.component >= width:", "cmap.component > width:"),
+    Mutation("log_scale: the range left linear while the values are log10 (reference)", COLORMAP,
+             "(_log10(s), np.log10(scalar_range))", "(_log10(s), scalar_range)"),
+    Mutation("log_scale: values <= 0 taken as 1, not below the range (reference)", COLORMAP,
+             "np.where(np.isnan(s), np.nan, -np.inf)", "np.where(np.isnan(s), np.nan, 0.0)"),
+    Mutation("above_color: the range's top value itself counts as above (reference)", COLORMAP,
+             "(cmap.above_color, t > hi)", "(cmap.above_color, t >= hi)"),
+    Mutation("below_color and above_color swapped (reference)", COLORMAP,
+             "((cmap.below_color, t < lo), (cmap.above_color, t > hi))", "((cmap.above_color, t < lo), (cmap.below_color, t > hi))"),
+    Mutation("categories: NaN not counted as a value, one colour short of PyVista's", COLORMAP,
+             "int(np.unique(s).size) if cmap.categories", "int(np.unique(s[np.isfinite(s)]).size) if cmap.categories"),
+    Mutation("categories ignored: N stays n_colors (GPU and reference)", COLORMAP,
+             "n_colors = int(np.unique(s).size) if cmap.categories else cmap.n_colors", "n_colors = cmap.n_colors"),
 ]
 
 COVERAGE = {

@@ -22,10 +22,11 @@ from pipeline.errors import PipelineError, Problem, short
 from pipeline.files.checks import MAX_PIPELINE_FILE_BYTES, FileCheckError, read_bounded
 from pipeline.lighting import MODELS, get_model
 from pipeline.lights import LIGHT_TYPES
+from pipeline.values.scalar_bar import BAR_TAGS
 
 #: Keys whose value is a union tagged by one of its own keys; pydantic puts the tag in the
 #: error location, which the user never wrote, so it is dropped from reported paths.
-_TAGGED = {"material", "source", "color"}
+_TAGGED = {"material", "source", "color", "scalar_bar"}
 #: Tags of a material colour's union: a plain colour, or a colormap of an array.
 _DIFFUSE_TAGS = ("color", "map")
 
@@ -144,6 +145,7 @@ def _user_loc(loc: tuple) -> tuple:
             skip = False
             if isinstance(part, str) and (
                 part in MODELS or part in LIGHT_TYPES or _is_source_tag(part) or (out[-1] == "color" and part in _DIFFUSE_TAGS)
+                or (out[-1] == "scalar_bar" and part in BAR_TAGS)
             ):
                 continue
         out.append(part)

@@ -21,7 +21,7 @@ from pipeline.scene.sources import (
     prepared_surface,
     outer_surface,
 )
-from pipeline.values.colormap import ColorMap, array_problem, data_range
+from pipeline.values.colormap import ColorMap, array_problem, fitted
 
 
 #: Peak address space per triangle from a surface to a drawn frame (2026-12-17, sphere of 2.09M
@@ -65,14 +65,15 @@ def shading_mesh(
     interpolation: str,
     matrix: np.ndarray | None = None,
     inputs: SurfaceInputs | None = None,
-) -> tuple[pv.PolyData, tuple[float, float] | None]:
+) -> tuple[pv.PolyData, ColorMap | None]:
     """``data`` (a surface, grid or volume, as read or built) → its surface → ``matrix`` (the
     object-to-world transform, normals by its inverse transpose; None: none) → the filters → what
     shading needs (``inputs``: the object's surface stage, else the one ``material`` declares).
     ``data`` itself is left as it was.
 
-    Returns the mesh and, when the material colours by an array, that array's scalar range (its
-    ``range``, else its min/max before flat shading averages values per face).
+    Returns the mesh and, when the material colours by an array, its colormap fitted to the mesh
+    (:func:`~pipeline.values.colormap.fitted`: its range, else the array's min/max before flat
+    shading averages values per face; N with ``categories``).
 
     A grid's or volume's first dataset filters (contour, threshold, extract_surface) make its
     surface, else a grid's outer surface is taken. Normals the surface brings are made unit
@@ -108,12 +109,12 @@ def shading_mesh(
     mesh = with_tangent_field(mesh, material)
     mesh = with_surface_inputs(mesh, declared_inputs(material) if inputs is None else inputs)
     cmap = color_map_of(material)
-    scalar_range = None
+    mapping = None
     if cmap is not None:
         problem = array_problem(cmap, mesh)
         if problem:
             raise MaterialInputError("color.array", problem)
-        scalar_range = data_range(cmap, mesh)  # before flat's averaging narrows it
+        mapping = fitted(cmap, mesh)  # before flat's averaging narrows the range
         if cmap.array not in mesh.point_data and interpolation == "gouraud":
             raise MaterialInputError("color.array", f"{cmap.array!r} is a cell array (one colour per face): "
                                      "use interpolation flat or phong, not gouraud")
@@ -121,12 +122,12 @@ def shading_mesh(
         mesh = filters.explode_faces(mesh)  # face normals only: no vertex normals needed
         if cmap is not None and cmap.array not in mesh.point_data:  # a cell array: its face's value at each corner
             mesh.point_data[cmap.array] = np.repeat(np.asarray(mesh.cell_data[cmap.array]), 3, axis=0)
-        return mesh, scalar_range
+        return mesh, mapping
     if get_model(material.model).lights != "none" and "Normals" not in mesh.point_data:
         mesh = filters.normals(mesh)
     if "Normals" in mesh.point_data:
         mesh.point_data.active_normals_name = "Normals"
-    return mesh, scalar_range
+    return mesh, mapping
 
 
 def run_filter(j: int, step: FilterStep, data: pv.DataSet) -> pv.DataSet:

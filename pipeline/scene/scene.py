@@ -24,12 +24,12 @@ from pipeline.lights.vtk_lights import scene_vtk_lights
 from pipeline.vtk_side.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, gl_limits
 from pipeline.vtk_side.pixels import covered_pixels, window_pixels
 from pipeline.scene.camera import Camera, apply_camera, fit_camera
+from pipeline.scene.scalar_bar import add_scalar_bar
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.scene.mesh import (
     FilterError,
     MaterialInputError,
     TransformError,
-    color_map_of,
     shading_mesh,
 )
 from pipeline.scene.sources import SourceError, load_source
@@ -54,7 +54,9 @@ class SceneObject:
     mesh: pv.PolyData
     lights: list[Light]
     matrix: np.ndarray  # object-to-world, already applied to ``mesh``
-    scalar_range: tuple[float, float] | None = None  # of the colour-by-data array, before flat's averaging
+    #: The material's colormap, when it colours the surface by an array, fitted to the mesh (its
+    #: range before flat's averaging, N with categories: :func:`~pipeline.values.colormap.fitted`).
+    color_map: ColorMap | None = None
     inputs: SurfaceInputs = SurfaceInputs()  # the surface stage: texture, normal or bump map, ...
 
     @property
@@ -62,9 +64,9 @@ class SceneObject:
         return self.config.name or f"objects[{self.index}]"
 
     @property
-    def color_map(self) -> ColorMap | None:
-        """The material's colormap, when it colours the surface by an array."""
-        return color_map_of(self.config.material)
+    def scalar_range(self) -> tuple[float, float] | None:
+        """The colormap's range, as fitted."""
+        return None if self.color_map is None else self.color_map.range
 
 
 class Scene:
@@ -150,10 +152,9 @@ class Scene:
             mapper.ScalarVisibilityOff()
             shader = self.shader(obj)
             if obj.color_map is not None:  # mapped where the shader reads the colours
-                map_colors(mapper, obj.color_map, obj.mesh, obj.scalar_range,
-                           interpolate_before_map=shader.mapped_colors == "fragment")
+                map_colors(mapper, obj.color_map, obj.mesh, interpolate_before_map=shader.mapped_colors == "fragment")
                 if obj.color_map.scalar_bar:
-                    pl.add_scalar_bar(title=obj.color_map.bar_title, mapper=mapper, color="black")
+                    add_scalar_bar(pl, obj.color_map, mapper)
             actor = pv.Actor(mapper=mapper)
             actor.prop.interpolation = "phong"  # VTK passes normals to the vertex shader only when smooth
             # Unnamed: PyVista then checks no name against its actor dictionary (a named add
@@ -229,7 +230,7 @@ def load(spec: str | Path | dict | LoadedConfig) -> Scene:
     for i, obj_cfg in enumerate(cfg.objects):
         inputs = declared_inputs(obj_cfg.material)
         try:
-            mesh, scalar_range = build_mesh(obj_cfg, loaded.base_dir, inputs)
+            mesh, color_map = build_mesh(obj_cfg, loaded.base_dir, inputs)
         except SourceError as exc:
             problems.append(loaded.problem(("objects", i, "source"), str(exc)))
             continue
@@ -257,7 +258,7 @@ def load(spec: str | Path | dict | LoadedConfig) -> Scene:
             message = f"{obj_cfg.material.model} shades from a key light (the first linked light), and no light reaches this object"
             problems.append(loaded.problem(where, message))
             continue
-        objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform), scalar_range, inputs))
+        objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform), color_map, inputs))
     if problems:
         raise PipelineError(problems)
     return Scene(loaded, objects)
@@ -281,17 +282,17 @@ def linked_lights(lights: list[Light], names: list[str] | None) -> list[Light]:
     return [by_name[name] for name in names]
 
 
-def build_mesh(obj: ObjectConfig, base_dir: Path, inputs: SurfaceInputs) -> tuple[pv.PolyData, tuple[float, float] | None]:
+def build_mesh(obj: ObjectConfig, base_dir: Path, inputs: SurfaceInputs) -> tuple[pv.PolyData, ColorMap | None]:
     """The object's source loaded and made the mesh its shader and its surface stage ``inputs``
-    read, in world space (:func:`~pipeline.scene.mesh.shading_mesh`); with the colormap's scalar
-    range, if any."""
+    read, in world space (:func:`~pipeline.scene.mesh.shading_mesh`); with its fitted colormap, if any."""
     matrix = None if is_identity(obj.transform) else object_matrix(obj.transform)
     return shading_mesh(load_source(obj.source, base_dir), obj.filters, obj.material, obj.interpolation, matrix, inputs)
 
 
-def map_colors(mapper: vtkPolyDataMapper, cmap: ColorMap, mesh: pv.PolyData, scalar_range, interpolate_before_map: bool) -> None:
-    """Let VTK map the array through the colormap: a colour texture interpolated per fragment
-    (the scalar interpolated before mapping), or per-vertex colours for the vertex stage."""
+def map_colors(mapper: vtkPolyDataMapper, cmap: ColorMap, mesh: pv.PolyData, interpolate_before_map: bool) -> None:
+    """Let VTK map the array through the (fitted) colormap: a colour texture interpolated per
+    fragment (the scalar interpolated before mapping), or per-vertex colours for the vertex stage."""
+    scalar_range = cmap.range
     mapper.ScalarVisibilityOn()
     if cmap.array in mesh.point_data:
         mapper.SetScalarModeToUsePointFieldData()
