@@ -19,7 +19,6 @@ objects:
       - texture_map: {cylinder: {}}
     material:
       model: phong
-      ambient: 0.2
       specular: 0.3
       texture: {checker: {squares: [12, 8], colors: ["#7a4e2d", "#e8d8b0"]}}
   - name: gooch

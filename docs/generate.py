@@ -112,7 +112,7 @@ def pipeline_file() -> str:
                         ("FluorescenceParams", "objects[].material.fluorescence"), ("CameraConfig", "camera"),
                         ("AmbientConfig", "ambient"), ("ObjectConfig", "objects[]"), ("TransformConfig", "objects[].transform"),
                         ("EdgesConfig", "objects[].edges"), ("ColorMap", "a colour by data: {array: NAME, ...}"),
-                        ("ScalarBar", "colour by data: scalar_bar")):
+                        ("ScalarBar", "colour by data: scalar_bar"), ("TextAnnotation", "annotations[]")):
         out += section(name, f"{title} ({name})")
     out += "## Sources: `objects[].source`\n\nA primitive, built by PyVista and centred at the origin, or a mesh file.\n\n"
     for name in ("Sphere", "Cube", "Cylinder", "Cone", "Torus", "Plane", "MeshFile"):

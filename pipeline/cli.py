@@ -10,7 +10,9 @@ import errno
 import gc
 import os
 import sys
+import warnings
 
+from pipeline.config.notices import FileWarning
 from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID
 from pipeline.verbs import VERBS
 from pipeline.verbs.planned import Refused, prepare
@@ -51,10 +53,20 @@ def _stdout_gone() -> None:
             pass
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None, show=warnings.showwarning) -> None:
+    """A :class:`FileWarning` as its one located line on stderr; other warnings as Python shows them."""
+    if issubclass(category, FileWarning):
+        print(message, file=sys.stderr)
+    else:
+        show(message, category, filename, lineno, file, line)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run one command; its exit status. ``argv`` None means the process's own arguments."""
     args = parser().parse_args(argv)
     import pipeline  # sets up the off-screen window before VTK loads
+
+    warnings.showwarning = _show_warning
 
     try:
         status = _dispatch(args)

@@ -1,29 +1,13 @@
-"""A contact sheet: images in a grid, each labelled underneath (text drawn by VTK's FreeType)."""
+"""A contact sheet: images in a grid, each labelled underneath (text drawn as a scene's text: :mod:`pipeline.scene.text`)."""
 from __future__ import annotations
 
 import numpy as np
-import vtkmodules.vtkRenderingFreeType  # noqa: F401  (registers the FreeType text renderer)
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
+
+from pipeline.scene.text import text_coverage
 
 _PAD = 8  # pixels around and between cells
 _FONT = 13  # points at 72 dpi, i.e. pixels
 _MISSING = 200  # grey of a cell whose scene failed
-
-
-def text_coverage(text: str, size: int = _FONT) -> np.ndarray:
-    """``(h, w)`` float coverage in 0..1 of ``text`` in VTK's default sans font, row 0 at the top."""
-    prop = vtkTextProperty()
-    prop.SetFontSize(size)
-    prop.SetColor(1, 1, 1)
-    prop.SetBackgroundOpacity(0)
-    image, dims = vtkImageData(), [0, 0]
-    if not text or not vtkTextRenderer().RenderString(prop, text, image, dims, 72):
-        return np.zeros((size, 1))
-    w, h, _ = image.GetDimensions()
-    alpha = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4)[: dims[1], : dims[0], 3]
-    return alpha[::-1] / 255.0  # the tight box is at VTK's origin, the bottom left
 
 
 def contact_sheet(cells: list[tuple[np.ndarray | None, str]], columns: int) -> np.ndarray:
@@ -31,7 +15,7 @@ def contact_sheet(cells: list[tuple[np.ndarray | None, str]], columns: int) -> n
     its label (may hold line breaks) in black on white below it. Cells take the largest image's
     or label's size; smaller ones are centred."""
     shown = [image for image, _ in cells if image is not None]
-    labels = [text_coverage(label) for _, label in cells]
+    labels = [text_coverage(label, _FONT) for _, label in cells]
     ch = max((i.shape[0] for i in shown), default=64)
     cw = max([i.shape[1] for i in shown] + [a.shape[1] for a in labels])
     lh = max(a.shape[0] for a in labels) + _PAD

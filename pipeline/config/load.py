@@ -14,6 +14,7 @@ import numpy as np
 import pydantic
 import yaml
 
+from pipeline.config.notices import ambient_without_light, warn
 from pipeline.config.lines import MAX_DEPTH, RefusedYAML, line_of, load_yaml_with_lines
 from pipeline.config.registered import Registered
 from pipeline.config.schema import PipelineConfig, light_link_problems
@@ -122,7 +123,11 @@ def _validate(data: Any, lines: dict, source: str, base_dir: Path) -> LoadedConf
         raise PipelineError(problems_of(exc, data, source, lines) + links) from None
     if links:
         raise PipelineError(links)
-    return LoadedConfig(config, source, base_dir, lines)
+    loaded = LoadedConfig(config, source, base_dir, lines)
+    notice = ambient_without_light(config, loaded.problem)
+    if notice is not None:
+        warn(notice)
+    return loaded
 
 
 def problems_of(exc: pydantic.ValidationError, data: Any, source: str, lines: dict | None = None,

@@ -19,6 +19,7 @@ from pipeline.lighting import MODELS
 from pipeline.lighting.fluorescence import has_power
 from pipeline.lights import LIGHT_TYPES, DirectionalLight, Light
 from pipeline.values.colors import BLACK, TRANSPARENT, WHITE, Color
+from pipeline.values.text import TextAnnotation
 from pipeline.values.fields import MAX_MAGNITUDE, ColorField, Direction, Positive, StrictModel, Vec3
 from pipeline.values.spectra import BAND_RANGE, RANGE_LIMITS, VISIBLE
 
@@ -155,6 +156,8 @@ Material = Annotated[Union[tuple(m.Params for m in MODELS.values())], Field(disc
 
 class ObjectConfig(StrictModel):
     name: str | None = None
+    label: str | None = Field(None, min_length=1, max_length=1000, description="text drawn beside the object, "
+                              "right of its projected bounds, at their top (18 pixels, the annotations' default colour)")
     source: Source
     transform: TransformConfig = TransformConfig()
     filters: list[FilterStep] = Field(default_factory=list, description="run in order")
@@ -206,6 +209,7 @@ class PipelineConfig(StrictModel):
         f"directional, camera frame, direction [-1, -1, 0]); [] for none; at most {MAX_LIGHTS}",
     )
     objects: list[ObjectConfig] = Field(min_length=1, description=f"at most {MAX_OBJECTS}")
+    annotations: list[TextAnnotation] = Field(default_factory=list, max_length=100, description="text drawn in the picture")
 
     @model_validator(mode="after")
     def _fluorescence_in_range(self):

@@ -25,6 +25,7 @@ from pipeline.vtk_side.gl_checks import FRAME_LOST, GL_ERROR_NAMES, gl_errors, g
 from pipeline.vtk_side.pixels import covered_pixels, window_pixels
 from pipeline.scene.camera import Camera, apply_camera, fit_camera
 from pipeline.scene.scalar_bar import add_scalar_bar
+from pipeline.scene.annotations import add_text
 from pipeline.scene.edges import SURFACE_OFFSET, edge_actors
 from pipeline.scene.mesh import (
     FilterError,
@@ -168,6 +169,7 @@ class Scene:
             for edge_actor in edge_actors(obj.config, obj.mesh, pl.renderer.GetActiveCamera()):
                 pl.add_actor(edge_actor, reset_camera=False)
         apply_camera(pl, self.camera((w, h)))
+        add_text(pl, self.config, [(obj.config.label, obj.mesh.bounds) for obj in self.objects])
         # Keep the whole scene between the clipping planes however the camera is moved later.
         pl.renderer.AddObserver("StartEvent", lambda ren, _event: ren.ResetCameraClippingRange())
         gl_errors()  # earlier flags are not this frame's
