@@ -12,8 +12,7 @@ import os
 import sys
 import warnings
 
-from pipeline.config.notices import FileWarning
-from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID
+from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID, FileWarning
 from pipeline.verbs import VERBS
 from pipeline.verbs.planned import Refused, prepare
 

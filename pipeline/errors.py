@@ -55,6 +55,10 @@ class Problem:
         return f"{where} {self.path}: {message}" if self.path else f"{where}: {message}"
 
 
+class FileWarning(UserWarning):
+    """A located remark about a valid pipeline file (its text is a :class:`Problem`'s line)."""
+
+
 class PipelineError(ValueError):
     """Invalid user input: a pipeline file, a mesh it names, or a value given from Python.
 

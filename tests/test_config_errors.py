@@ -134,7 +134,7 @@ def test_json_is_accepted(tmp_path):
 
 def test_json_schema_describes_the_file():
     schema = json_schema()
-    assert set(schema["properties"]) == {"version", "render", "camera", "ambient", "lights", "objects"}
+    assert set(schema["properties"]) == {"version", "render", "camera", "ambient", "lights", "objects", "annotations"}
     assert schema["$defs"]["AmbientConfig"]["properties"]["color"]["default"] == "white"
     assert schema["$defs"]["RenderConfig"]["additionalProperties"] is False
 
@@ -171,7 +171,7 @@ def test_source_with_file_and_primitive_says_which_key_is_extra():
 
 def test_recursive_yaml_alias_is_an_error_not_a_crash(tmp_path):
     path = write(tmp_path, "a: &a [*a]\nobjects:\n  - source: {primitive: sphere}\n")
-    assert problems_of(path) == [f"{path}:1 a: unknown key 'a'; expected one of: version, render, camera, ambient, lights, objects"]
+    assert problems_of(path) == [f"{path}:1 a: unknown key 'a'; expected one of: version, render, camera, ambient, lights, objects, annotations"]
 
 
 def test_filter_errors_name_the_filter_entry(tmp_path):

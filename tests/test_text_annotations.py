@@ -7,7 +7,7 @@ import pytest
 
 import pipeline
 from pipeline import PipelineError
-from pipeline.config.notices import FileWarning
+from pipeline.errors import FileWarning
 from tests.conftest import run_cli
 
 W, H = 240, 160

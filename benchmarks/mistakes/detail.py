@@ -167,5 +167,5 @@ COVERAGE = {
     TANGENTS: ["tests/test_models_inputs.py", "tests/test_surface_maps.py", "tests/test_lobe.py"],
     TEXTURE_MAP: ["tests/test_textures.py", "tests/test_surface_maps.py"],
     TEXCOORDS: ["tests/test_textures.py", "tests/test_surface_maps.py", "tests/test_spectral_textures.py"],
-    COLORMAP: ["tests/test_colormap.py", "tests/test_textures.py", "tests/test_spectral.py"],
+    COLORMAP: ["tests/test_colormap_options.py", "tests/test_colormap.py", "tests/test_textures.py", "tests/test_spectral.py"],
 }

@@ -5,11 +5,7 @@ from __future__ import annotations
 
 import warnings
 
-from pipeline.errors import Problem
-
-
-class FileWarning(UserWarning):
-    """A located remark about a pipeline file (its text is the :class:`~pipeline.errors.Problem`'s line)."""
+from pipeline.errors import FileWarning, Problem
 
 
 def ambient_without_light(config, problem) -> Problem | None:

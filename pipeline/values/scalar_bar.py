@@ -19,7 +19,7 @@ class ScalarBar(StrictModel):
 
     title: str | None = Field(None, max_length=200, description="default: the array's name")
     n_labels: int = Field(5, ge=0, le=50, description="tick labels along the bar; 0 = none")
-    fmt: str | None = Field(None, max_length=40, description="printf format of the labels, e.g. '%.2f'; default VTK's '%-#6.3g'")
+    fmt: str | None = Field(None, max_length=40, description="printf format of the labels, e.g. '%.2f'; default VTK's, 3 significant digits")
     vertical: bool = Field(False, description="a vertical bar at the right, or a horizontal one along the bottom")
     position: tuple[float, float] | None = Field(None, strict=False, description="[x, y] of its lower left corner, "
                                                  "fractions of the window; default PyVista's for the orientation")
