@@ -115,7 +115,8 @@ def pyvista_peer(scene, mesh: pv.PolyData, interpolation: str, **add_mesh) -> np
 def test_log_scale_above_below_match_pyvistas_add_mesh(tmp_path, interpolation):
     """display mode, lambert under one directional light: PyVista's own ``add_mesh(log_scale=True,
     above_color=..., below_color=..., clim=...)`` under VTK's lighting. Measured 0 levels at the 99th
-    percentile (phong and gouraud; at most 3 at a few silhouette pixels). Bound 1."""
+    percentile (phong: 0 everywhere; gouraud: 1, at most 2 at 6 pixels: VTK lights per fragment, ours per
+    vertex). Bound 1 at the 99th percentile."""
     mesh = decades_sphere()
     scene = pipeline.load(scene_of(tmp_path, mesh, LOG, "display", interpolation))
     ours = scene.render().astype(int)
@@ -126,6 +127,7 @@ def test_log_scale_above_below_match_pyvistas_add_mesh(tmp_path, interpolation):
 
 
 def test_categories_match_pyvistas_add_mesh(tmp_path):
+    """Gouraud, display mode: measured 1 level at the 99th percentile, at most 2 (14 pixels). Bound 1."""
     mesh = pv.Sphere(radius=1, theta_resolution=120, phi_resolution=120)
     mesh.point_data["part"] = np.floor((mesh.points[:, 2] + 1) * 2.5)  # 0..5
     color = {"array": "part", "cmap": "tab10", "categories": True}
