@@ -12,8 +12,9 @@ import os
 import signal
 import sys
 import threading
+import warnings
 
-from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID
+from pipeline.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_INVALID, FileWarning
 from pipeline.verbs import VERBS
 from pipeline.verbs.planned import Refused, prepare
 
@@ -63,6 +64,14 @@ def _interrupt(signum, frame) -> None:
     raise KeyboardInterrupt
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None, show=warnings.showwarning) -> None:
+    """A :class:`FileWarning` as its one located line on stderr; other warnings as Python shows them."""
+    if issubclass(category, FileWarning):
+        print(message, file=sys.stderr)
+    else:
+        show(message, category, filename, lineno, file, line)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run one command; its exit status. ``argv`` None means the process's own arguments (then
     SIGTERM interrupts as SIGINT does: temporary files and new outputs are removed)."""
@@ -71,6 +80,7 @@ def main(argv: list[str] | None = None) -> int:
 
     if argv is None and threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _interrupt)
+    warnings.showwarning = _show_warning
 
     try:
         status = _dispatch(args)

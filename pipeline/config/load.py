@@ -14,6 +14,7 @@ import numpy as np
 import pydantic
 import yaml
 
+from pipeline.config.notices import ambient_without_light, warn
 from pipeline.config.lines import MAX_DEPTH, RefusedYAML, line_of, load_yaml_with_lines
 from pipeline.config.registered import Registered
 from pipeline.config.schema import PipelineConfig, light_link_problems
@@ -22,10 +23,11 @@ from pipeline.errors import PipelineError, Problem, short
 from pipeline.files.checks import MAX_PIPELINE_FILE_BYTES, FileCheckError, read_bounded
 from pipeline.lighting import MODELS, get_model
 from pipeline.lights import LIGHT_TYPES
+from pipeline.values.scalar_bar import BAR_TAGS
 
 #: Keys whose value is a union tagged by one of its own keys; pydantic puts the tag in the
 #: error location, which the user never wrote, so it is dropped from reported paths.
-_TAGGED = {"material", "source", "color"}
+_TAGGED = {"material", "source", "color", "scalar_bar"}
 #: Tags of a material colour's union: a plain colour, or a colormap of an array.
 _DIFFUSE_TAGS = ("color", "map")
 
@@ -121,7 +123,11 @@ def _validate(data: Any, lines: dict, source: str, base_dir: Path) -> LoadedConf
         raise PipelineError(problems_of(exc, data, source, lines) + links) from None
     if links:
         raise PipelineError(links)
-    return LoadedConfig(config, source, base_dir, lines)
+    loaded = LoadedConfig(config, source, base_dir, lines)
+    notice = ambient_without_light(config, loaded.problem)
+    if notice is not None:
+        warn(notice)
+    return loaded
 
 
 def problems_of(exc: pydantic.ValidationError, data: Any, source: str, lines: dict | None = None,
@@ -144,6 +150,7 @@ def _user_loc(loc: tuple) -> tuple:
             skip = False
             if isinstance(part, str) and (
                 part in MODELS or part in LIGHT_TYPES or _is_source_tag(part) or (out[-1] == "color" and part in _DIFFUSE_TAGS)
+                or (out[-1] == "scalar_bar" and part in BAR_TAGS)
             ):
                 continue
         out.append(part)
