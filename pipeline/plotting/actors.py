@@ -14,7 +14,6 @@ from vtkmodules.vtkRenderingCore import (
     VTK_SCALAR_MODE_DEFAULT,
     VTK_SCALAR_MODE_USE_CELL_DATA,
     VTK_SCALAR_MODE_USE_CELL_FIELD_DATA,
-    VTK_SURFACE,
     vtkActor,
     vtkLight,
     vtkMapper,
@@ -68,32 +67,15 @@ def use_poly_data_mapper(actor: vtkActor) -> vtkMapper | None:
     actor.SetMapper(poly_mapper)
     return mapper
 
-def check_draws_surfaces(actor: vtkActor) -> None:
-    """Refuse an actor that draws lines or points: shader replacements go into every
-    primitive's program (triangles, lines, points), and the lighting code needs the normals only faces have,
-    so VTK would print its whole failed line shader and draw the lines unshaded. Anything but
-    a surface actor with a mapper (a mesh, None, a scalar bar, a volume) draws no surface."""
+def check_actor(actor: vtkActor) -> None:
+    """Refuse anything but an actor with a mapper (a mesh, None, a scalar bar, a volume): it draws
+    no surface, points or lines (what it draws: :func:`pipeline.plotting.impostors.drawn_impostor`)."""
     if not isinstance(actor, vtkActor):
         what = "a mesh, not an actor: use pipeline.add_mesh(plotter, mesh, material)" if isinstance(actor, vtkDataObject) \
             else f"{'None' if actor is None else 'a ' + type(actor).__name__}, which draws no surface"
         raise PipelineError([Problem("apply_material", "actor", f"expected the actor plotter.add_mesh returns; got {what}")])
     if actor.GetMapper() is None:
         raise PipelineError([Problem("apply_material", "actor", "the actor has no mapper: it draws no surface")])
-    if actor.GetProperty().GetRepresentation() != VTK_SURFACE:
-        message = "shades surfaces only; this actor is drawn as wireframe or points (style='surface' is needed)"
-        raise PipelineError([Problem("apply_material", "actor", message)])
-    mapper = actor.GetMapper()
-    if mapper.GetInputAlgorithm() is not None:
-        mapper.GetInputAlgorithm().Update()  # PyVista's mapper input is empty until its pipeline runs
-    data = mapper.GetInput()
-    if isinstance(data, vtkPolyData):
-        lines, verts = data.GetNumberOfLines(), data.GetNumberOfVerts()
-        if lines or verts or not (data.GetNumberOfPolys() or data.GetNumberOfStrips()):
-            message = (f"shades faces only; this actor's mesh has {data.GetNumberOfPolys() + data.GetNumberOfStrips()} "
-                       f"faces, {lines} lines and {verts} vertices; give it a mesh of faces only")
-            raise PipelineError([Problem("apply_material", "actor", message)])
-    elif data is not None and data.GetNumberOfCells() and data.GetMaxSpatialDimension() < 2:
-        raise PipelineError([Problem("apply_material", "actor", "shades faces only; this actor's dataset has only lines or points")])
 
 
 def draws_shadows(renderer: vtkRenderer) -> bool:

@@ -14,6 +14,7 @@ from pipeline.lights.vtk_lights import lights_layout
 from pipeline.plotting.actor_property import PropertyDefaults
 from pipeline.plotting.actors import draws_shadows, ensure_normals_passed, warn_shadows
 from pipeline.plotting.bind import AppliedMaterial
+from pipeline.plotting.impostors import still_drawn
 from pipeline.plotting.shading import ActorShading
 from pipeline.shaders.compose import handed_lights
 
@@ -30,7 +31,7 @@ class Follower:
 
     def on_render(self, renderer: vtkRenderer) -> None:
         """Before ``renderer`` draws: remove the material of an actor no longer in it (or whose
-        lighting was switched off, with a warning), re-compose when ``show_edges`` switched,
+        lighting was switched off, or its spheres or tubes, with a warning), re-compose when ``show_edges`` switched,
         follow the renderer's lights."""
         actor, binding = self.shading.actor, self.applied.binding
         if not renderer.HasViewProp(actor):  # removed from the renderer (Plotter.remove_actor): so is the material
@@ -43,6 +44,12 @@ class Follower:
             self.applied.undo()
             warnings.warn(f"apply_material: the actor's lighting was switched off (lighting=False): its {model} material "
                           "is removed, and VTK draws it unlit", RuntimeWarning, stacklevel=1)
+            return
+        changed = still_drawn(actor, self.shading.impostor)
+        if changed:  # spheres or tubes switched off (or on): VTK's program has another normal, or none
+            self.applied.undo()
+            warnings.warn(f"apply_material: {changed}; its {model} material is removed, and VTK draws it", RuntimeWarning,
+                          stacklevel=1)
             return
         shadows = draws_shadows(renderer)
         if shadows and not self.warned_shadows:
@@ -67,7 +74,7 @@ class Follower:
         s = self.shading
         try:
             settings = self.defaults.settings()
-            self.shading = ActorShading.of(s.actor, settings, s.interpolation, s.interpolation_space, s.own_lights)
+            self.shading = ActorShading.of(s.actor, settings, s.interpolation, s.interpolation_space, s.own_lights, s.impostor)
             self.applied.binding.install(self.shading.compose(self.shading.lights(renderer)))
         except PipelineError as exc:
             warnings.warn(f"apply_material: {exc}; the last good material is kept", RuntimeWarning, stacklevel=1)

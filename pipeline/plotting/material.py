@@ -11,11 +11,12 @@ from pipeline.config.material import parse_settings
 from pipeline.errors import PipelineError, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.plotting.actor_property import PropertyDefaults, taken_names
-from pipeline.plotting.actors import check_draws_surfaces, draws_shadows, ensure_normals_passed, mesh_of, warn_shadows
+from pipeline.plotting.actors import check_actor, draws_shadows, ensure_normals_passed, mesh_of, warn_shadows
 from pipeline.plotting.arguments import SOURCE, argument_error, check_interpolation, check_interpolation_space
 from pipeline.plotting.bind import AppliedMaterial, applied_to
 from pipeline.plotting.edge_lines import add_edge_lines
 from pipeline.plotting.follow import Follower
+from pipeline.plotting.impostors import asks_for_impostors, check_impostor_interpolation, drawn_impostor
 from pipeline.plotting.shading import ActorShading
 from pipeline.scene.mesh import FilterError, MaterialInputError, shading_mesh
 from pipeline.scene.sources import SourceError
@@ -82,16 +83,21 @@ def apply_material(
     (``lighting=False``) no normals: it takes ``unlit`` only, any other model is a
     :class:`~pipeline.errors.PipelineError` naming ``lighting=False``, and switching lighting off
     later removes the material at the next render, with a ``RuntimeWarning`` (VTK draws it unlit).
+    Points drawn as spheres (``render_points_as_spheres=True``) and lines drawn as tubes
+    (``render_lines_as_tubes=True``) are shaded by the normals of VTK's impostors; plain points and
+    lines are a :class:`~pipeline.errors.PipelineError` saying what to set ("Points and lines").
     Shadows (PyVista's ``enable_shadows``) are beyond local illumination: the actor is shaded
     without them, with a ``RuntimeWarning`` naming it, at the call or at the first render after
     they are switched on.
     The fields a material leaves out come from the actor's property (its colour, ambient, diffuse,
     specular, specular power and colour: the table under "The actor's property"), and follow it.
     """
-    check_draws_surfaces(actor)
+    check_actor(actor)
+    impostor = drawn_impostor(actor)
     remove_material(actor)
     check_interpolation(interpolation)
     check_interpolation_space(interpolation_space)
+    check_impostor_interpolation(impostor, interpolation, interpolation_space)
     given = {"material": material, "two_sided": two_sided, "color_space": color_space}
     given |= _given(lights=lights, ambient=ambient, edges=edges)
     # the actor's own texture is C_d (white unless the material gives a colour), not its colour
@@ -109,7 +115,8 @@ def apply_material(
         renderer = holder(renderer, actor)
     if renderer is None and any(light.frame == "world" for light in settings.lights or ()):
         raise argument_error("lights", "world-frame lights need renderer= (the plotter or vtkRenderer that shows the actor)")
-    shading = ActorShading.of(actor, settings, interpolation, interpolation_space, own_lights=lights is None and renderer is not None)
+    shading = ActorShading.of(actor, settings, interpolation, interpolation_space, own_lights=lights is None and renderer is not None,
+                              impostor=impostor)
     shader = shading.compose(shading.lights(renderer))
     if shader.textures and renderer is None:
         raise argument_error("renderer", f"{settings.material.model} needs renderer= to upload its table")
@@ -171,14 +178,17 @@ def add_mesh(
     ``{"model": "blinn_phong"}``; the other keywords go to :func:`apply_material` (lit by
     the plotter's own lights unless ``lights`` is given), the rest to ``Plotter.add_mesh``:
     its ``color=``, ``specular=``, ``specular_power=``... are the material's defaults, and a
-    field neither sets has a pipeline file's default ("The actor's property").
+    field neither sets has a pipeline file's default ("The actor's property"). Points and lines
+    with ``render_points_as_spheres=True`` or ``render_lines_as_tubes=True`` and no ``filters`` are
+    added as they are, and shaded as spheres or tubes ("Points and lines").
     """
     material = {"model": "blinn_phong"} if material is None else material
     check_interpolation(interpolation, "add_mesh")
     given = {"material": material, "filters": filters or [], "color_space": color_space} | _given(edges=edges)
     settings = parse_settings("add_mesh", given)
     try:
-        surface, _ = shading_mesh(pv.wrap(mesh), settings.filters, settings.material, interpolation)
+        surface = pv.wrap(mesh) if not filters and asks_for_impostors(mesh, add_mesh_kwargs) else \
+            shading_mesh(pv.wrap(mesh), settings.filters, settings.material, interpolation)[0]
     except FilterError as exc:
         raise argument_error(f"filters[{exc.index}].{exc.name}", str(exc), "add_mesh") from None
     except SourceError as exc:

@@ -41,10 +41,11 @@ class ActorShading:
     texture: TextureInput | None  # the actor's own texture (add_mesh(texture=...)), C_d
     own_lights: bool  # lit by the renderer's lights, not by lights given
     given_lights: list[Light]  # the lights= given, or a pipeline file's default (the paper's key light for gooch)
+    impostor: str | None = None  # VTK draws the actor as spheres or tubes (pipeline.plotting.impostors)
 
     @classmethod
     def of(cls, actor: vtkActor, settings: MaterialSettings, interpolation: str, interpolation_space: str,
-           own_lights: bool) -> ActorShading:
+           own_lights: bool, impostor: str | None = None) -> ActorShading:
         """Read what ``actor`` shows; :class:`~pipeline.errors.PipelineError` for Gouraud over
         cell scalars (no colour per vertex) and for a texture shadepipe cannot read."""
         mapper = actor.GetMapper()
@@ -65,7 +66,7 @@ class ActorShading:
         # interpolate_before_map): screen space must interpolate those too
         point_colors = shows_scalars and cell_array is None and bool(mapper.GetInterpolateScalarsBeforeMapping())
         return cls(actor, material, settings, interpolation, interpolation_space, shows_scalars, cell_array, point_colors,
-                   texture, own_lights, settings.object_lights())
+                   texture, own_lights, settings.object_lights(), impostor)
 
     def lights(self, renderer: vtkRenderer | None) -> list[Light]:
         """The lights the actor is shaded by now: the renderer's own (the brightest first for a
@@ -86,7 +87,7 @@ class ActorShading:
         try:
             return compose(self.material, lights, s.ambient, s.two_sided, s.color_space, self.interpolation,
                            self.interpolation_space, mapped_colors=self.shows_scalars, edges=self.shows_edges(),
-                           point_colors=self.point_colors, texture=self.texture)
+                           point_colors=self.point_colors, texture=self.texture, impostor=self.impostor)
         except SurfaceInputError as exc:
             raise argument_error(f"material.{exc.field}" if self.texture is None else "actor", str(exc)) from None
         except ValueError as exc:  # e.g. a key-light model and no light
@@ -96,4 +97,4 @@ class ActorShading:
         """The shader of a key-light model while no light is on: black, as VTK draws a scene without lights."""
         s = self.settings
         return compose(DARK, [], s.ambient, s.two_sided, s.color_space, self.interpolation, self.interpolation_space,
-                       edges=self.shows_edges())
+                       edges=self.shows_edges(), impostor=self.impostor)

@@ -144,6 +144,7 @@ def compose(
     point_colors: bool = False,
     texture: TextureInput | None = None,
     inputs: SurfaceInputs | None = None,
+    impostor: str | None = None,
 ) -> ComposedShader:
     """Compose the shaders of an object with ``material``, lit by ``lights`` (already linked, key light first).
 
@@ -156,7 +157,9 @@ def compose(
     mapped colours come from a point array that VTK interpolates before mapping (its colour
     texture), so that screen space can interpolate that too; ``texture``: an actor's own texture
     as ``C_d`` (in place of the material's), VTK's own use of it switched off; ``inputs``: the
-    object's surface stage made once (:attr:`pipeline.scene.scene.SceneObject.inputs`), else made here.
+    object's surface stage made once (:attr:`pipeline.scene.scene.SceneObject.inputs`), else made here;
+    ``impostor``: the object is VTK's ``sphere`` or ``tube`` impostor, shaded per fragment at the
+    point on its surface (:mod:`pipeline.shaders.impostor`).
     Raises ``ValueError`` when the model cannot be shaded so (an interpolation it does not
     allow, no key light, a surface input it cannot take:
     :class:`~pipeline.detail.kind.SurfaceInputError`).
@@ -190,7 +193,7 @@ def compose(
         bands_code = "vec3 sp_uplift(vec3 c) { return c; }\n"
     helpers = "".join(code for name, code in _HELPERS.items() if name in reads)
     parts = StageCode(model, material, unit, needs, interpolation, interpolation_space, two_sided, object_matrix, viewer,
-                      inputs, color_space)
+                      inputs, color_space, impostor)
     color_stage = ("vertex" if model.lights != "none" and interpolation != "phong" else "fragment") if mapped else None
     if mapped:
         parts.map_colors(color_space, in_vertex_stage=color_stage == "vertex", color_tcoords=point_colors)

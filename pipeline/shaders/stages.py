@@ -18,6 +18,7 @@ from pipeline.lighting.frame import FRAME_LINES
 from pipeline.lighting.srgb_glsl import SRGB_DECODE_GLSL
 from pipeline.lights.base import vec3
 from pipeline.shaders.composed import CENTROID, DPDU, DPDV, TANGENT, UV, ComposedShader, VertexAttribute
+from pipeline.shaders.impostor import IMPOSTOR_NORMAL, impostor_position
 from pipeline.detail.inputs import SurfaceInputs
 
 _QUALIFIER = {"perspective": "smooth", "screen": "noperspective"}
@@ -27,8 +28,9 @@ class StageCode:
     """The stage code of one object: how its shading point is filled, per stage."""
 
     def __init__(self, model, material, unit, needs, interpolation, space, two_sided, object_matrix, viewer,
-                 inputs: SurfaceInputs = SurfaceInputs(), color_space: str = "linear"):
+                 inputs: SurfaceInputs = SurfaceInputs(), color_space: str = "linear", impostor: str | None = None):
         self.interpolation, self.space, self.two_sided, self.viewer = interpolation, space, two_sided, viewer
+        self.impostor = impostor  # VTK's sphere or tube impostor (per fragment, perspective-correct)
         self.qualifier = _QUALIFIER[space]
         self.inputs = inputs
         # the surface stage's tables and GLSL (fragment, after sp_ShadingPoint's declaration); shading
@@ -165,6 +167,8 @@ class StageCode:
             names += [("noperspective", "sp_nVC"), ("noperspective", "sp_pVC")]
             vertex_impl += "  sp_nVC = normalVCVSOutput;\n  sp_pVC = vertexVCVSOutput.xyz;\n"
             n, p = "gl_FrontFacing ? sp_nVC : -sp_nVC", "sp_pVC"  # negated on back faces, as VTK's own
+        elif self.impostor:
+            n, p = IMPOSTOR_NORMAL, impostor_position("s.n")
         else:
             n, p = "normalVCVSOutput", "vertexVC.xyz"
         if self.tangent_attribute:
