@@ -187,7 +187,14 @@ def python_page() -> str:
                        ("pipeline.ShaderCompileError", pipeline.ShaderCompileError)):
         signature = "" if inspect.isclass(obj) or inspect.ismodule(obj) else str(inspect.signature(obj)).replace("'", "")
         out += f"## `{title}{signature}`\n\n{docstring(obj)}\n\n"
-    return out + property_table()
+    return out + property_table() + impostors_section()
+
+
+def impostors_section() -> str:
+    """How points and lines are shaded (the module's own words)."""
+    from pipeline.plotting import impostors
+
+    return f"## Points and lines\n\n{docstring(impostors)}\n"
 
 
 def property_table() -> str:

@@ -206,6 +206,23 @@ def test_pipeline_add_mesh_shades_a_point_cloud_as_spheres():
     pl.close()
 
 
+def test_a_mesh_drawn_as_points_or_wireframe_is_shaded_as_spheres_or_tubes_and_keeps_its_scalars():
+    for kwargs in ({"style": "points", "render_points_as_spheres": True, "point_size": 12},
+                   {"style": "wireframe", "render_lines_as_tubes": True, "line_width": 6}):
+        pl = plotter()
+        pl.add_light(pv.Light(position=(1, 1.5, 2), focal_point=(0, 0, 0), light_type="scene light"))
+        mesh = pv.Sphere(radius=1, theta_resolution=8, phi_resolution=8)
+        actor = pl.add_mesh(mesh, scalars=mesh.points[:, 0], cmap="coolwarm", show_scalar_bar=False, **kwargs)
+        theirs = shot(pl)  # VTK's own lighting: lambert under a directional light lights no point but by its normal
+        pipeline.apply_material(actor, {"model": "lambert", "ambient": 0.0}, renderer=pl, color_space="display")
+        ours = shot(pl)
+        drawn = theirs.sum(axis=-1) > 0
+        assert drawn.mean() > 0.05 and np.abs(ours - theirs).max() <= 1
+        blue, red = ours[drawn & (np.arange(SIZE) < SIZE / 3)], ours[drawn & (np.arange(SIZE) > 2 * SIZE / 3)]
+        assert blue[:, 2].mean() > blue[:, 0].mean() and red[:, 0].mean() > red[:, 2].mean()  # the scalars' colours
+        pl.close()
+
+
 ERRORS = {
     "plain points": (lambda pl: pl.add_mesh(pv.PolyData(np.zeros((3, 3))), point_size=10),
                      "apply_material actor: this actor draws plain points (its mesh has 0 faces, 0 lines and 3 vertices), "

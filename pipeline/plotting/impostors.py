@@ -1,13 +1,16 @@
-"""Points and lines: what an actor draws, and which of those shadepipe shades.
+"""What an actor draws (faces, points as spheres, lines as tubes), and which of those shadepipe shades.
 
 PyVista's habits, as :func:`~pipeline.plotting.material.apply_material` (and
-:func:`~pipeline.plotting.material.add_mesh`) take them:
+:func:`~pipeline.plotting.material.add_mesh`: ``pipeline.add_mesh(pl, cloud, material,
+render_points_as_spheres=True, point_size=20)`` adds the points as they are when no ``filters``
+are given) take them:
 
 - ``add_mesh(points, render_points_as_spheres=True, point_size=...)``: each point is shaded
   as a sphere of the point's size, facing the viewer, with the normal VTK's own sphere
   impostor computes, lit at the point on the sphere (its centre plus the radius times the
-  normal), so the viewer direction and point lights vary across it. So is a mesh drawn with
-  ``style="points"`` and spheres, and a mesh of lines drawn with ``style="points"``.
+  normal), so the viewer direction and point lights vary across it; points coloured by
+  ``scalars`` keep their colours. So is a mesh of faces or lines drawn with ``style="points"``
+  and spheres.
 - ``add_mesh(lines, render_lines_as_tubes=True, line_width=...)`` (``line_width`` above 1: VTK
   draws thinner tubes as plain lines): each line is shaded as a tube of that width, with
   the normal of VTK's tube impostor, lit at the point on the tube. So is a mesh of faces
@@ -15,7 +18,7 @@ PyVista's habits, as :func:`~pipeline.plotting.material.apply_material` (and
 - Plain points, plain lines (no spheres, no tubes) and ``style="wireframe"`` without tubes have
   no normal to shade by: a :class:`~pipeline.errors.PipelineError` saying what to set. So is
   a mesh that mixes faces, lines and vertices (VTK draws each kind with its own program):
-  split it, or shade its faces (``mesh.extract_cells_by_type``).
+  split it into one mesh a kind.
 - Spheres and tubes are shaded per pixel: ``interpolation="phong"`` and
   ``interpolation_space="perspective"`` only. Turning the spheres or tubes off later removes
   the material at the next render, with a ``RuntimeWarning``: VTK draws the points or lines
