@@ -107,8 +107,8 @@ def reference(cam: Camera, n_view: np.ndarray, p_view: np.ndarray, color_space: 
     return encode_output(evaluate(model, params, s, samples, color_space, np.zeros(3)), color_space).astype(int)
 
 
-def sphere_reference(cam: Camera, size: int) -> tuple[np.ndarray, np.ndarray]:
-    """The float64 sphere impostor's pixels, and where it covers them."""
+def sphere_reference(cam: Camera, size: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The float64 sphere impostor's pixels, where they are compared, and where it covers them."""
     centre = cam.to_view(CENTRE)
     xc, yc = cam.window(centre)
     xw, yw = pixel_centres()
@@ -118,23 +118,24 @@ def sphere_reference(cam: Camera, size: int) -> tuple[np.ndarray, np.ndarray]:
     radius = size / 2 * cam.pixel(-centre[2])
     image = np.zeros((SIZE, SIZE, 3), dtype=int)
     image[inside] = reference(cam, n, centre + radius * n)
-    return image, inside
+    return image, inside, inside
 
 
-def tube_reference(cam: Camera, width: int) -> tuple[np.ndarray, np.ndarray]:
-    """The float64 side-on cylinder's pixels (its middle half), and where they are."""
+def tube_reference(cam: Camera, width: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The float64 side-on cylinder's pixels (its middle half), where they are, and where it covers them."""
     axis = cam.to_view((0, 0.2, 0))
     _, yc = cam.window(axis)
     xw, yw = pixel_centres()
     y = 2 * (yw - yc) / width  # across the tube, −1..1
-    inside = (np.abs(y) < 1) & (np.abs(xw - SIZE / 2) < SIZE / 4)
+    footprint = np.abs(y) < 1
+    inside = footprint & (np.abs(xw - SIZE / 2) < SIZE / 4)
     n = np.stack([np.zeros(inside.sum()), y[inside], np.sqrt(1 - y[inside] ** 2)], axis=-1)
     depth = -axis[2]
     on_axis = np.stack([(xw[inside] - SIZE / 2) * cam.pixel(depth), np.full(n.shape[0], axis[1]),
                         np.full(n.shape[0], axis[2])], axis=-1)
     image = np.zeros((SIZE, SIZE, 3), dtype=int)
     image[inside] = reference(cam, n, on_axis + width / 2 * cam.pixel(depth) * n)
-    return image, inside
+    return image, inside, footprint
 
 
 def assert_near_reference(got: np.ndarray, expected: np.ndarray, inside: np.ndarray) -> None:
@@ -144,27 +145,19 @@ def assert_near_reference(got: np.ndarray, expected: np.ndarray, inside: np.ndar
     assert values.mean() < REFERENCE_MEAN and np.percentile(values, 99) < REFERENCE_P99, (values.mean(), values.max())
 
 
-@pytest.mark.parametrize("parallel", [False, True])
-def test_a_point_as_a_sphere_is_the_float64_sphere(parallel):
+IMPOSTORS = {"sphere": (sphere_actor, sphere_reference, 100), "tube": (tube_actor, tube_reference, 50)}
+
+
+@pytest.mark.parametrize("parallel", [False, True], ids=["perspective", "parallel"])
+@pytest.mark.parametrize("impostor", IMPOSTORS)
+def test_a_sphere_or_tube_is_the_float64_sphere_or_cylinder(impostor, parallel):
+    draw, expect, size = IMPOSTORS[impostor]
     pl = plotter(parallel)
-    size = 100
-    actor = sphere_actor(pl, size)
-    pipeline.apply_material(actor, MATERIAL, lights=LIGHTS, renderer=pl)
+    pipeline.apply_material(draw(pl, size), MATERIAL, lights=LIGHTS, renderer=pl)
     got = shot(pl)
-    expected, inside = sphere_reference(Camera(pl), size)
+    expected, inside, footprint = expect(Camera(pl), size)
     assert_near_reference(got, expected, inside)
-    assert not got[~ndimage.binary_dilation(inside, iterations=2)].any()  # nothing beyond the sphere
-    pl.close()
-
-
-@pytest.mark.parametrize("parallel", [False, True])
-def test_a_line_as_a_tube_is_the_float64_cylinder(parallel):
-    pl = plotter(parallel)
-    width = 50
-    actor = tube_actor(pl, width)
-    pipeline.apply_material(actor, MATERIAL, lights=LIGHTS, renderer=pl)
-    expected, inside = tube_reference(Camera(pl), width)
-    assert_near_reference(shot(pl), expected, inside)
+    assert not got[~ndimage.binary_dilation(footprint, iterations=2)].any()  # nothing beyond it
     pl.close()
 
 
