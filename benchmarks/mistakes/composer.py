@@ -1,7 +1,8 @@
 """The shader composer and what it emits around the models: the light sum, the viewer (local,
 infinite, parallel projection), facing and two-sided back faces, flat/Gouraud/Phong stage code,
-vertex attributes, colour spaces (sRGB decode and encode, both ways), output encoding and
-clamping, the binding's uniforms, and the camera."""
+VTK's sphere and tube impostors (and which actors draw them), vertex attributes, colour spaces
+(sRGB decode and encode, both ways), output encoding and clamping, the binding's uniforms, and
+the camera."""
 from benchmarks.mistakes import Mutation
 
 COMPOSE = "pipeline/shaders/compose.py"
@@ -12,6 +13,8 @@ BINDING = "pipeline/shaders/binding.py"
 SRGB_GLSL = "pipeline/lighting/srgb_glsl.py"
 COLORS = "pipeline/values/colors.py"
 CAMERA = "pipeline/scene/camera.py"
+IMPOSTOR = "pipeline/shaders/impostor.py"
+IMPOSTORS = "pipeline/plotting/impostors.py"
 
 MUTATIONS = [
     # -- compose.py: the light sum, uniforms, output ----------------------------------------------
@@ -116,6 +119,21 @@ MUTATIONS = [
              "view_angle / cfg.zoom, parallel_scale / cfg.zoom", "view_angle / cfg.zoom, parallel_scale * cfg.zoom"),
     Mutation("the parallel scale not handed to VTK's camera", CAMERA,
              "    vcam.SetParallelScale(cam.parallel_scale)\n", ""),
+    # -- impostor.py, plotting/impostors.py: points as spheres, lines as tubes ---------------------------
+    Mutation("sphere and tube impostors shaded with the normal turned inwards", IMPOSTOR,
+             'IMPOSTOR_NORMAL = "normalVCVSOutput"', 'IMPOSTOR_NORMAL = "-normalVCVSOutput"'),
+    Mutation("impostor lit at its centre or axis, as VTK lights it (point lights and the viewer wrong across it)", IMPOSTOR,
+             'return f"vertexVC.xyz + ZCalcR * (cameraParallel == 1 ? 1.0 : -vertexVC.z) * {n}"', 'return "vertexVC.xyz"'),
+    Mutation("impostor lit on its far side (centre minus radius times the normal)", IMPOSTOR,
+             '"vertexVC.xyz + ZCalcR', '"vertexVC.xyz - ZCalcR'),
+    Mutation("impostor's radius not scaled by its distance under perspective", IMPOSTOR,
+             "(cameraParallel == 1 ? 1.0 : -vertexVC.z)", "1.0"),
+    Mutation("tubes one pixel wide (drawn as plain lines, no normal) taken for tubes", IMPOSTORS,
+             "prop.GetLineWidth() > 1", "prop.GetLineWidth() >= 1"),
+    Mutation("a mesh drawn as points (style='points') taken for its faces", IMPOSTORS,
+             'VTK_POINTS: ("points", "points", "points")', 'VTK_POINTS: ("points", "points", "faces")'),
+    Mutation("impostors shaded per vertex when asked (VTK's vertex shader has no impostor normal)", IMPOSTORS,
+             '    if interpolation != "phong":\n', '    if interpolation == "flat":\n'),
 ]
 
 COVERAGE = {
@@ -130,6 +148,8 @@ COVERAGE = {
     COLORS: ["tests/test_colors.py", "tests/test_srgb_encode.py", "tests/test_hand_values.py", "tests/test_render.py",
              "tests/test_textures.py"],
     BINDING: ["tests/test_plotter_lights.py", "tests/test_shader_composition.py", "tests/test_light_registry.py"],
+    IMPOSTOR: ["tests/test_impostors.py"],
+    IMPOSTORS: ["tests/test_impostors.py"],
     CAMERA: ["tests/test_fitted_values.py", "tests/test_hand_values.py", "tests/test_lighting_reference.py",
              "tests/test_random_scenes.py", "tests/test_render.py"],
 }
