@@ -15,8 +15,6 @@ distance from the eye under perspective, where VTK offsets the depth by the same
 """
 from __future__ import annotations
 
-#: What VTK draws as an impostor: a point as a sphere, a line as a tube.
-IMPOSTORS = ("sphere", "tube")
 #: The impostor's normal, in view coordinates, as VTK's template computed it.
 IMPOSTOR_NORMAL = "normalVCVSOutput"
 
