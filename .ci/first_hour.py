@@ -1,7 +1,8 @@
 """A new user's first hour, as CI runs it: every verb on the examples, with the ``shadepipe``
 of a fresh virtual environment that holds the runtime dependencies only (README's install, no
 test extras). Run with that environment's Python; fails on a non-zero exit, a traceback, or
-any output on stderr.
+any output on stderr; then a PyVista script using each habit docs/python.md describes
+(.ci/pyvista_habits.py).
 
     python .ci/first_hour.py          # from the environment: VENV/bin/python .ci/first_hour.py
 """
@@ -70,6 +71,12 @@ def main() -> int:
             print(f"{'FAIL' if bad else 'ok  '} {time.perf_counter() - start:6.1f} s  shadepipe {shown}")
             if bad:
                 print(f"    exit {result.returncode}\n    stdout: {result.stdout[-2000:]}\n    stderr: {result.stderr[-2000:]}")
+        habits = subprocess.run([sys.executable, str(ROOT / ".ci" / "pyvista_habits.py")], capture_output=True, text=True,
+                                cwd=tmp, timeout=900)
+        print(habits.stdout, end="")
+        if habits.returncode != 0 or habits.stderr:
+            failures += 1
+            print(f"FAIL the PyVista habits script: exit {habits.returncode}\n    stderr: {habits.stderr[-2000:]}")
         missing = [name for name in QUICK_LOOK_IMAGES if not is_png(out / name)]
         if missing:
             print(f"FAIL quick look images missing or not PNGs: {', '.join(missing)}")
