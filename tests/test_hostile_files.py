@@ -158,3 +158,32 @@ def test_obj_with_lines_loads_quietly(tmp_path):
         """))
     result = run_cli("render", tmp_path / "scene.yaml", "-o", tmp_path / "out.png")
     assert result.returncode == 0 and result.stderr == ""
+
+
+def test_an_off_header_promising_faces_its_bytes_cannot_hold_is_refused_by_count(tmp_path):
+    """A face needs four numbers ("3 0 1 2 "): a header promising 20 faces in a 100-byte file
+    is refused by the count, before any reader runs (one byte a face would let it through)."""
+    text = "OFF\n3 20 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+    path = tmp_path / "short.off"
+    path.write_bytes((text + "#" * (100 - len(text) - 1) + "\n").encode())
+    assert len(path.read_bytes()) == 100
+    scene = tmp_path / "s.yaml"
+    scene.write_text("objects:\n  - source: {file: short.off}\n")
+    done = run_cli("validate", scene)
+    assert done.returncode == 2
+    assert done.stderr == (f"{scene}:2 objects[0].source: cannot read mesh file {path}: the header promises 3 vertices and 20 faces, more than "
+                           "the file's 100 bytes can hold (truncated or corrupt)\n"), done.stderr
+
+
+def test_a_legacy_ascii_header_promising_values_its_bytes_cannot_hold_is_refused_by_count(tmp_path):
+    """An ASCII value needs a digit and a separator: 40 points (120 values) in a 200-byte ASCII
+    file are refused by the count (one byte a value would let them through)."""
+    head = "# vtk DataFile Version 3.0\nshort\nASCII\nDATASET POLYDATA\nPOINTS 40 float\n"
+    path = tmp_path / "short.vtk"
+    path.write_bytes((head + "0 " * ((200 - len(head)) // 2)).encode()[:200].ljust(200, b" "))
+    scene = tmp_path / "s.yaml"
+    scene.write_text("objects:\n  - source: {file: short.vtk}\n")
+    done = run_cli("validate", scene)
+    assert done.returncode == 2
+    assert done.stderr == (f"{scene}:2 objects[0].source: cannot read mesh file {path}: the header promises 120 values in its POINTS section, "
+                           "more than the file's 200 bytes can hold (truncated or corrupt)\n"), done.stderr

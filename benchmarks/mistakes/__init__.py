@@ -28,8 +28,6 @@ KNOWN_SURVIVORS: frozenset[str] = frozenset({
     "G-buffer: a cell array's face id truncated, not rounded (a face takes its neighbour's colour)",
     'compare, textures: a pixel counts for an object that covers only part of it',
     'header promises held to physical memory only (RLIMIT_AS ignored)',
-    'OFF check: a face promised one byte, not four',
-    'legacy VTK check: an ASCII value promised one byte, not two',
     "XML check: an uncompressed block's size may run one header word past the file",
     "XML check: an uncompressed file's sizes allowed the compression ratio",
     "XML check: a cell array's tuples not counted (one tuple assumed)",
