@@ -36,8 +36,9 @@ def lay(path: Path, what: str, folder: Path) -> None:
         path.write_bytes(b"\x89PNG\r\n\x1a\n" + b"\0" * 32)
     elif what == "marked_png":
         path.write_bytes(png_bytes(np.zeros((2, 2, 3), np.uint8)))
-    elif what == "user_vtp":
-        pv.Sphere(theta_resolution=6, phi_resolution=6).save(path)
+    elif what == "user_vtp":  # a user's VTK mesh, whatever the name it lies under
+        pv.Sphere(theta_resolution=6, phi_resolution=6).save(folder / "mine.vtp")
+        path.write_bytes((folder / "mine.vtp").read_bytes())
     elif what in ("link_scene", "link_mesh"):
         os.symlink(folder / ("s.yaml" if what == "link_scene" else "scan.vtp"), path)
 

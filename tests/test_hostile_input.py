@@ -189,7 +189,8 @@ def test_apply_material_on_a_line_actor_is_one_clear_error():
         with pytest.raises(PipelineError) as info:
             pipeline.apply_material(actor, {"model": "phong"}, renderer=pl)
         (problem,) = info.value.problems
-        assert str(problem).startswith("apply_material actor: shades")
+        assert str(problem).startswith("apply_material actor: this actor draws ") and (
+            "add it with render_lines_as_tubes=True" in str(problem) or "shadepipe shades one kind a mesh" in str(problem))
     pl.close()
 
 
