@@ -1,24 +1,54 @@
 """Decimation to a target face count: pymeshlab's quadric edge collapse (Garland & Heckbert
-1997), keeping boundaries and creases.
+1997) of the welded mesh, keeping boundaries and creases.
 
-pymeshlab's ``meshing_decimation_quadric_edge_collapse`` keeps boundaries itself
-(``preserveboundary``) and refuses collapses that flip a face (``preservenormal``); it has no
-crease option, so faces with a corner on a crease edge (dihedral angle above
-``crease_angle``) are left out of the selection it collapses (``selected``), and creases
-keep their exact vertices. Point arrays (normals a file brought among them) come to the new
-vertices from the nearest old vertex, cell arrays to the new faces from the old face with the
-nearest centroid.
+Primitives and many files duplicate vertices along seams (a cylinder's rim for its caps and
+side, a sphere's seam for its texture coordinates): to the collapse each duplicate is a
+boundary, so the mesh is welded first (points closer than :data:`WELD` of its diagonal merge,
+as ``clean`` merges them). pymeshlab's ``meshing_decimation_quadric_edge_collapse`` keeps
+boundaries itself (``preserveboundary``) and refuses collapses that flip a face
+(``preservenormal``); a crease needs no option of its own, since the quadric of a vertex on it
+holds the planes of both sides, so a collapse moves along the crease, not across it (Garland &
+Heckbert 1997). Where creases end or three or more meet (a cube's corners), faces
+with such a corner are left out of the selection it collapses (``selected``), so corners keep
+their exact place. Point arrays come to the new vertices
+from the nearest old vertex, cell arrays to the new faces from the old face with the nearest
+centroid; normals are dropped (a moved vertex's old normal streaks the shading), so a later
+``normals`` step or the scene computes them with the object's crease angle.
 """
 from __future__ import annotations
 
 import numpy as np
 import pyvista as pv
 
+from filters.clean import clean
 from filters.explode import face_normals
 
+#: Points closer than this fraction of the bounding-box diagonal are one vertex to the collapse.
+WELD = 1e-6
+#: A result may have at most this many times the target's faces; more is a target it cannot honour.
+SLACK = 1.5
+#: Seconds per input face (weld, creases, pymeshlab's copy) and per face removed (the collapse),
+#: fitted to spheres of 130,048 faces to 1,000 (4.2 s) and to 100,000 (1.9 s) and of 293,376 to
+#: 1,000 (10.8 s) on 2 cores shared with other work (benchmarks/RESULTS.md, scene work).
+SECONDS_PER_FACE, SECONDS_PER_REMOVED = 1e-5, 2.7e-5
+#: Most seconds one decimate may take by :func:`decimate_seconds`.
+MAX_SECONDS = 10.0
 
-def crease_vertices(points: np.ndarray, faces: np.ndarray, crease_angle: float) -> np.ndarray:
-    """``(n,) bool``: vertices on an edge whose two faces meet at more than ``crease_angle`` degrees.
+
+def decimate_seconds(n_faces: int, faces: int) -> float:
+    """Estimated seconds to decimate ``n_faces`` triangles to ``faces`` (0 when already at or
+    below it); ``ValueError`` past :data:`MAX_SECONDS`."""
+    if n_faces <= faces:
+        return 0.0
+    seconds = n_faces * SECONDS_PER_FACE + (n_faces - faces) * SECONDS_PER_REMOVED
+    if seconds > MAX_SECONDS:
+        raise ValueError(f"decimating {n_faces} faces to {faces} takes about {seconds:.0f} s, more than "
+                         f"{MAX_SECONDS:g} s: decimate the mesh once beforehand and read the result")
+    return seconds
+
+
+def crease_edges(points: np.ndarray, faces: np.ndarray, crease_angle: float) -> np.ndarray:
+    """``(k, 2) int``: edges whose two faces meet at more than ``crease_angle`` degrees.
 
     points : (n, 3) float; faces : (m, 3) int. Edges with one face (boundaries) or more than
     two are not creases here.
@@ -33,19 +63,28 @@ def crease_vertices(points: np.ndarray, faces: np.ndarray, crease_angle: float) 
     first, second = owner[:-1][single], owner[1:][single]
     cos = np.einsum("ij,ij->i", normals[first], normals[second])
     sharp = cos < np.cos(np.radians(crease_angle))
-    out = np.zeros(len(points), dtype=bool)
-    out[edges[:-1][single][sharp].ravel()] = True
-    return out
+    return edges[:-1][single][sharp]
+
+
+def crease_corners(points: np.ndarray, faces: np.ndarray, crease_angle: float) -> np.ndarray:
+    """``(n,) bool``: vertices where a crease (:func:`crease_edges`) ends or three or more meet."""
+    count = np.bincount(crease_edges(points, faces, crease_angle).ravel(), minlength=len(points))
+    return (count > 0) & (count != 2)
 
 
 def decimate(mesh: pv.PolyData, faces: int, crease_angle: float = 30.0) -> pv.PolyData:
-    """``mesh`` (triangulated) reduced to about ``faces`` triangles; a mesh already at or below it
+    """``mesh`` welded and reduced to about ``faces`` triangles; a mesh already at or below it
     is returned as a triangulated copy.
 
     faces : target face count, at least 4
-    crease_angle : degrees; faces touching a sharper edge are kept as they are (180: none)
+    crease_angle : degrees; edges sharper than this are creases (180: none), whose corners stay
 
-    Point arrays, normals included, follow each new point's nearest old one.
+    Point arrays follow each new point's nearest old one; normals are dropped.
+
+    Raises ``ValueError`` when the work is more than :data:`MAX_SECONDS` by
+    :func:`decimate_seconds` (checked first), and when the faces it must keep (touching
+    crease corners) or the result are more than :data:`SLACK` times ``faces``: the message says how
+    many faces it can reach.
     """
     import pymeshlab  # its import costs ~0.3 s, and a plain render needs neither
     from scipy.spatial import cKDTree
@@ -53,26 +92,40 @@ def decimate(mesh: pv.PolyData, faces: int, crease_angle: float = 30.0) -> pv.Po
     if faces < 4:
         raise ValueError(f"faces must be at least 4, got {faces}")
     tri = mesh.triangulate() if not mesh.is_all_triangles else mesh
-    triangles = np.asarray(tri.regular_faces, dtype=np.int32)
-    if len(triangles) <= faces:
+    if tri.n_cells <= faces:
         return tri.copy()
-    points = np.asarray(tri.points, dtype=np.float64)
-    keep = crease_vertices(points, triangles, crease_angle)[triangles].any(axis=1)
+    decimate_seconds(tri.n_cells, faces)
+    welded = clean(tri, WELD * _diagonal(tri))
+    points = np.asarray(welded.points, dtype=np.float64)
+    triangles = np.asarray(welded.regular_faces, dtype=np.int32)
+    keep = crease_corners(points, triangles, crease_angle)[triangles].any(axis=1)
+    if (kept := int(keep.sum())) > SLACK * faces:
+        raise ValueError(f"{kept} faces touch corners of creases sharper than crease_angle {crease_angle:g}° and are "
+                         f"kept, more than the target {faces}: ask for at least {kept} faces, or a larger crease_angle")
     ms = pymeshlab.MeshSet()
-    ms.add_mesh(pymeshlab.Mesh(vertex_matrix=points, face_matrix=triangles,
-                               f_scalar_array=np.where(keep, 0.0, 1.0)))
+    ms.add_mesh(pymeshlab.Mesh(vertex_matrix=points, face_matrix=triangles, f_scalar_array=np.where(keep, 0.0, 1.0)))
     ms.compute_selection_by_condition_per_face(condselect="fq > 0.5")
     ms.meshing_decimation_quadric_edge_collapse(targetfacenum=int(faces), preserveboundary=True, preservenormal=True,
                                                  selected=True, autoclean=True)
     out_mesh = ms.current_mesh()
     new_points, new_faces = out_mesh.vertex_matrix(), out_mesh.face_matrix()
+    if len(new_faces) > SLACK * faces:
+        raise ValueError(f"decimate reached {len(new_faces)} faces, not about {faces}: boundaries and faces at corners of "
+                         f"creases sharper than crease_angle {crease_angle:g}° are kept; ask for at least {len(new_faces)} faces")
     out = pv.PolyData.from_regular_faces(new_points.astype(tri.points.dtype), new_faces)
-    if tri.point_data:
+    if welded.point_data:
         _, nearest = cKDTree(points).query(new_points)
-        for name in tri.point_data.keys():
-            out.point_data[name] = np.asarray(tri.point_data[name])[nearest]
-    if tri.cell_data:
+        for name in welded.point_data.keys():
+            if name != "Normals":
+                out.point_data[name] = np.asarray(welded.point_data[name])[nearest]
+    if welded.cell_data:
         _, nearest = cKDTree(points[triangles].mean(axis=1)).query(new_points[new_faces].mean(axis=1))
-        for name in tri.cell_data.keys():
-            out.cell_data[name] = np.asarray(tri.cell_data[name])[nearest]
+        for name in welded.cell_data.keys():
+            out.cell_data[name] = np.asarray(welded.cell_data[name])[nearest]
     return out
+
+
+def _diagonal(mesh: pv.PolyData) -> float:
+    """Length of ``mesh``'s bounding-box diagonal."""
+    lo, hi = np.asarray(mesh.bounds, dtype=np.float64).reshape(3, 2).T
+    return float(np.linalg.norm(hi - lo))

@@ -25,13 +25,17 @@ def decimated_meshes(obj: ObjectConfig, stem: str, base_dir: Path, counts: list[
     """The object's surface decimated towards each of ``counts`` faces (finest first, each from
     the one before), written in ``folder`` and named by the faces it has: for each target, the
     faces it reached and its file. A rung with no fewer faces than the one before (the faces left
-    are all kept: boundaries, creases) adds nothing and is left out."""
+    are all kept: boundaries, creases) adds nothing and is left out; one decimate refuses (its
+    cost bound, or a target it cannot come within reach of) ends the ladder."""
     data = load_source(obj.source, base_dir)
     own_normals = not any(step.name == "normals" for step in obj.filters)  # as the scene keeps a file's normals
     mesh = prepared_surface(data if isinstance(data, pv.PolyData) else outer_surface(data), normals=own_normals)
     paths = {}
     for target in sorted(counts, reverse=True):
-        decimated = filters.decimate(mesh, target)
+        try:
+            decimated = filters.decimate(mesh, target)
+        except ValueError:  # past decimate's cost bound, or a target it cannot come near: coarser ones neither
+            break
         if decimated.n_cells >= mesh.n_cells:  # no fewer faces (creases, boundaries): the rung adds nothing
             continue
         mesh = decimated
