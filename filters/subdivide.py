@@ -10,6 +10,13 @@ from filters import _vtk
 MAX_FACES = 1 << 24
 
 
+def subdivided_faces(triangles: int, nsub: int) -> int:
+    """Triangles ``nsub`` subdivisions make of ``triangles``; ``ValueError`` past :data:`MAX_FACES`."""
+    if (made := triangles * 4**nsub) > MAX_FACES:
+        raise ValueError(f"{nsub} subdivisions of {triangles} triangles make {made} triangles, more than {MAX_FACES}; use fewer")
+    return made
+
+
 def subdivide(mesh: pv.PolyData, nsub: int, subfilter: str = "linear") -> pv.PolyData:
     """Return ``mesh`` (triangulated) with every triangle split into four ``nsub`` times (PyVista's
     ``subdivide``): ``linear`` keeps the shape (new points at edge midpoints), ``butterfly``
@@ -17,7 +24,5 @@ def subdivide(mesh: pv.PolyData, nsub: int, subfilter: str = "linear") -> pv.Pol
     carried are dropped; shading computes them anew. Raises ``ValueError`` beyond 2²⁴
     (:data:`MAX_FACES`) triangles."""
     tri = _vtk.triangles(mesh)
-    if tri.n_cells * 4**nsub > MAX_FACES:
-        raise ValueError(f"{nsub} subdivisions of {tri.n_cells} triangles make {tri.n_cells * 4**nsub} triangles, "
-                         f"more than {MAX_FACES}; use fewer")
+    subdivided_faces(tri.n_cells, nsub)
     return _vtk.drop_normals(tri.subdivide(nsub, subfilter=subfilter))

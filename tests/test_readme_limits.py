@@ -68,6 +68,7 @@ LIMITS = [
     ("README.md", r"`compare --resolutions` at most (\d+) values of at most (\d+)",
      lambda: (compare_resolutions()[0], constant("MAX_COMPARE_RESOLUTION"))),
     ("README.md", r"at most `--timeout` seconds \(default (\d+)\)", lambda: (constant("SCENE_TIMEOUT_S"),)),
+    ("README.md", r"a scene's estimated work at most (\d+) s", lambda: (constant("MAX_SCENE_SECONDS"),)),
     ("README.md", r"`Scene.render\(size\)` takes `\(width, height\)`, each 1\.\.(\d+)", lambda: (constant("MAX_PIXELS"),)),
     ("docs/README.md", r"a blackbody of luminance 1, (\d+)–(\d+) K\)", lambda: constant("TEMPERATURE_RANGE")),
     ("docs/README.md", r"zero beyond them, (\d+)–(\d+) nm\)", lambda: constant("RANGE_LIMITS")),
@@ -94,6 +95,14 @@ LIMITS = [
      lambda: (constant("MAX_SURFACE_RESOLUTION"), constant("MAX_TORUS_RESOLUTION"))),
     ("docs/README.md", r"`smooth` at most (10[⁰¹²³⁴⁵⁶⁷⁸⁹]+) point-iterations", lambda: (constant("MAX_WORK"),)),
     ("docs/README.md", r"a `pass_band` of at least ([\d.e-]+)", lambda: (schema_bound("SmoothParams", "pass_band", "minimum"),)),
+    ("docs/README.md", r"`decimate` at most (\d+) s of estimated work \(([\d.e-]+) s per face it reads plus ([\d.e-]+) s per "
+     r"face it removes\), and a target it cannot come within ([\d.]+) times of",
+     lambda: (constant("MAX_SECONDS"), constant("SECONDS_PER_FACE"), constant("SECONDS_PER_REMOVED"), constant("SLACK"))),
+    ("docs/README.md", r"at most (\d+) s of estimated work: ([\d.e-]+) s per triangle drawn, ([\d.]+) s per object, smooth's "
+     r"([\d.e-]+) s per point-iteration",
+     lambda: (constant("MAX_SCENE_SECONDS"), constant("SECONDS_PER_TRIANGLE"), constant("SECONDS_PER_OBJECT"),
+              constant("SECONDS_PER_POINT_ITERATION"))),
+    ("docs/README.md", r"and at most (\d+) block files in all", lambda: (constant("MAX_BLOCKS"),)),
     ("docs/README.md", r"A mesh smaller than ([\d.e-]+) across", lambda: (constant("MIN_EXTENT"),)),
     ("docs/README.md", r"a compressed file may expand at most (\d+) times", lambda: (constant("MAX_COMPRESSION_RATIO"),)),
     ("docs/README.md", r"Lagrange and Bezier cells of orders (\d+) to (\d+)", lambda: (1, constant("MAX_ORDER"))),

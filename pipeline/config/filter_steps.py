@@ -16,7 +16,11 @@ from pydantic.fields import FieldInfo
 
 import filters
 from filters.constants import TUBE_RADIUS
+from filters.decimate import decimate_seconds
 from filters.glyph import GEOMETRY
+from filters.smooth import smooth_seconds
+from filters.subdivide import subdivided_faces
+from pipeline.config.sources import MeshSize
 from pipeline.errors import short
 from pipeline.values.fields import Direction, DirectionOrName, StrictModel, Vec3
 
@@ -63,9 +67,10 @@ class SmoothParams(StrictModel):
 
 
 class DecimateParams(StrictModel):
-    faces: int = Field(ge=4, le=100_000_000, description="target triangle count (quadric edge collapse; boundaries kept)")
+    faces: int = Field(ge=4, le=100_000_000, description="target triangle count (welded, then quadric edge collapse; "
+                                                         "boundaries kept; at most 1.5 times it, else an error)")
     crease_angle: float = Field(30.0, ge=0, le=180, allow_inf_nan=False,
-                                description="degrees; faces touching a sharper edge are kept (180: none)")
+                                description="degrees; sharper edges are creases, whose corners stay (180: none)")
 
 
 class ElevationParams(StrictModel):
@@ -256,6 +261,25 @@ class FilterKind:
     #: Afterwards a primitive's mesh is no longer that primitive's exact surface (moved or cut),
     #: so the float64 reference shades the mesh instead of ray-casting the primitive.
     changes_shape: bool = False
+    #: ``work(params, size)`` → (estimated seconds, the size it leaves), known before any mesh is
+    #: built (pipeline.config.work); a ``ValueError`` past the filter's own bound. None: no work
+    #: beyond the mesh's triangles, and the size unchanged.
+    work: Callable[[Any, MeshSize], tuple[float, MeshSize]] | None = None
+
+
+def _smooth_work(p: SmoothParams, size: MeshSize) -> tuple[float, MeshSize]:
+    return smooth_seconds(size.points, p.iterations), size
+
+
+def _decimate_work(p: DecimateParams, size: MeshSize) -> tuple[float, MeshSize]:
+    if size.triangles <= p.faces:
+        return 0.0, size
+    return decimate_seconds(size.triangles, p.faces), MeshSize(p.faces // 2 + 2, p.faces)
+
+
+def _subdivide_work(p: SubdivideParams, size: MeshSize) -> tuple[float, MeshSize]:
+    triangles = subdivided_faces(size.triangles, p.nsub)
+    return 0.0, MeshSize(size.points + (triangles - size.triangles) // 2, triangles)
 
 
 #: The filters a pipeline file may name, in the order the schema and docs list them.
@@ -266,10 +290,10 @@ FILTERS: dict[str, FilterKind] = {
     "contour": FilterKind(ContourParams, filters.contour, accepts_datasets=True, changes_shape=True),
     "threshold": FilterKind(ThresholdParams, filters.threshold, accepts_datasets=True, changes_shape=True),
     "extract_surface": FilterKind(ExtractSurfaceParams, filters.extract_surface, accepts_datasets=True),
-    "smooth": FilterKind(SmoothParams, filters.smooth, changes_shape=True),
+    "smooth": FilterKind(SmoothParams, filters.smooth, changes_shape=True, work=_smooth_work),
     "elevation": FilterKind(ElevationParams, filters.elevation),
     "texture_map": FilterKind(TextureMapParams, filters.texture_map),
-    "decimate": FilterKind(DecimateParams, filters.decimate),
+    "decimate": FilterKind(DecimateParams, filters.decimate, work=_decimate_work),
     "clip": FilterKind(ClipParams, filters.clip, accepts_datasets=True, changes_shape=True),
     "slice": FilterKind(SliceParams, filters.slice, accepts_datasets=True, changes_shape=True),
     "warp_by_scalar": FilterKind(WarpByScalarParams, filters.warp_by_scalar, accepts_datasets=True, changes_shape=True),
@@ -282,7 +306,7 @@ FILTERS: dict[str, FilterKind] = {
     "streamlines": FilterKind(StreamlinesParams, filters.streamlines, accepts_datasets=True, changes_shape=True),
     "tube": FilterKind(TubeParams, filters.tube, accepts_datasets=True, changes_shape=True),
     "connectivity": FilterKind(ConnectivityParams, filters.connectivity, accepts_datasets=True, changes_shape=True),
-    "subdivide": FilterKind(SubdivideParams, filters.subdivide, changes_shape=True),
+    "subdivide": FilterKind(SubdivideParams, filters.subdivide, changes_shape=True, work=_subdivide_work),
     "fill_holes": FilterKind(FillHolesParams, filters.fill_holes, changes_shape=True),
     "feature_edges": FilterKind(FeatureEdgesParams, filters.feature_edges, changes_shape=True),
 }

@@ -18,6 +18,7 @@ from pipeline.config.lines import MAX_DEPTH, RefusedYAML, line_of, load_yaml_wit
 from pipeline.config.registered import Registered
 from pipeline.config.schema import PipelineConfig, light_link_problems
 from pipeline.config.sources import SOURCE_TAGS
+from pipeline.config.work import work_problems
 from pipeline.errors import PipelineError, Problem, short
 from pipeline.files.checks import MAX_PIPELINE_FILE_BYTES, FileCheckError, read_bounded
 from pipeline.lighting import MODELS, get_model
@@ -119,8 +120,9 @@ def _validate(data: Any, lines: dict, source: str, base_dir: Path) -> LoadedConf
         config = PipelineConfig.model_validate(data, context={"base_dir": base_dir})
     except pydantic.ValidationError as exc:
         raise PipelineError(problems_of(exc, data, source, lines) + links) from None
-    if links:
-        raise PipelineError(links)
+    work = [Problem(source, format_path(path), message, line_of(lines, path)) for path, message in work_problems(config)]
+    if links or work:
+        raise PipelineError(links + work)
     return LoadedConfig(config, source, base_dir, lines)
 
 

@@ -3,11 +3,18 @@ centred at the origin, and mesh or dataset files; a union tagged by ``primitive`
 """
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal, NamedTuple, Union
 
 from pydantic import Discriminator, Field, Tag
 
 from pipeline.values.fields import Direction, FileName, Positive, StrictModel
+
+class MeshSize(NamedTuple):
+    """How big a mesh is (or will be): what the scene's work is estimated from (pipeline.config.work)."""
+
+    points: int
+    triangles: int
+
 
 Resolution = Annotated[int, Field(ge=3, le=4096)]
 # The primitives whose triangles grow with resolution² (2·r² triangles), bounded by what renders
@@ -23,10 +30,19 @@ class Sphere(StrictModel):
     radius: Positive = 0.5
     resolution: SurfaceResolution = 30
 
+    def mesh_size(self) -> MeshSize:
+        """PyVista's sphere: ``r - 2`` rings of ``r`` points and the poles."""
+        r = self.resolution
+        return MeshSize(r * (r - 2) + 2, 2 * r * (r - 2))
+
 
 class Cube(StrictModel):
     primitive: Literal["cube"]
     size: Positive = 1.0
+
+    def mesh_size(self) -> MeshSize:
+        """Six faces of their own four corners each, two triangles a face."""
+        return MeshSize(24, 12)
 
 
 class _Axial(StrictModel):
@@ -42,10 +58,20 @@ class Cylinder(_Axial):
     primitive: Literal["cylinder"]
     resolution: Resolution = 100
 
+    def mesh_size(self) -> MeshSize:
+        """``r`` quads of side; each cap an ``r``-gon of its own rim points."""
+        r = self.resolution
+        return MeshSize(4 * r, 4 * r - 4) if self.capping else MeshSize(2 * r, 2 * r)
+
 
 class Cone(_Axial):
     primitive: Literal["cone"]
     resolution: Resolution = 6
+
+    def mesh_size(self) -> MeshSize:
+        """``r`` side triangles to the apex, and the base ``r``-gon."""
+        r = self.resolution
+        return MeshSize(r + 1, 2 * r - 2) if self.capping else MeshSize(r + 2, r)
 
 
 class Torus(StrictModel):
@@ -54,11 +80,21 @@ class Torus(StrictModel):
     cross_section_radius: Positive = 0.2
     resolution: Annotated[int, Field(ge=3, le=MAX_TORUS_RESOLUTION)] = 50
 
+    def mesh_size(self) -> MeshSize:
+        """A periodic ``(r - 1)²`` grid, two triangles a cell."""
+        r = self.resolution - 1
+        return MeshSize(r * r, 2 * r * r)
+
 
 class Plane(StrictModel):
     primitive: Literal["plane"]
     size: Positive = 1.0
     resolution: Annotated[int, Field(ge=1, le=MAX_SURFACE_RESOLUTION)] = 10
+
+    def mesh_size(self) -> MeshSize:
+        """An ``r × r`` grid of cells, two triangles a cell."""
+        r = self.resolution
+        return MeshSize((r + 1) ** 2, 2 * r * r)
 
 
 class MeshFile(StrictModel):
@@ -68,6 +104,10 @@ class MeshFile(StrictModel):
     package: str | None = Field(
         None, description="read `file` from inside this installed Python package (e.g. pyvista)"
     )
+
+    def mesh_size(self) -> MeshSize:
+        """Unknown until the file is read (the scene counts it then): none."""
+        return MeshSize(0, 0)
 
 
 #: Tags of the ``source`` union: the primitives' names and ``file``.

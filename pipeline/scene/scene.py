@@ -33,6 +33,7 @@ from pipeline.scene.mesh import (
     shading_mesh,
 )
 from pipeline.scene.sources import SourceError, load_source
+from pipeline.scene.work import read_mesh_files
 from pipeline.scene.transforms import is_identity, object_matrix
 from pipeline.shaders.binding import ShaderBinding, compile_errors_raised
 from pipeline.shaders.compose import compose
@@ -224,42 +225,45 @@ def load(spec: str | Path | dict | LoadedConfig) -> Scene:
     """Load a pipeline file (path), mapping or validated config into a :class:`Scene`; raise :class:`PipelineError`."""
     loaded = spec if isinstance(spec, LoadedConfig) else load_config(spec)
     cfg = loaded.config
-    problems = []
+    files, refused = read_mesh_files(loaded)  # before any filter runs: their sizes join the scene's work
+    problems = list(refused)
     objects = []
     for i, obj_cfg in enumerate(cfg.objects):
+        if i in files and files[i] is None:
+            continue
         inputs = declared_inputs(obj_cfg.material)
         try:
-            mesh, scalar_range = build_mesh(obj_cfg, loaded.base_dir, inputs)
+            mesh, scalar_range = build_mesh(obj_cfg, loaded.base_dir, inputs, files.get(i))
         except SourceError as exc:
-            problems.append(loaded.problem(("objects", i, "source"), str(exc)))
+            problems.append((i, loaded.problem(("objects", i, "source"), str(exc))))
             continue
         except TransformError as exc:
-            problems.append(loaded.problem(("objects", i, "transform"), str(exc)))
+            problems.append((i, loaded.problem(("objects", i, "transform"), str(exc))))
             continue
         except FilterError as exc:
-            problems.append(loaded.problem(("objects", i, "filters", exc.index, exc.name), str(exc)))
+            problems.append((i, loaded.problem(("objects", i, "filters", exc.index, exc.name), str(exc))))
             continue
         except MaterialInputError as exc:
-            problems.append(loaded.problem(("objects", i, "material", exc.field), str(exc)))
+            problems.append((i, loaded.problem(("objects", i, "material", exc.field), str(exc))))
             continue
         except MemoryError:  # NumPy's arrays of a mesh too big for this machine (or its address-space cap)
-            problems.append(loaded.problem(("objects", i), "ran out of memory preparing this object's mesh "
-                                           "(its source, filters and interpolation); use a coarser mesh or resolution"))
+            problems.append((i, loaded.problem(("objects", i), "ran out of memory preparing this object's mesh "
+                                                "(its source, filters and interpolation); use a coarser mesh or resolution")))
             continue
         try:
             inputs.check(get_model(obj_cfg.material.model), obj_cfg.material, obj_cfg.interpolation, cfg.render.color_space)
         except SurfaceInputError as exc:
-            problems.append(loaded.problem(("objects", i, "material", exc.field), str(exc)))
+            problems.append((i, loaded.problem(("objects", i, "material", exc.field), str(exc))))
             continue
         linked = object_lights(cfg, obj_cfg)
         if get_model(obj_cfg.material.model).lights == "key" and not linked:
             where = ("objects", i, "lights") if obj_cfg.lights is not None else ("objects", i, "material", "model")
             message = f"{obj_cfg.material.model} shades from a key light (the first linked light), and no light reaches this object"
-            problems.append(loaded.problem(where, message))
+            problems.append((i, loaded.problem(where, message)))
             continue
         objects.append(SceneObject(i, obj_cfg, mesh, linked, object_matrix(obj_cfg.transform), scalar_range, inputs))
     if problems:
-        raise PipelineError(problems)
+        raise PipelineError([p for _, p in sorted(problems, key=lambda ip: ip[0])])  # in object order
     return Scene(loaded, objects)
 
 
@@ -281,12 +285,14 @@ def linked_lights(lights: list[Light], names: list[str] | None) -> list[Light]:
     return [by_name[name] for name in names]
 
 
-def build_mesh(obj: ObjectConfig, base_dir: Path, inputs: SurfaceInputs) -> tuple[pv.PolyData, tuple[float, float] | None]:
-    """The object's source loaded and made the mesh its shader and its surface stage ``inputs``
-    read, in world space (:func:`~pipeline.scene.mesh.shading_mesh`); with the colormap's scalar
-    range, if any."""
+def build_mesh(obj: ObjectConfig, base_dir: Path, inputs: SurfaceInputs,
+               data: pv.DataSet | None = None) -> tuple[pv.PolyData, tuple[float, float] | None]:
+    """The object's source (``data``, else loaded) made the mesh its shader and its surface stage
+    ``inputs`` read, in world space (:func:`~pipeline.scene.mesh.shading_mesh`); with the
+    colormap's scalar range, if any."""
     matrix = None if is_identity(obj.transform) else object_matrix(obj.transform)
-    return shading_mesh(load_source(obj.source, base_dir), obj.filters, obj.material, obj.interpolation, matrix, inputs)
+    data = load_source(obj.source, base_dir) if data is None else data
+    return shading_mesh(data, obj.filters, obj.material, obj.interpolation, matrix, inputs)
 
 
 def map_colors(mapper: vtkPolyDataMapper, cmap: ColorMap, mesh: pv.PolyData, scalar_range, interpolate_before_map: bool) -> None:
