@@ -8,12 +8,14 @@ as ``clean`` merges them). pymeshlab's ``meshing_decimation_quadric_edge_collaps
 boundaries itself (``preserveboundary``) and refuses collapses that flip a face
 (``preservenormal``); a crease needs no option of its own, since the quadric of a vertex on it
 holds the planes of both sides, so a collapse moves along the crease, not across it (Garland &
-Heckbert 1997). Where creases end or three or more meet (a cube's corners), faces
-with such a corner are left out of the selection it collapses (``selected``), so corners keep
-their exact place. Point arrays come to the new vertices
+Heckbert 1997). Faces with a corner on a crease are left out of the selection it collapses
+first (``selected``), so creases keep their exact vertices where the target allows; when that
+stops short of the target, the collapse goes on over the whole mesh. Point arrays come to the new vertices
 from the nearest old vertex, cell arrays to the new faces from the old face with the nearest
-centroid; normals are dropped (a moved vertex's old normal streaks the shading), so a later
-``normals`` step or the scene computes them with the object's crease angle.
+centroid. Normals are dropped when the weld merged points (as ``clean`` drops them: a merged
+rim point would keep a cap's or the side's normal, and the cylinder streaks black and white), so
+a later ``normals`` step or the scene computes them with the object's crease angle; a mesh
+that was already welded keeps its own (a scan's measured normals), from the nearest old vertex.
 """
 from __future__ import annotations
 
@@ -66,10 +68,11 @@ def crease_edges(points: np.ndarray, faces: np.ndarray, crease_angle: float) -> 
     return edges[:-1][single][sharp]
 
 
-def crease_corners(points: np.ndarray, faces: np.ndarray, crease_angle: float) -> np.ndarray:
-    """``(n,) bool``: vertices where a crease (:func:`crease_edges`) ends or three or more meet."""
-    count = np.bincount(crease_edges(points, faces, crease_angle).ravel(), minlength=len(points))
-    return (count > 0) & (count != 2)
+def crease_vertices(points: np.ndarray, faces: np.ndarray, crease_angle: float) -> np.ndarray:
+    """``(n,) bool``: vertices on a crease (:func:`crease_edges`)."""
+    out = np.zeros(len(points), dtype=bool)
+    out[crease_edges(points, faces, crease_angle).ravel()] = True
+    return out
 
 
 def decimate(mesh: pv.PolyData, faces: int, crease_angle: float = 30.0) -> pv.PolyData:
@@ -77,14 +80,14 @@ def decimate(mesh: pv.PolyData, faces: int, crease_angle: float = 30.0) -> pv.Po
     is returned as a triangulated copy.
 
     faces : target face count, at least 4
-    crease_angle : degrees; edges sharper than this are creases (180: none), whose corners stay
+    crease_angle : degrees; edges sharper than this are creases (180: none), whose faces are
+        collapsed last
 
-    Point arrays follow each new point's nearest old one; normals are dropped.
+    Point arrays follow each new point's nearest old one; normals only when nothing was welded.
 
     Raises ``ValueError`` when the work is more than :data:`MAX_SECONDS` by
-    :func:`decimate_seconds` (checked first), and when the faces it must keep (touching
-    crease corners) or the result are more than :data:`SLACK` times ``faces``: the message says how
-    many faces it can reach.
+    :func:`decimate_seconds` (checked first), and when the result has more than :data:`SLACK`
+    times ``faces``: the message says how many faces it reached.
     """
     import pymeshlab  # its import costs ~0.3 s, and a plain render needs neither
     from scipy.spatial import cKDTree
@@ -98,26 +101,25 @@ def decimate(mesh: pv.PolyData, faces: int, crease_angle: float = 30.0) -> pv.Po
     welded = clean(tri, WELD * _diagonal(tri))
     points = np.asarray(welded.points, dtype=np.float64)
     triangles = np.asarray(welded.regular_faces, dtype=np.int32)
-    keep = crease_corners(points, triangles, crease_angle)[triangles].any(axis=1)
-    if (kept := int(keep.sum())) > SLACK * faces:
-        raise ValueError(f"{kept} faces touch corners of creases sharper than crease_angle {crease_angle:g}° and are "
-                         f"kept, more than the target {faces}: ask for at least {kept} faces, or a larger crease_angle")
+    keep = crease_vertices(points, triangles, crease_angle)[triangles].any(axis=1)
     ms = pymeshlab.MeshSet()
     ms.add_mesh(pymeshlab.Mesh(vertex_matrix=points, face_matrix=triangles, f_scalar_array=np.where(keep, 0.0, 1.0)))
     ms.compute_selection_by_condition_per_face(condselect="fq > 0.5")
-    ms.meshing_decimation_quadric_edge_collapse(targetfacenum=int(faces), preserveboundary=True, preservenormal=True,
-                                                 selected=True, autoclean=True)
+    for selected in (True, False):  # creases kept where the target allows, else the quadrics alone keep them
+        ms.meshing_decimation_quadric_edge_collapse(targetfacenum=int(faces), preserveboundary=True, preservenormal=True,
+                                                     selected=selected, autoclean=True)
+        if ms.current_mesh().face_number() <= faces:
+            break
     out_mesh = ms.current_mesh()
     new_points, new_faces = out_mesh.vertex_matrix(), out_mesh.face_matrix()
     if len(new_faces) > SLACK * faces:
-        raise ValueError(f"decimate reached {len(new_faces)} faces, not about {faces}: boundaries and faces at corners of "
-                         f"creases sharper than crease_angle {crease_angle:g}° are kept; ask for at least {len(new_faces)} faces")
+        raise ValueError(f"decimate reached {len(new_faces)} faces, not about {faces}: it keeps boundaries and never "
+                         f"flips a face; ask for at least {len(new_faces)} faces")
     out = pv.PolyData.from_regular_faces(new_points.astype(tri.points.dtype), new_faces)
     if welded.point_data:
         _, nearest = cKDTree(points).query(new_points)
         for name in welded.point_data.keys():
-            if name != "Normals":
-                out.point_data[name] = np.asarray(welded.point_data[name])[nearest]
+            out.point_data[name] = np.asarray(welded.point_data[name])[nearest]
     if welded.cell_data:
         _, nearest = cKDTree(points[triangles].mean(axis=1)).query(new_points[new_faces].mean(axis=1))
         for name in welded.cell_data.keys():

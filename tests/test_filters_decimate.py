@@ -43,7 +43,6 @@ def test_decimate_keeps_creases_and_carries_point_arrays():
     assert corners <= {tuple(p) for p in np.round(points, 9)}
     assert np.abs(points).max(axis=1) == pytest.approx(0.5, abs=1e-6)  # every point still on a face: no edge cut
     assert np.allclose(out.point_data["height"], out.points[:, 2], atol=0.2)  # nearest old vertex's value
-    assert "Normals" not in out.point_data  # the scene recomputes them at the object's crease angle
 
 
 def seamed_sphere(n: int = 64, m: int = 32) -> pv.PolyData:
@@ -88,6 +87,7 @@ def test_a_decimated_cylinder_is_shaded_like_the_cylinder():
                 "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
                 "objects": [{"source": {"primitive": "cylinder"}, "filters": steps,
                              "material": {"model": "blinn_phong", "color": "tan"}}]}
+    assert "Normals" not in filters.decimate(pv.Cylinder().triangulate(), 200).point_data  # merged: stale
     plain = pipeline.load(scene([])).render()
     decimated = pipeline.load(scene([{"decimate": {"faces": 200}}])).render()
     inside = interior(plain.max(axis=2) > 0, 3) & interior(decimated.max(axis=2) > 0, 3)

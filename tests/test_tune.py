@@ -227,9 +227,9 @@ def test_halvings_end_at_the_file_value():
 
 
 def test_the_written_mesh_has_the_faces_the_table_reports_on_pymeshlabs_cow(tmp_path):
-    """pymeshlab's cow (5,804 faces, many creases): decimating towards 4,096 or 2,048 faces keeps
-    every face, so no rung claims those counts; the chosen rung's file has the faces the table and
-    the tuned file's comment report."""
+    """pymeshlab's cow (5,804 faces, many creases): its crease faces collapse last, not never, so
+    every rung is reached and none keeps every face; the chosen rung's file has the faces the table
+    and the tuned file's comment report."""
     import pymeshlab
 
     cow = Path(pymeshlab.__file__).parent / "tests" / "sample_meshes" / "cow.obj"
@@ -240,7 +240,7 @@ def test_the_written_mesh_has_the_faces_the_table_reports_on_pymeshlabs_cow(tmp_
     source = yaml.safe_load((tmp_path / "tuned.yaml").read_text())["objects"][0]["source"]
     faces = int(source["file"].removeprefix("tuned-cow-").removesuffix(".vtp"))
     assert faces < 5804 and pv.read(tmp_path / source["file"]).n_cells == faces
-    assert f" {faces} faces" in result.stdout and not re.search(r" (4096|2048|5804) faces", result.stdout)  # no rung kept every face
+    assert f" {faces} faces" in result.stdout and not re.search(r" 5804 faces", result.stdout)  # no rung kept every face
     assert f"decimated to {faces} faces" in (tmp_path / "tuned.yaml").read_text()
 
 

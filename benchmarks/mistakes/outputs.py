@@ -120,8 +120,7 @@ MUTATIONS = [
     Mutation("init: NaN and inf kept in an array's range",
              "pipeline/verbs/init.py", "s = s[np.isfinite(s)]", "s = s[~np.isnan(s)]"),
     Mutation("planned outputs: replaces_own not handed to the policy (init refuses an existing file only when it is not like tune's)",
-             "pipeline/verbs/planned.py", "self.folder_made,\n                              self.replaces_own)",
-             "self.folder_made)"),
+             "pipeline/verbs/planned.py", "self.folder_made, self.replaces_own)", "self.folder_made)"),
     # --- pipeline/files/outputs.py ---------------------------------------------------------
     Mutation("tune: labels that clean alike share one stem (one object's mesh and plot over the other's)",
              "pipeline/analysis/file_names.py", "name = stem if shared[stem.casefold()] == 1 else f\"{stem}-{i}\"",

@@ -70,7 +70,7 @@ class DecimateParams(StrictModel):
     faces: int = Field(ge=4, le=100_000_000, description="target triangle count (welded, then quadric edge collapse; "
                                                          "boundaries kept; at most 1.5 times it, else an error)")
     crease_angle: float = Field(30.0, ge=0, le=180, allow_inf_nan=False,
-                                description="degrees; sharper edges are creases, whose corners stay (180: none)")
+                                description="degrees; faces at sharper edges are collapsed last (180: none)")
 
 
 class ElevationParams(StrictModel):
