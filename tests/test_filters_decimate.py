@@ -113,6 +113,8 @@ def test_a_decimate_past_its_cost_bound_is_refused_before_the_work(tmp_path):
     assert decimate_seconds(200_000, 1000) <= MAX_SECONDS
     with pytest.raises(ValueError, match="takes about"):
         decimate_seconds(2 * 1024 * 1022, 1000)
+    with pytest.raises(ValueError, match="takes about"):  # few collapses, but 2M faces to weld, crease and copy
+        decimate_seconds(2 * 1024 * 1022, 2 * 1024 * 1022 - 10_000)
     text = "render: {size: [40, 30]}\nobjects:\n  - source: {primitive: sphere, resolution: 1024}\n" \
            "    filters: [{decimate: {faces: 1000}}]\n"
     (tmp_path / "s.yaml").write_text(text)
