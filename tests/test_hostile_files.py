@@ -187,3 +187,30 @@ def test_a_legacy_ascii_header_promising_values_its_bytes_cannot_hold_is_refused
     assert done.returncode == 2
     assert done.stderr == (f"{scene}:2 objects[0].source: cannot read mesh file {path}: the header promises 120 values in its POINTS section, "
                            "more than the file's 200 bytes can hold (truncated or corrupt)\n"), done.stderr
+
+
+def nested_multiblock(folder, levels: int):
+    """``v0.vtm`` naming ``v1.vtm`` ... naming ``v{levels-1}.vtm``, which names a sphere."""
+    pv.Sphere(theta_resolution=8, phi_resolution=8).save(folder / "leaf.vtp")
+    for k in reversed(range(levels)):
+        child = "leaf.vtp" if k == levels - 1 else f"v{k + 1}.vtm"
+        (folder / f"v{k}.vtm").write_text(
+            '<?xml version="1.0"?>\n<VTKFile type="vtkMultiBlockDataSet" version="1.0">\n  <vtkMultiBlockDataSet>\n'
+            f'    <DataSet index="0" file="{child}"/>\n  </vtkMultiBlockDataSet>\n</VTKFile>\n')
+    return folder / "v0.vtm"
+
+
+def test_multiblocks_nest_as_deep_as_the_limit_and_no_deeper(tmp_path):
+    """The nesting check stops at exactly MAX_BLOCK_DEPTH levels, before any reader runs (at the
+    limit it passes and VTK's reader has its say: it reads no .vtm named as a block file)."""
+    from pipeline.files.mesh_checks import MAX_BLOCK_DEPTH
+
+    for levels in (MAX_BLOCK_DEPTH, MAX_BLOCK_DEPTH + 1):
+        folder = tmp_path / str(levels)
+        folder.mkdir()
+        nested_multiblock(folder, levels)
+        (folder / "s.yaml").write_text("render: {size: [40, 30]}\nobjects:\n  - source: {file: v0.vtm}\n")
+        done = run_cli("validate", folder / "s.yaml")
+        assert done.returncode == 2 and len(done.stderr.splitlines()) == 1, done.stderr
+        deep = f"multiblock files nest deeper than {MAX_BLOCK_DEPTH} levels (or name themselves)" in done.stderr
+        assert deep == (levels > MAX_BLOCK_DEPTH), done.stderr

@@ -32,7 +32,6 @@ KNOWN_SURVIVORS: frozenset[str] = frozenset({
     "XML check: an uncompressed file's sizes allowed the compression ratio",
     "XML check: a cell array's tuples not counted (one tuple assumed)",
     'XML check: a compression header may claim one block more than the bytes describe',
-    'multiblock check: one level deeper than MAX_BLOCK_DEPTH passes',
 })
 
 
