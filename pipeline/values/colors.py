@@ -143,7 +143,7 @@ def parse_color(value) -> Color:
         if len(value) != 3 or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value):
             raise ValueError(f"an RGB colour is a list of three numbers in 0..1, got {short(value)}")
         if any(not (0.0 <= c <= 1.0) for c in value):
-            raise ValueError(f"RGB components must be in 0..1 (sRGB-encoded), got {list(value)}")
+            raise ValueError(f"RGB components must be in 0..1 (sRGB-encoded), got {short(list(value))}")
         return replace(Color.from_encoded(value), spec=list(value))
     raise ValueError(
         "expected a colour (name, hex, [r, g, b], {temperature: K}, {illuminant: NAME}, {colorchecker: NAME}, "
@@ -195,7 +195,9 @@ def _numbers(value, what: str) -> np.ndarray:
 
 def sampled_spectrum(arg, what: str, overlap: tuple[float, float], top: float | None) -> tuple[np.ndarray, np.ndarray]:
     """``{wavelengths: [nm...], values: [...]}`` checked: paired, strictly increasing, overlapping
-    ``overlap`` nm, values in 0..``top`` (no upper bound for ``None``); ``what`` names it in errors."""
+    ``overlap`` nm, values in 0..``top``; ``what`` names it in errors. Without ``top`` (an emission,
+    whose scale is normalised away: a lamp to Y = 1, a fluorescent emission to Σ ê = 1) the values
+    come back divided by their largest, so that no sum of values near 1e308 overflows."""
     if not isinstance(arg, dict) or set(arg) != {"wavelengths", "values"}:
         bound = f"0..{top:g}" if top is not None else ">= 0"
         raise ValueError(f"{what} takes {{wavelengths: [nm, ...], values: [{bound}, ...]}}, got {short(arg)}")
@@ -209,6 +211,8 @@ def sampled_spectrum(arg, what: str, overlap: tuple[float, float], top: float | 
         raise ValueError(f"{what} wavelengths must overlap {lo:g}–{hi:g} nm, got {wavelengths[0]:g}–{wavelengths[-1]:g}")
     if np.any(values < 0) or (top is not None and np.any(values > top)):
         raise ValueError(f"{what} values must be in 0..{top:g}" if top is not None else f"{what} values must be >= 0")
+    if top is None and values.max() > 0:
+        values = values / values.max()
     return wavelengths, values
 
 
