@@ -14,7 +14,8 @@ EXIT_OK, EXIT_INTERNAL, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 MAX_QUOTED = 80
 
 class _Repr(reprlib.Repr):
-    """reprlib with NumPy values written as the Python values they hold (``1.0``, not ``np.float64(1.0)``)."""
+    """reprlib with NumPy values written as the Python values they hold (``1.0``, not ``np.float64(1.0)``),
+    and huge integers by their size."""
 
     def repr1(self, x, level):
         if isinstance(x, np.generic):
@@ -22,6 +23,12 @@ class _Repr(reprlib.Repr):
         elif isinstance(x, np.ndarray):
             x = x.tolist() if x.size <= 64 else x
         return super().repr1(x, level)
+
+    def repr_int(self, x, level):
+        """An integer of more digits than Python writes (4300) as its size: repr() would raise."""
+        if x.bit_length() > 4 * MAX_QUOTED:  # more than about 96 digits: cut anyway
+            return f"{'a negative' if x < 0 else 'an'} integer of about {int(x.bit_length() * 0.30103) + 1} digits"
+        return super().repr_int(x, level)
 
 
 _repr = _Repr()
@@ -35,7 +42,11 @@ def short(value: object) -> str:
     Built by :mod:`reprlib`, so a huge or deeply shared value (a YAML alias bomb) is never
     expanded to be cut.
     """
-    text = _repr.repr(value)
+    return cut(_repr.repr(value))
+
+
+def cut(text: str) -> str:
+    """``text`` cut to :data:`MAX_QUOTED` characters (its end made ``...``) when longer."""
     return text if len(text) <= MAX_QUOTED else text[: MAX_QUOTED - 3] + "..."
 
 

@@ -18,9 +18,9 @@ from typing import Any
 
 import yaml
 
-from pipeline.config.lines import load_yaml_with_lines
+from pipeline.config.lines import RefusedYAML, load_yaml_with_lines
 from pipeline.config.load import format_path, load_config, load_data
-from pipeline.errors import PipelineError
+from pipeline.errors import PipelineError, cut
 
 FieldPath = tuple[str | int, ...]
 #: Most variants one sweep renders. Each is a deep copy of the file's data and a cell of the
@@ -66,13 +66,15 @@ class Variant:
 
 def parse_setting(text: str) -> Setting:
     """``PATH=V1,V2,...`` → :class:`Setting`; raise :class:`SweepError`."""
-    path_text, sep, values_text = text.partition("=")
+    text, (path_text, sep, values_text) = cut(text), text.partition("=")  # messages quote the option cut short
     if not sep or not path_text.strip():
         raise SweepError(f"--set {text}: expected PATH=V1,V2,..., e.g. objects[0].material.shininess=8,32,128")
     path = parse_path(path_text.strip(), text)
     try:
         values, _ = load_yaml_with_lines(f"[{values_text}]")
     except yaml.YAMLError as exc:
+        if isinstance(exc, RefusedYAML) and exc.path:  # one of the values, e.g. a number too large
+            raise SweepError(f"--set {text}: value {exc.path[0] + 1}: {exc.problem}") from None
         raise SweepError(f"--set {text}: the values are not a YAML list: {getattr(exc, 'problem', None) or exc}") from None
     if not values:
         raise SweepError(f"--set {text}: no values given")

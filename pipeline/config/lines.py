@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import re
+import sys
 from typing import Any
 
 import yaml
@@ -20,12 +21,26 @@ MAX_EXPANDED_VALUES = 100_000
 
 
 class RefusedYAML(yaml.MarkedYAMLError):
-    """Valid YAML that a pipeline file must not be (too deep, an alias bomb, a non-string key)."""
+    """Valid YAML that a pipeline file must not be (too deep, an alias bomb, a non-string key, a
+    number too large); ``path`` is the field it is at, where it is one value."""
+
+    path: Path_ = ()
+
+
+class _TooLarge(RefusedYAML):
+    """An integer no float holds, at ``node``."""
+
+    def __init__(self, node: yaml.Node):
+        digits = sum(c.isdigit() for c in node.value)
+        super().__init__(None, None, f"a number too large: {short(node.value)} ({digits} digits; a number is at most "
+                         f"{sys.float_info.max:.3g})", node.start_mark)
+        self.node = node
 
 
 class _UniqueKeyLoader(yaml.SafeLoader):
     """SafeLoader that rejects a key given twice in one mapping (YAML allows the last to win),
-    keys that are not strings, nesting deeper than :data:`MAX_DEPTH`; merge keys (``<<``) work."""
+    keys that are not strings, nesting deeper than :data:`MAX_DEPTH`, integers too large for a
+    float; merge keys (``<<``) work."""
 
     def __init__(self, stream):
         super().__init__(stream)
@@ -63,6 +78,19 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep=deep)
 
 
+    def construct_yaml_int(self, node):
+        """An integer, refused when no float holds it (every number of a pipeline file is used as
+        one): Python would refuse to read one of more than 4300 digits with a traceback."""
+        try:
+            value = super().construct_yaml_int(node)
+            float(value)
+        except (ValueError, OverflowError):
+            raise _TooLarge(node) from None
+        return value
+
+
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _UniqueKeyLoader.construct_yaml_int)
+
 # YAML 1.1 (PyYAML) reads 1e-3 and 5E2 as strings; YAML 1.2 and JSON read them as numbers.
 _UniqueKeyLoader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
@@ -85,12 +113,17 @@ def load_yaml_with_lines(text: str) -> tuple[Any, dict[Path_, int]]:
         node = loader.get_single_node()
         if node is not None:
             _check_expansion(node)
-        data = loader.construct_document(node) if node is not None else None
+        lines: dict[Path_, int] = {}
+        paths: dict[int, Path_] = {}
+        if node is not None:
+            _walk(node, (), lines, paths)
+        try:
+            data = loader.construct_document(node) if node is not None else None
+        except _TooLarge as exc:
+            exc.path = paths.get(id(exc.node), ())
+            raise
     finally:
         loader.dispose()
-    lines: dict[Path_, int] = {}
-    if node is not None:
-        _walk(node, (), lines)
     return data, lines
 
 
@@ -113,20 +146,20 @@ def _check_expansion(root: yaml.Node) -> None:
         raise RefusedYAML(None, None, f"its aliases expand to more than {MAX_EXPANDED_VALUES} values", root.start_mark)
 
 
-def _walk(node: yaml.Node, path: Path_, lines: dict[Path_, int], seen: set[int] | None = None) -> None:
-    seen = set() if seen is None else seen
-    if id(node) in seen:  # an alias: its lines were recorded where it was defined
+def _walk(node: yaml.Node, path: Path_, lines: dict[Path_, int], paths: dict[int, Path_]) -> None:
+    """Record the line of every field path in ``lines``, and the path of every node (by id) in ``paths``."""
+    if id(node) in paths:  # an alias: its lines were recorded where it was defined
         return
-    seen.add(id(node))
+    paths[id(node)] = path
     lines.setdefault(path, node.start_mark.line + 1)
     if isinstance(node, yaml.MappingNode):
         for key_node, value_node in node.value:
             child = path + (key_node.value,)
             lines[child] = key_node.start_mark.line + 1
-            _walk(value_node, child, lines, seen)
+            _walk(value_node, child, lines, paths)
     elif isinstance(node, yaml.SequenceNode):
         for i, item in enumerate(node.value):
-            _walk(item, path + (i,), lines, seen)
+            _walk(item, path + (i,), lines, paths)
 
 
 def line_of(lines: dict[Path_, int], path: Path_) -> int | None:

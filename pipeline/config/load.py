@@ -66,7 +66,7 @@ def load_config(spec: str | os.PathLike | dict) -> LoadedConfig:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark else None
         what = exc.problem if isinstance(exc, RefusedYAML) else f"not valid {kind}: {_yaml_reason(exc)}"
-        raise PipelineError([Problem(source, "", what, line)]) from None
+        raise PipelineError([Problem(source, format_path(getattr(exc, "path", ())), what, line)]) from None
     except yaml.reader.ReaderError as exc:  # a character YAML does not allow, e.g. a control character
         line = text.count("\n", 0, exc.position) + 1
         code = exc.character if isinstance(exc.character, int) else ord(exc.character)
