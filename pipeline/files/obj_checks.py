@@ -8,9 +8,12 @@ import re
 
 import numpy as np
 
+from pipeline.errors import cut
 from pipeline.files.checks import FileCheckError
 
 _KINDS = ((b"v", "vertex", "vertices"), (b"vt", "texture coordinate", "texture coordinates"), (b"vn", "normal", "normals"))
+#: Most digits of an index read as a number (int64 holds 18 of any value); longer ones name no vertex.
+_MAX_DIGITS = 18
 #: A corner ``v``, ``v/vt``, ``v//vn`` or ``v/vt/vn``.
 _CORNER = re.compile(rb"(-?\d+)(?:/(-?\d*))?(?:/(-?\d*))?")
 
@@ -27,8 +30,10 @@ def check_obj(data: bytes) -> None:
         given = column[column != b""]
         if not given.size:
             continue
-        indices = given.astype(np.int64)
-        bad = (indices == 0) | (indices > count) | (indices < -count)
+        huge = np.char.str_len(np.char.lstrip(given, b"-")) > _MAX_DIGITS  # past int64: exists nowhere
+        indices = np.where(huge, b"0", given).astype(np.int64)
+        bad = huge | (indices == 0) | (indices > count) | (indices < -count)
         if bad.any():
+            first = cut(given[bad][0].decode())
             raise FileCheckError(f"{int(bad.sum())} face corner(s) name a {what} that does not exist, the first "
-                                 f"{int(indices[bad][0])} (the file has {count} {plural}: indices 1..{count})")
+                                 f"{first} (the file has {count} {plural}: indices 1..{count})")
