@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import pyvista as pv
+from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkMultiBlockDataSet
 from vtkmodules.vtkRenderingCore import VTK_PBR, vtkActor, vtkRenderer
 
 from pipeline.config.material import parse_settings
@@ -177,15 +178,16 @@ def add_mesh(
     check_interpolation(interpolation, "add_mesh")
     given = {"material": material, "filters": filters or [], "color_space": color_space} | _given(edges=edges)
     settings = parse_settings("add_mesh", given)
+    mesh = dataset(mesh)
     try:
-        surface, _ = shading_mesh(pv.wrap(mesh), settings.filters, settings.material, interpolation)
+        surface, _ = shading_mesh(mesh, settings.filters, settings.material, interpolation)
     except FilterError as exc:
         raise argument_error(f"filters[{exc.index}].{exc.name}", str(exc), "add_mesh") from None
     except SourceError as exc:
         raise argument_error("mesh", str(exc), "add_mesh") from None
     except MaterialInputError as exc:
         raise argument_error(f"material.{exc.field}", str(exc), "add_mesh") from None
-    if pv.wrap(mesh).active_scalars_name is None:  # arrays the filters added are not colours to map
+    if mesh.active_scalars_name is None:  # arrays the filters added are not colours to map
         surface.point_data.active_scalars_name = None
         surface.cell_data.active_scalars_name = None
     lit = get_model(settings.material.model).lights != "none"
@@ -203,6 +205,18 @@ def add_mesh(
         raise
     add_edge_lines(applied_to(actor), settings, surface, plotter.renderer)  # from the filtered mesh, at its crease angle
     return actor
+
+
+def dataset(mesh) -> pv.DataSet:
+    """:func:`add_mesh`'s ``mesh`` as a PyVista dataset, a ``MultiBlock``'s blocks combined (as a
+    pipeline file's ``.vtm``); anything else is a :class:`~pipeline.errors.PipelineError` naming ``mesh``."""
+    if isinstance(mesh, vtkMultiBlockDataSet):
+        mesh = pv.wrap(mesh).combine(merge_points=False)
+    if not isinstance(mesh, vtkDataSet):
+        what = "None" if mesh is None else f"a {type(mesh).__name__}"
+        raise argument_error("mesh", f"expected a PyVista or VTK dataset (pyvista.PolyData, a grid, a MultiBlock), got {what}",
+                             "add_mesh")
+    return pv.wrap(mesh)
 
 
 def _given(**arguments) -> dict:
