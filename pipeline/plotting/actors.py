@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import warnings
 
+import pyvista as pv
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkRenderingOpenGL2 import vtkShadowMapPass
@@ -23,6 +24,8 @@ from vtkmodules.vtkRenderingCore import (
 )
 
 from pipeline.errors import PipelineError, Problem
+from pipeline.scene.sources import SourceError, check_points
+from pipeline.shaders.binding import actor_label
 
 
 def has_scalars(mapper) -> bool:
@@ -94,6 +97,11 @@ def check_draws_surfaces(actor: vtkActor) -> None:
             raise PipelineError([Problem("apply_material", "actor", message)])
     elif data is not None and data.GetNumberOfCells() and data.GetMaxSpatialDimension() < 2:
         raise PipelineError([Problem("apply_material", "actor", "shades faces only; this actor's dataset has only lines or points")])
+    if data is not None and data.GetNumberOfPoints():
+        try:  # refused as a pipeline file's mesh is: VTK would draw a blank picture
+            check_points(pv.wrap(data), "e.g. mesh.scale(...)")
+        except SourceError as exc:
+            raise PipelineError([Problem("apply_material", "actor", str(exc))]) from None
 
 
 def draws_shadows(renderer: vtkRenderer) -> bool:
@@ -113,9 +121,8 @@ def draws_shadows(renderer: vtkRenderer) -> bool:
 
 def warn_shadows(actor: vtkActor, model: str) -> None:
     """Shadows are beyond local illumination: say that this actor is shaded without them."""
-    name = getattr(actor, "name", None) or type(actor).__name__
     warnings.warn(f"apply_material: the renderer draws shadows (enable_shadows), and {model} is local illumination: "
-                  f"actor {name!r} is shaded as if nothing came between it and its lights", RuntimeWarning, stacklevel=2)
+                  f"actor {actor_label(actor)} is shaded as if nothing came between it and its lights", RuntimeWarning, stacklevel=2)
 
 
 def ensure_normals_passed(renderer: vtkRenderer) -> list[vtkLight]:

@@ -203,23 +203,31 @@ def check_mesh(mesh: pv.PolyData) -> None:
         if ids.size and (ids.min() < 0 or ids.max() >= mesh.n_points):
             bad = int(np.count_nonzero((ids < 0) | (ids >= mesh.n_points)))
             raise SourceError(f"{bad} {kind} corner(s) refer to points that do not exist (the mesh has {mesh.n_points} points)")
+    check_points(mesh)
+
+
+#: How a pipeline file scales a mesh up.
+SCALE_HINT = "e.g. transform: {scale: ...}"
+
+
+def check_points(mesh: pv.DataSet, scale_hint: str = SCALE_HINT) -> None:
+    """Refuse non-finite coordinates, then what :func:`check_coordinates` refuses."""
     bad = int(np.count_nonzero(~np.isfinite(np.asarray(mesh.points)).all(axis=1)))
     if bad:
         raise SourceError(f"the mesh has {bad} point(s) with non-finite coordinates")
-    check_coordinates(mesh)
+    check_coordinates(mesh, scale_hint)
 
 
-def check_coordinates(mesh: pv.PolyData) -> None:
+def check_coordinates(mesh: pv.DataSet, scale_hint: str = SCALE_HINT) -> None:
     """Refuse points beyond ±MAX_COORDINATE and meshes smaller than MIN_EXTENT: float32 shading
-    of them overflows or collapses (to an empty frame)."""
+    of them overflows or collapses (to an empty frame). ``scale_hint`` says how to scale one up."""
     points = np.asarray(mesh.points, dtype=np.float64)
     largest = float(np.abs(points).max(initial=0.0))
     if not largest <= MAX_COORDINATE:
         raise SourceError(f"the mesh reaches coordinate {largest:.3g}; coordinates must be within ±{MAX_COORDINATE:g}")
     extent = float((points.max(axis=0) - points.min(axis=0)).max()) if len(points) else 0.0
     if extent < MIN_EXTENT:
-        raise SourceError(f"the mesh is {extent:.3g} across; at least {MIN_EXTENT:g} is drawn (scale it up, "
-                          "e.g. transform: {scale: ...})")
+        raise SourceError(f"the mesh is {extent:.3g} across; at least {MIN_EXTENT:g} is drawn (scale it up, {scale_hint})")
 
 
 def check_faces_have_area(mesh: pv.PolyData, block: int = 1 << 16) -> None:
