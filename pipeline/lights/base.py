@@ -16,6 +16,7 @@ import numpy as np
 from pydantic import Field
 from vtkmodules.vtkRenderingCore import vtkLight
 
+from pipeline.errors import short
 from pipeline.lighting.shading_point import LightSample
 from pipeline.lights.vtk_frame import VtkReading
 from pipeline.values.colors import WHITE
@@ -118,7 +119,10 @@ def to_frame(matrix: np.ndarray, point=None, direction=None) -> np.ndarray:
     if point is not None:
         return matrix[:3, :3] @ np.asarray(point, dtype=np.float64) + matrix[:3, 3]
     d = matrix[:3, :3] @ np.asarray(direction, dtype=np.float64)
-    return d / np.linalg.norm(d)
+    length = float(np.linalg.norm(d))
+    if not 0 < length < np.inf:  # a matrix that scales the direction to nothing (a zero scale) or without bound
+        raise ValueError(f"a transform maps a direction to {short(d.tolist())}, which has none (a scale of 0?)")
+    return d / length
 
 
 def vec3(v) -> tuple[float, float, float]:

@@ -16,6 +16,7 @@ from pipeline.plotting.actors import draws_shadows, ensure_normals_passed, warn_
 from pipeline.plotting.bind import AppliedMaterial
 from pipeline.plotting.shading import ActorShading
 from pipeline.shaders.compose import handed_lights
+from pipeline.shaders.composed import ComposedShader
 
 
 @dataclass
@@ -51,7 +52,7 @@ class Follower:
         if self.defaults.names and self.defaults.changed():  # a.prop.color = "red": the material's default too
             self._follow_property(renderer)
         if binding.shader.edges != self.shading.shows_edges():  # show_edges switched: VTK's edge uniforms come or go
-            binding.install(self.shading.compose(self.shading.lights(renderer)))
+            binding.install(self._with_edges_now())
         if self.shading.own_lights:
             try:
                 self._follow_lights(renderer)
@@ -60,6 +61,14 @@ class Follower:
                 if str(exc) != self.light_problem:
                     warnings.warn(f"{exc}; the last good lights are kept", RuntimeWarning, stacklevel=1)
                 self.light_problem = str(exc)
+
+    def _with_edges_now(self) -> ComposedShader:
+        """The installed shader again, under its own lights (the renderer's are followed next),
+        with VTK's edges as the property has them now: the last one no longer compiles."""
+        lights = list(self.applied.binding.shader.lights)
+        if not lights and get_model(self.shading.material.model).lights == "key":  # drawn dark
+            return self.shading.dark()
+        return self.shading.compose(lights)
 
     def _follow_property(self, renderer: vtkRenderer) -> None:
         """Re-read the fields the property gives; a value the model cannot take is a warning

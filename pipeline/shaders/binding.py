@@ -1,6 +1,7 @@
 """Install a composed shader on a VTK actor: replacements, uniforms, vertex attributes, float tables."""
 from __future__ import annotations
 
+import warnings
 from contextlib import contextmanager
 from dataclasses import replace
 from typing import Iterator
@@ -14,13 +15,21 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject
 from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import vtkShader, vtkTextureObject
 
-from pipeline.errors import ShaderCompileError
+from pipeline.errors import ShaderCompileError, short
 from pipeline.vtk_side.vtk_messages import captured_vtk_messages, message_text
 from pipeline.shaders.composed import ComposedShader
 
 
+#: The largest float32: a uniform beyond it would be infinite in the shader.
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
 def set_uniforms(uniforms, values: dict) -> None:
-    """Set ``sp_*`` values on a ``vtkUniforms``: floats, ints, 3-vectors (tuples) and float arrays (lists)."""
+    """Set ``sp_*`` values on a ``vtkUniforms``: floats, ints, 3-vectors (tuples) and float arrays
+    (lists). A value that is not finite in float32 is a ``ValueError``, and then none is set."""
+    for name, value in values.items():
+        if not np.all(np.abs(np.asarray(value, dtype=np.float64)) <= FLOAT32_MAX):
+            raise ValueError(f"the shader value {name} would be {short(value)}, not a finite float32")
     for name, value in values.items():
         if isinstance(value, tuple):
             uniforms.SetUniform3f(name, value)
@@ -136,9 +145,14 @@ class ShaderBinding:
             self._observers.append((mapper, mapper.AddObserver(vtkCommand.UpdateShaderEvent, self._table_binder(renderer))))
 
         def start(*_):
-            if on_render is not None:
-                on_render(renderer)
-            self.update_view(renderer)
+            try:
+                if on_render is not None:
+                    on_render(renderer)
+                self.update_view(renderer)
+            except Exception as exc:  # VTK would print a traceback and render on: say it in one line
+                message = "; ".join(line for line in str(exc).splitlines() if line.strip())
+                warnings.warn(f"apply_material: actor {actor_label(self.actor)}: {message}; the last good shader is kept",
+                              RuntimeWarning, stacklevel=1)
 
         tag = renderer.AddObserver("StartEvent", start)
         self._observers.append((renderer, tag))
@@ -180,6 +194,11 @@ class ShaderBinding:
         for table in self._tables:
             table.ReleaseGraphicsResources(table.GetContext())
         self._tables.clear()
+
+
+def actor_label(actor: vtkActor) -> str:
+    """An actor as messages name it: its PyVista name (``add_mesh(name=...)``), else its class."""
+    return repr(getattr(actor, "name", None) or type(actor).__name__)
 
 
 @contextmanager
