@@ -34,3 +34,11 @@ UNIT_DIRECTION_ARRAYS = ("curvature_max", "curvature_min")
 #: are this fraction of the data's bounding-box diagonal thick in radius: about 3 pixels when the
 #: data fills a 600-pixel view.
 TUBE_RADIUS = 0.005
+
+#: Shortest axis of ``texture_map``'s cylinder and sides of its plane (``point_u − origin``,
+#: ``point_v − origin``). VTK squares them (|a|², a cross product of two): below about 1e-154
+#: that underflows to 0 and VTK logs "Bad cylinder axis" or "Bad plane definition" and makes no
+#: coordinates. A coordinate is a distance over this length, so with coordinates within ±1e15
+#: (shadepipe's MAX_COORDINATE) it stays below 1e30, inside float32. Shadepipe's smallest mesh
+#: (MIN_EXTENT) is as long.
+SHORTEST_TEXTURE_AXIS = 1e-15

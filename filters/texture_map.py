@@ -6,12 +6,23 @@ import numpy as np
 import pyvista as pv
 from vtkmodules.vtkFiltersTexture import vtkTextureMapToCylinder, vtkTextureMapToPlane, vtkTextureMapToSphere
 
+from filters.constants import SHORTEST_TEXTURE_AXIS
+
 
 def _vector(value, name: str) -> tuple[float, float, float]:
     v = np.asarray(value, dtype=np.float64)
     if v.shape != (3,) or not np.isfinite(v).all():
         raise ValueError(f"texture_map {name} must be three finite numbers")
     return tuple(float(c) for c in v)
+
+
+def _long_enough(side: np.ndarray, what: str, start: str) -> None:
+    """Refuse a side of the projection shorter than :data:`~filters.constants.SHORTEST_TEXTURE_AXIS`."""
+    scale = float(np.abs(side).max())
+    length = scale * float(np.linalg.norm(side / scale)) if scale else 0.0  # scaled: no square underflows
+    if not length >= SHORTEST_TEXTURE_AXIS:
+        raise ValueError(f"texture_map {what} {length:.3g} from {start}; at least {SHORTEST_TEXTURE_AXIS:g} "
+                         "(texture coordinates are distances over that length)")
 
 
 def texture_map(mesh: pv.PolyData, plane: dict | None = None, sphere: dict | None = None,
@@ -40,6 +51,8 @@ def texture_map(mesh: pv.PolyData, plane: dict | None = None, sphere: dict | Non
             if set(params) != {"origin", "point_u", "point_v"}:
                 raise ValueError("texture_map plane takes origin, point_u and point_v together, or none of them")
             origin, pu, pv_ = (np.asarray(_vector(params[k], k)) for k in ("origin", "point_u", "point_v"))
+            _long_enough(pu - origin, "plane's point_u is", "its origin")
+            _long_enough(pv_ - origin, "plane's point_v is", "its origin")
             if np.linalg.norm(np.cross(pu - origin, pv_ - origin)) == 0:
                 raise ValueError("texture_map plane's point_u and point_v must not be in line with its origin")
             algorithm.SetOrigin(*origin)
@@ -60,8 +73,7 @@ def texture_map(mesh: pv.PolyData, plane: dict | None = None, sphere: dict | Non
             if set(params) != {"point1", "point2"}:
                 raise ValueError("texture_map cylinder takes point1 and point2 together, or neither")
             p1, p2 = _vector(params["point1"], "point1"), _vector(params["point2"], "point2")
-            if p1 == p2:
-                raise ValueError("texture_map cylinder's point1 and point2 must differ")
+            _long_enough(np.subtract(p2, p1), "cylinder's point2 is", "point1")
             algorithm.SetPoint1(*p1)
             algorithm.SetPoint2(*p2)
             algorithm.AutomaticCylinderGenerationOff()
