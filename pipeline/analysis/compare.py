@@ -29,6 +29,7 @@ from pipeline.files.outputs import write_bytes
 from pipeline.vtk_side.gl_checks import gl_renderer
 from pipeline.vtk_side.pixels import window_pixels
 from pipeline.scene.scene import Scene, load
+from pipeline.values.printable import printable
 
 #: Timing: rounds over all variants in turn (each round starts one variant further on, since a
 #: frame drawn first in a round runs 8–15 % slower: benchmarks/RESULTS.md), frames per variant
@@ -248,7 +249,7 @@ def error_map_png(path: Path, de_map: np.ndarray, title: str, top: float | None 
     fig, ax = plt.subplots(figsize=(w / 100 + 1.4, h / 100 + 0.5), dpi=100)
     cmap = matplotlib.colormaps["magma"].with_extremes(bad="#808080")
     shown = ax.imshow(np.ma.masked_invalid(de_map), cmap=cmap, vmin=0.0, vmax=top, interpolation="nearest")
-    ax.set_title(title, fontsize=9)
+    ax.set_title(printable(title), fontsize=9)
     ax.set_axis_off()
     fig.colorbar(shown, ax=ax, label="ΔE00 (CIEDE2000)", fraction=0.05, extend="max")
     _save(fig, path, inputs)
@@ -296,7 +297,7 @@ def table(run: Comparison) -> str:
     for v in run.variants:
         lo, hi = v.frame_ms_quartiles
         for o in v.objects:
-            rows.append(f"{v.name:18s} {o.label[:20]:20s} {o.mean:6.3f} {o.p95:7.3f} {o.max:7.2f} {v.frame_ms:9.2f} "
+            rows.append(f"{v.name:18s} {printable(o.label)[:20]:20s} {o.mean:6.3f} {o.p95:7.3f} {o.max:7.2f} {v.frame_ms:9.2f} "
                         f"({lo:5.2f}-{hi:5.2f}) {v.frame_cpu_ms:8.2f} {v.first_frame_ms:9.1f}  {o.reference}")
     used = dict.fromkeys(o.reference for v in run.variants for o in v.objects)
     rows += ["", f"ΔE00 over interior pixels. Frames: median wall clock and its quartiles, and the median CPU time of "

@@ -50,6 +50,7 @@ from pipeline.config import LoadedConfig, load_config
 from pipeline.errors import PipelineError, Problem
 from pipeline.scene.camera import Camera
 from pipeline.scene.scene import Scene, load
+from pipeline.values.printable import printable
 
 
 
@@ -131,11 +132,11 @@ class TuneResult:
             for t in o.trials:
                 mark = "*" if t is o.chosen else "=" if t is o.own else " "
                 passed = "" if t.error(m) <= self.max_error else "  over"
-                rows.append(f"{o.label[:20]:20s} {mark} {t.candidate.name:19s} {t.mean:6.3f} {t.p95:7.3f} {t.max:7.2f}  "
+                rows.append(f"{printable(o.label)[:20]:20s} {mark} {t.candidate.name:19s} {t.mean:6.3f} {t.p95:7.3f} {t.max:7.2f}  "
                             f"{_timing(t.timing)}{passed}")
         rows += ["", "tuned scene, drawn whole (* chosen, = the file's own; errors against the truth):"]
         for o, v in zip(self.objects, self.verified):
-            rows.append(f"  {o.label[:20]:20s} {v.candidate.name:19s} {m} {v.error(m):.3f} (file's own {o.own.error(m):.3f})")
+            rows.append(f"  {printable(o.label)[:20]:20s} {v.candidate.name:19s} {m} {v.error(m):.3f} (file's own {o.own.error(m):.3f})")
         if self.input_timing and self.tuned_timing:
             rows.append(f"  steady frame: input {_timing(self.input_timing)}; tuned {_timing(self.tuned_timing)} "
                         f"({self.tuned_timing.frame_ms / self.input_timing.frame_ms:.2f}x)")

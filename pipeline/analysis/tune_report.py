@@ -13,6 +13,7 @@ from pipeline.config.lines import load_yaml_with_lines
 from pipeline.config.load import load_data
 from pipeline.files.outputs import write_bytes
 from pipeline.scene.scene import load
+from pipeline.values.printable import printable
 
 #: The first line of a tuned file: how ``-o`` knows a file it may replace.
 HEADER = "# shadepipe tune"
@@ -111,7 +112,7 @@ def trade_plot_png(path: Path, result: TuneResult, index: int, inputs=()) -> Non
     ax.set_xlabel("steady frame time, ms")
     ax.set_ylabel(f"ΔE00 {m} against the truth")
     ax.set_yscale("symlog", linthresh=result.max_error / 4)  # linear near 0 (an exact candidate), log above
-    ax.set_title(f"{o.label} (labels: resolution or faces)", fontsize=9)
+    ax.set_title(f"{printable(o.label)} (labels: resolution or faces)", fontsize=9)
     ax.legend(fontsize=7)
     ax.grid(True, which="both", alpha=0.3)
     buffer = io.BytesIO()

@@ -7,6 +7,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
 
+from pipeline.values.printable import printable
+
 _PAD = 8  # pixels around and between cells
 _FONT = 13  # points at 72 dpi, i.e. pixels
 _MISSING = 200  # grey of a cell whose scene failed
@@ -19,6 +21,7 @@ def text_coverage(text: str, size: int = _FONT) -> np.ndarray:
     prop.SetColor(1, 1, 1)
     prop.SetBackgroundOpacity(0)
     image, dims = vtkImageData(), [0, 0]
+    text = "\n".join(printable(line) for line in text.split("\n"))  # line breaks kept, other controls shown
     if not text or not vtkTextRenderer().RenderString(prop, text, image, dims, 72):
         return np.zeros((size, 1))
     w, h, _ = image.GetDimensions()

@@ -8,6 +8,7 @@ float64 twins share).
 - :mod:`~pipeline.values.colormap`: colour by a data array through a colormap.
 - :mod:`~pipeline.values.fields`: ``StrictModel``, ``Vec3``, ``Direction``, ``ColorField`` and the magnitude limits.
 - :mod:`~pipeline.values.lazy_colour`: colour-science, imported on first use.
+- :mod:`~pipeline.values.printable`: names as drawn and printed, control characters escaped.
 - :mod:`~pipeline.values.rows`: row-wise vector arithmetic over (N, 3) arrays, shared by every float64 twin.
 
 May import: pipeline.errors.
