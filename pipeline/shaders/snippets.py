@@ -27,7 +27,10 @@ def srgb_code_steps() -> np.ndarray:
 
 
 def glsl_float(x: float) -> str:
-    """A GLSL literal that reads back as exactly ``x`` rounded to float32 (9 significant digits)."""
+    """A GLSL literal that reads back as exactly ``x`` rounded to float32 (9 significant digits);
+    ``ValueError`` for one float32 does not hold (GLSL has no literal for NaN or infinity)."""
+    if not abs(float(x)) <= float(np.finfo(np.float32).max):
+        raise ValueError(f"{x!r} is not a finite float32: it has no GLSL literal")
     text = f"{float(np.float32(x)):.9g}"
     return text if any(ch in text for ch in ".e") else text + ".0"
 
