@@ -108,20 +108,29 @@ PATHS = [
     ("objects", 0, "transform", "rotate"), ("objects", 0, "transform", "translate"), ("objects", 0, "material", "model"),
     ("objects", 0, "material", "shininess"), ("objects", 0, "material", "specular"), ("objects", 0, "material", "color"),
     ("objects", 0, "interpolation"), ("objects", 0, "two_sided"), ("objects", 0, "filters"),
-    ("objects", 0, "edges"), ("objects", 0, "lights"), ("objects", 0, "name"),
+    ("objects", 0, "edges"), ("objects", 0, "lights"), ("objects", 0, "name"), ("render", "spectral"),
+    ("objects", 0, "material", "fluorescence"),
 ]
 NUMBERS = st.one_of(
     st.integers(-(10**30), 10**30),
     st.floats(allow_nan=True, allow_infinity=True),
-    st.sampled_from([0, -1, 1, 3, 1e-300, 1e300, 5e-324, -5e-324, 1e308, 1e15, 16385, 2**31, 2**63]),
+    st.sampled_from([0, -1, 1, 3, 1e-300, 1e300, 5e-324, -5e-324, 1e308, 1.7e308, 1e15, 16385, 2**31, 2**63, 10**400]),
 )
 SCALARS = st.one_of(
     NUMBERS, st.booleans(), st.none(), st.text(max_size=12),
     st.sampled_from(["sphere", "cube", "plane", "cone", "torus", "lambert", "phong", "unlit", "gooch", "spot",
                      "point", "camera", "x" * 500, "red", "#ff8800", "\u00e9\u4e2d\U0001f600", "../../etc/passwd"]),
 )
+#: Sampled spectra as colours, a fluorescent dye and a spectral render's bands, any numbers in them.
+SAMPLES = st.fixed_dictionaries({"wavelengths": st.lists(NUMBERS, max_size=4), "values": st.lists(NUMBERS, max_size=4)})
+SPECTRA = st.one_of(
+    st.dictionaries(st.sampled_from(["spectrum", "reflectance", "illuminant"]), SAMPLES, min_size=1, max_size=1),
+    st.fixed_dictionaries({"absorption": SAMPLES, "emission": SAMPLES, "quantum_yield": NUMBERS}),
+    st.fixed_dictionaries({"bands": NUMBERS}, optional={"range": st.lists(NUMBERS, max_size=3)}),
+)
 VALUES = st.one_of(
     SCALARS,
+    SPECTRA,
     st.lists(NUMBERS, max_size=4),
     st.lists(SCALARS, max_size=3),
     st.dictionaries(st.sampled_from(["temperature", "type", "primitive", "model", "x", "file"]), SCALARS, max_size=2),
@@ -143,6 +152,11 @@ VALID = [
     (("camera",), {"projection": "parallel"}),
     (("render", "color_space"), "display"),
     (("render", "samples"), 4),
+    (("lights", 0, "color"), {"spectrum": {"wavelengths": [380, 730], "values": [1e308, 1.7e308]}}),
+    (("render", "spectral"), {"bands": 6}),
+    (("objects", 0, "material"), {"model": "lambert", "color": "black", "fluorescence": {
+        "absorption": {"wavelengths": [380, 420, 460], "values": [0, 0.8, 0]},
+        "emission": {"wavelengths": [470, 500, 540, 570], "values": [0, 1.7e308, 1.7e308, 0]}, "quantum_yield": 0.9}}),
 ]
 
 
@@ -204,7 +218,16 @@ def pipeline_texts(draw) -> str:
     return text
 
 
+#: The reported value cases, run every time: a lamp near 1e308 in a spectral render (a nan.0 shader
+#: before) and a 5,000-digit integer (a traceback before).
+HUGE_LAMP = ("render: {size: [40, 30], spectral: {bands: 6}}\nlights: [{type: directional, direction: [0, 0, -1], "
+             "color: {spectrum: {wavelengths: [380, 730], values: [1.0e+308, 1.7e+308]}}}]\n"
+             "objects: [{source: {primitive: sphere}}]\n")
+
+
 @FUZZ
+@example(text=HUGE_LAMP)
+@example(text="objects: [{source: {primitive: sphere, radius: " + "9" * 5000 + "}}]\n")
 @given(text=pipeline_texts())
 def test_any_pipeline_file(text):
     with tempfile.TemporaryDirectory() as tmp:
