@@ -93,3 +93,20 @@ def test_an_obj_index_past_int64_is_a_located_error(tmp_path, index):
     shown = index if len(index) <= 80 else index[:77] + "..."
     assert result.stderr == (f"{scene}:3 objects[0].source: cannot read mesh file {tmp_path / 't.obj'}: 1 face corner(s) "
                              f"name a vertex that does not exist, the first {shown} (the file has 3 vertices: indices 1..3)\n")
+
+
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), 1e39])
+def test_no_value_float32_does_not_hold_reaches_a_shader(value):
+    """The last guards between the values and the GPU: no ``nan.0`` literal (it failed to compile)
+    and no uniform set to what float32 makes infinite; a uniform dict with one is not set at all."""
+    from vtkmodules.vtkRenderingOpenGL2 import vtkOpenGLUniforms
+
+    from pipeline.shaders.binding import set_uniforms
+    from pipeline.shaders.snippets import glsl_float
+
+    with pytest.raises(ValueError, match="not a finite float32"):
+        glsl_float(value)
+    uniforms = vtkOpenGLUniforms()
+    with pytest.raises(ValueError, match=r"the shader value sp_b would be .*, not a finite float32"):
+        set_uniforms(uniforms, {"sp_a": 1.0, "sp_b": (0.0, value, 0.0)})
+    assert uniforms.GetNumberOfUniforms() == 0

@@ -7,7 +7,7 @@ from collections import Counter
 
 from benchmarks.mistakes import KNOWN_SURVIVORS, all_mutations, check, coverage
 
-AREAS = ["lighting", "lights", "composer", "detail", "spectral", "filters", "outputs"]
+AREAS = ["lighting", "lights", "composer", "detail", "spectral", "filters", "outputs", "hostile"]
 
 
 def test_every_mutation_matches_its_file_once_and_names_its_tests():

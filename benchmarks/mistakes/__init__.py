@@ -39,9 +39,9 @@ KNOWN_SURVIVORS: frozenset[str] = frozenset({
 
 
 def _areas():
-    from benchmarks.mistakes import composer, detail, filters, lighting, lights, outputs, spectral
+    from benchmarks.mistakes import composer, detail, filters, hostile, lighting, lights, outputs, spectral
 
-    return (lighting, lights, composer, detail, spectral, filters, outputs)
+    return (lighting, lights, composer, detail, spectral, filters, outputs, hostile)
 
 
 def all_mutations() -> list[Mutation]:

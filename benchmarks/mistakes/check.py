@@ -56,4 +56,4 @@ def main(areas: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:] or ["lighting", "lights", "composer", "detail", "spectral", "filters", "outputs"]))
+    sys.exit(main(sys.argv[1:] or ["lighting", "lights", "composer", "detail", "spectral", "filters", "outputs", "hostile"]))

@@ -99,8 +99,8 @@ MUTATIONS = [
     Mutation("plotter lights changed later written in linear colours in a display-mode material", BINDING,
              "values |= light.static_uniforms(i, color_space)", 'values |= light.static_uniforms(i, "linear")'),
     Mutation("view uniforms computed before the renderer's lights are followed (a frame late)", BINDING,
-             "            if on_render is not None:\n                on_render(renderer)\n            self.update_view(renderer)\n",
-             "            self.update_view(renderer)\n            if on_render is not None:\n                on_render(renderer)\n"),
+             "                if on_render is not None:\n                    on_render(renderer)\n                self.update_view(renderer)\n",
+             "                self.update_view(renderer)\n                if on_render is not None:\n                    on_render(renderer)\n"),
     # -- camera.py -------------------------------------------------------------------------------------
     Mutation("reference view matrix: x = z × up (the reference image turned 180°)", CAMERA,
              "x = np.cross(self.view_up, z)", "x = np.cross(z, self.view_up)"),

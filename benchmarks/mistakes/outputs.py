@@ -190,7 +190,7 @@ MUTATIONS = [
     Mutation("OBJ check: an index one past the end passes",
              "pipeline/files/obj_checks.py", "(indices > count)", "(indices > count + 1)"),
     Mutation("OBJ check: index 0 passes",
-             "pipeline/files/obj_checks.py", "bad = (indices == 0) | (indices > count)", "bad = (indices > count)"),
+             "pipeline/files/obj_checks.py", "bad = huge | (indices == 0) | (indices > count)", "bad = huge | (indices > count)"),
     # --- pipeline/files/off_checks.py --------------------------------------------------------
     Mutation("OFF check: a negative face count passes",
              "pipeline/files/off_checks.py", "if n_vertices < 0 or n_faces < 0:", "if n_vertices < 0:"),
