@@ -83,6 +83,10 @@ def apply_material(
     (``lighting=False``) no normals: it takes ``unlit`` only, any other model is a
     :class:`~pipeline.errors.PipelineError` naming ``lighting=False``, and switching lighting off
     later removes the material at the next render, with a ``RuntimeWarning`` (VTK draws it unlit).
+    An actor whose points are not all finite, or that is less than 1e-15 across, is a
+    :class:`~pipeline.errors.PipelineError` naming ``actor``, as a pipeline file's mesh is (VTK
+    would draw a blank picture). An error met while following the actor at a render is one
+    ``RuntimeWarning`` naming the actor, and the last good shader stays.
     Shadows (PyVista's ``enable_shadows``) are beyond local illumination: the actor is shaded
     without them, with a ``RuntimeWarning`` naming it, at the call or at the first render after
     they are switched on.
@@ -163,7 +167,8 @@ def add_mesh(
 ) -> pv.Actor:
     """``plotter.add_mesh`` with a shadepipe material; returns the actor as ``Plotter.add_mesh`` does.
 
-    ``filters`` are a pipeline file's ``filters:`` steps (``[{"clean": {}}, {"normals":
+    ``mesh`` is any PyVista or VTK dataset; a ``MultiBlock``'s blocks are combined, as a pipeline
+    file's ``.vtm`` is. ``filters`` are a pipeline file's ``filters:`` steps (``[{"clean": {}}, {"normals":
     {"crease_angle": 30}}]``), run in order on a copy of ``mesh`` (grids: their outer surface).
     As in a pipeline file, a lit model gets ``normals`` with its defaults when the filters
     left none, and ``interpolation="flat"`` explodes the faces. ``edges`` is a pipeline file's
