@@ -154,6 +154,8 @@ def _walk(node: yaml.Node, path: Path_, lines: dict[Path_, int], paths: dict[int
     lines.setdefault(path, node.start_mark.line + 1)
     if isinstance(node, yaml.MappingNode):
         for key_node, value_node in node.value:
+            if not isinstance(key_node, yaml.ScalarNode):  # refused when the data is constructed
+                continue
             child = path + (key_node.value,)
             lines[child] = key_node.start_mark.line + 1
             _walk(value_node, child, lines, paths)
