@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import warnings
 
+import numpy as np
+import pyvista as pv
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkRenderingOpenGL2 import vtkShadowMapPass
@@ -22,6 +24,8 @@ from vtkmodules.vtkRenderingCore import (
 )
 
 from pipeline.errors import PipelineError, Problem
+from pipeline.scene.sources import SourceError, check_points
+from pipeline.shaders.binding import actor_label
 
 
 def has_scalars(mapper) -> bool:
@@ -78,6 +82,26 @@ def check_actor(actor: vtkActor) -> None:
         raise PipelineError([Problem("apply_material", "actor", "the actor has no mapper: it draws no surface")])
 
 
+def check_actor_points(actor: vtkActor, impostor: str | None) -> None:
+    """Refuse an actor's points as a pipeline file's mesh is refused (non-finite, or too small to
+    draw: VTK would draw a blank picture); points drawn as spheres (``impostor``) need no extent."""
+    mapper = actor.GetMapper()
+    if mapper.GetInputAlgorithm() is not None:
+        mapper.GetInputAlgorithm().Update()  # PyVista's mapper input is empty until its pipeline runs
+    data = mapper.GetInput()
+    if data is None or not data.GetNumberOfPoints():
+        return
+    try:
+        points = pv.wrap(data)
+        if impostor == "sphere":
+            if not np.isfinite(np.asarray(points.points)).all():
+                raise SourceError("the mesh has point(s) with non-finite coordinates")
+        else:
+            check_points(points, "e.g. mesh.scale(...)")
+    except SourceError as exc:
+        raise PipelineError([Problem("apply_material", "actor", str(exc))]) from None
+
+
 def draws_shadows(renderer: vtkRenderer) -> bool:
     """Whether ``renderer`` renders through a shadow-map pass (PyVista's ``enable_shadows``)."""
     passes = [renderer.GetPass()]
@@ -95,9 +119,8 @@ def draws_shadows(renderer: vtkRenderer) -> bool:
 
 def warn_shadows(actor: vtkActor, model: str) -> None:
     """Shadows are beyond local illumination: say that this actor is shaded without them."""
-    name = getattr(actor, "name", None) or type(actor).__name__
     warnings.warn(f"apply_material: the renderer draws shadows (enable_shadows), and {model} is local illumination: "
-                  f"actor {name!r} is shaded as if nothing came between it and its lights", RuntimeWarning, stacklevel=2)
+                  f"actor {actor_label(actor)} is shaded as if nothing came between it and its lights", RuntimeWarning, stacklevel=2)
 
 
 def ensure_normals_passed(renderer: vtkRenderer) -> list[vtkLight]:

@@ -5,13 +5,14 @@ from __future__ import annotations
 from dataclasses import replace
 
 import pyvista as pv
+from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkMultiBlockDataSet
 from vtkmodules.vtkRenderingCore import VTK_PBR, vtkActor, vtkRenderer
 
 from pipeline.config.material import parse_settings
 from pipeline.errors import PipelineError, ShaderCompileError
 from pipeline.lighting import get_model
 from pipeline.plotting.actor_property import PropertyDefaults, taken_names
-from pipeline.plotting.actors import check_actor, draws_shadows, ensure_normals_passed, mesh_of, warn_shadows
+from pipeline.plotting.actors import check_actor, check_actor_points, draws_shadows, ensure_normals_passed, mesh_of, warn_shadows
 from pipeline.plotting.arguments import SOURCE, argument_error, check_interpolation, check_interpolation_space
 from pipeline.plotting.bind import AppliedMaterial, applied_to
 from pipeline.plotting.edge_lines import add_edge_lines
@@ -86,6 +87,10 @@ def apply_material(
     Points drawn as spheres (``render_points_as_spheres=True``) and lines drawn as tubes
     (``render_lines_as_tubes=True``) are shaded by the normals of VTK's impostors; plain points and
     lines are a :class:`~pipeline.errors.PipelineError` saying what to set ("Points and lines").
+    An actor whose points are not all finite, or that is less than 1e-15 across, is a
+    :class:`~pipeline.errors.PipelineError` naming ``actor``, as a pipeline file's mesh is (VTK
+    would draw a blank picture). An error met while following the actor at a render is one
+    ``RuntimeWarning`` naming the actor, and the last good shader stays.
     Shadows (PyVista's ``enable_shadows``) are beyond local illumination: the actor is shaded
     without them, with a ``RuntimeWarning`` naming it, at the call or at the first render after
     they are switched on.
@@ -94,6 +99,7 @@ def apply_material(
     """
     check_actor(actor)
     impostor = drawn_impostor(actor)
+    check_actor_points(actor, impostor)
     remove_material(actor)
     check_interpolation(interpolation)
     check_interpolation_space(interpolation_space)
@@ -169,7 +175,8 @@ def add_mesh(
 ) -> pv.Actor:
     """``plotter.add_mesh`` with a shadepipe material; returns the actor as ``Plotter.add_mesh`` does.
 
-    ``filters`` are a pipeline file's ``filters:`` steps (``[{"clean": {}}, {"normals":
+    ``mesh`` is any PyVista or VTK dataset; a ``MultiBlock``'s blocks are combined, as a pipeline
+    file's ``.vtm`` is. ``filters`` are a pipeline file's ``filters:`` steps (``[{"clean": {}}, {"normals":
     {"crease_angle": 30}}]``), run in order on a copy of ``mesh`` (grids: their outer surface).
     As in a pipeline file, a lit model gets ``normals`` with its defaults when the filters
     left none, and ``interpolation="flat"`` explodes the faces. ``edges`` is a pipeline file's
@@ -186,16 +193,17 @@ def add_mesh(
     check_interpolation(interpolation, "add_mesh")
     given = {"material": material, "filters": filters or [], "color_space": color_space} | _given(edges=edges)
     settings = parse_settings("add_mesh", given)
+    mesh = dataset(mesh)
     try:
-        surface = pv.wrap(mesh) if not filters and asks_for_impostors(mesh, add_mesh_kwargs) else \
-            shading_mesh(pv.wrap(mesh), settings.filters, settings.material, interpolation)[0]
+        surface = mesh if not filters and asks_for_impostors(mesh, add_mesh_kwargs) else \
+            shading_mesh(mesh, settings.filters, settings.material, interpolation)[0]
     except FilterError as exc:
         raise argument_error(f"filters[{exc.index}].{exc.name}", str(exc), "add_mesh") from None
     except SourceError as exc:
         raise argument_error("mesh", str(exc), "add_mesh") from None
     except MaterialInputError as exc:
         raise argument_error(f"material.{exc.field}", str(exc), "add_mesh") from None
-    if pv.wrap(mesh).active_scalars_name is None:  # arrays the filters added are not colours to map
+    if mesh.active_scalars_name is None:  # arrays the filters added are not colours to map
         surface.point_data.active_scalars_name = None
         surface.cell_data.active_scalars_name = None
     lit = get_model(settings.material.model).lights != "none"
@@ -213,6 +221,18 @@ def add_mesh(
         raise
     add_edge_lines(applied_to(actor), settings, surface, plotter.renderer)  # from the filtered mesh, at its crease angle
     return actor
+
+
+def dataset(mesh) -> pv.DataSet:
+    """:func:`add_mesh`'s ``mesh`` as a PyVista dataset, a ``MultiBlock``'s blocks combined (as a
+    pipeline file's ``.vtm``); anything else is a :class:`~pipeline.errors.PipelineError` naming ``mesh``."""
+    if isinstance(mesh, vtkMultiBlockDataSet):
+        mesh = pv.wrap(mesh).combine(merge_points=False)
+    if not isinstance(mesh, vtkDataSet):
+        what = "None" if mesh is None else f"a {type(mesh).__name__}"
+        raise argument_error("mesh", f"expected a PyVista or VTK dataset (pyvista.PolyData, a grid, a MultiBlock), got {what}",
+                             "add_mesh")
+    return pv.wrap(mesh)
 
 
 def _given(**arguments) -> dict:

@@ -8,6 +8,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkRenderingCore import vtkRenderer, vtkTextActor, vtkTextProperty, vtkTextRenderer
 
+from pipeline.values.printable import printable
+
 #: Pixels between a named position's text and the picture's edge, or a label and its object.
 MARGIN = 5
 
@@ -24,6 +26,7 @@ def text_property(size: int, rgb: tuple[float, float, float]) -> vtkTextProperty
 def text_coverage(text: str, size: int) -> np.ndarray:
     """``(h, w)`` float coverage in 0..1 of ``text``, row 0 at the top."""
     image, dims = vtkImageData(), [0, 0]
+    text = "\n".join(printable(line) for line in text.split("\n"))  # line breaks kept, other controls shown
     if not text or not vtkTextRenderer().RenderString(text_property(size, (1, 1, 1)), text, image, dims, 72):
         return np.zeros((size, 1))
     w, h, _ = image.GetDimensions()
