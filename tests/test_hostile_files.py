@@ -160,33 +160,27 @@ def test_obj_with_lines_loads_quietly(tmp_path):
     assert result.returncode == 0 and result.stderr == ""
 
 
-def test_an_off_header_promising_faces_its_bytes_cannot_hold_is_refused_by_count(tmp_path):
-    """A face needs four numbers ("3 0 1 2 "): a header promising 20 faces in a 100-byte file
-    is refused by the count, before any reader runs (one byte a face would let it through)."""
-    text = "OFF\n3 20 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
-    path = tmp_path / "short.off"
-    path.write_bytes((text + "#" * (100 - len(text) - 1) + "\n").encode())
-    assert len(path.read_bytes()) == 100
-    scene = tmp_path / "s.yaml"
-    scene.write_text("objects:\n  - source: {file: short.off}\n")
-    done = run_cli("validate", scene)
-    assert done.returncode == 2
-    assert done.stderr == (f"{scene}:2 objects[0].source: cannot read mesh file {path}: the header promises 3 vertices and 20 faces, more than "
-                           "the file's 100 bytes can hold (truncated or corrupt)\n"), done.stderr
+OFF_TEXT = "OFF\n3 20 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+LEGACY_HEAD = "# vtk DataFile Version 3.0\nshort\nASCII\nDATASET POLYDATA\nPOINTS 40 float\n"
 
 
-def test_a_legacy_ascii_header_promising_values_its_bytes_cannot_hold_is_refused_by_count(tmp_path):
-    """An ASCII value needs a digit and a separator: 40 points (120 values) in a 200-byte ASCII
-    file are refused by the count (one byte a value would let them through)."""
-    head = "# vtk DataFile Version 3.0\nshort\nASCII\nDATASET POLYDATA\nPOINTS 40 float\n"
-    path = tmp_path / "short.vtk"
-    path.write_bytes((head + "0 " * ((200 - len(head)) // 2)).encode()[:200].ljust(200, b" "))
+@pytest.mark.parametrize("name, data, promise", [
+    # a face needs four numbers ("3 0 1 2 "): 20 faces cannot fit in 100 bytes (one byte a face would)
+    ("short.off", (OFF_TEXT + "#" * (99 - len(OFF_TEXT)) + "\n").encode(), "3 vertices and 20 faces"),
+    # an ASCII value needs a digit and a separator: 120 values cannot fit in 200 bytes (one byte a value would)
+    ("short.vtk", (LEGACY_HEAD + "0 " * 100).encode()[:200], "120 values in its POINTS section"),
+])
+def test_a_header_promising_what_its_bytes_cannot_hold_is_refused_by_count(tmp_path, name, data, promise):
+    """Refused by the count, before any reader runs, at the least bytes each value needs."""
+    path = tmp_path / name
+    path.write_bytes(data)
+    assert len(data) in (100, 200)
     scene = tmp_path / "s.yaml"
-    scene.write_text("objects:\n  - source: {file: short.vtk}\n")
+    scene.write_text(f"objects:\n  - source: {{file: {name}}}\n")
     done = run_cli("validate", scene)
     assert done.returncode == 2
-    assert done.stderr == (f"{scene}:2 objects[0].source: cannot read mesh file {path}: the header promises 120 values in its POINTS section, "
-                           "more than the file's 200 bytes can hold (truncated or corrupt)\n"), done.stderr
+    assert done.stderr == (f"{scene}:2 objects[0].source: cannot read mesh file {path}: the header promises {promise}, more "
+                           f"than the file's {len(data)} bytes can hold (truncated or corrupt)\n"), done.stderr
 
 
 def nested_multiblock(folder, levels: int):
