@@ -113,5 +113,5 @@ def test_a_400_digit_temperature(tmp_path, capsys):
     path.write_text(f"objects:\n  - source: {{primitive: sphere}}\n    material: {{model: lambert, color: {{temperature: {'9' * 400}}}}}\n")
     assert main(["validate", str(path)]) == 2
     (err,) = capsys.readouterr().err.splitlines()
-    assert err.startswith(f"{path}:3 objects[0].material.color: temperature must be between 1000 and 40000 K, got 9999")
+    assert err.startswith(f"{path}:3 objects[0].material.color.temperature: a number too large: '9999") and "(400 digits" in err
     assert len(err) < 300

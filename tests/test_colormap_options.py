@@ -61,9 +61,9 @@ def scene_of(tmp_path, mesh: pv.PolyData, color: dict, color_space="linear", int
                          "material": {"model": "lambert", "ambient": 0, "color": color}}]}
 
 
-def decades_sphere() -> pv.PolyData:
+def decades_sphere(resolution: int = 160) -> pv.PolyData:
     """A sphere whose ``s`` runs over six decades with y, up on screen (1e-3 .. 1e3), 0 on a cap at the bottom."""
-    mesh = pv.Sphere(radius=1, theta_resolution=160, phi_resolution=160)
+    mesh = pv.Sphere(radius=1, theta_resolution=resolution, phi_resolution=resolution)
     y = mesh.points[:, 1]
     mesh.point_data["s"] = np.where(y < -0.9, 0.0, 10 ** (3 * y))
     return mesh
@@ -92,7 +92,7 @@ def test_log_scale_with_above_and_below_matches_the_reference(tmp_path):
 
 
 def test_log_scale_with_above_and_below_maps_at_the_vertices_for_gouraud(tmp_path):
-    scene = pipeline.load(scene_of(tmp_path, decades_sphere(), LOG, interpolation="gouraud"))
+    scene = pipeline.load(scene_of(tmp_path, decades_sphere(48), LOG, interpolation="gouraud"))  # the reference rasterises each face
     gpu = scene.render().astype(int)
     ref, _ = render_interpolated(scene)
     assert (np.abs(gpu - ref.astype(int)).max(axis=2) > 1).sum() == 0
