@@ -1,6 +1,6 @@
 """Contact sheet of the example scenes for README.md: every configs/*.yaml, labelled with its file name.
 
-    python3 benchmarks/gallery.py [-o benchmarks/gallery.png] [--columns 4] [--tile 240]
+    python3 benchmarks/gallery.py [-o benchmarks/gallery.png] [--columns 5] [--tile 184]
 
 Each scene is shown ``--tile`` pixels wide (its own aspect ratio), centred in a tile on
 a light grey sheet, its pipeline file's name beneath it.
@@ -53,7 +53,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("-o", "--output", type=Path, default=ROOT / "benchmarks" / "gallery.png")
     parser.add_argument("--columns", type=int, default=5)
-    parser.add_argument("--tile", type=int, default=192, help="tile width in pixels (the README keeps the sheet under 300 KB)")
+    parser.add_argument("--tile", type=int, default=184, help="tile width in pixels (the README keeps the sheet under 300 KB)")
     args = parser.parse_args()
     configs = sorted((ROOT / "configs").glob("*.yaml"))
     sheet = contact_sheet(configs, args.columns, args.tile)
