@@ -250,6 +250,9 @@ MUTATIONS = [
              "return colour.XYZ_to_Lab(illuminant=colour.CCS_ILLUMINANTS['CIE 1931 2 Degree Standard Observer']['D50'], XYZ=colour.sRGB_to_XYZ("),
     Mutation("ΔE00 summary: the 99th percentile reported as p95",
              "pipeline/reference/metric.py", "float(np.percentile(values, 95))", "float(np.percentile(values, 99))"),
+    Mutation("explode: 8-bit colours averaged to 0–255 floats (flat faces drawn white)",
+             "filters/explode.py", "values.dtype.kind == \"f\" or values.dtype == np.uint8 else np.float64",
+             "values.dtype.kind == \"f\" else np.float64"),
 ]
 
 COVERAGE = {
@@ -260,7 +263,8 @@ COVERAGE = {
     "filters/decimate.py": ["tests/test_filters_decimate.py", "tests/test_tune.py"],
     "filters/curvature.py": ["tests/test_filters_curvature.py", "tests/test_models_inputs.py", "tests/test_reference_gbuffer.py"],
     "filters/tangents.py": ["tests/test_models_inputs.py", "tests/test_surface_maps.py"],
-    "filters/explode.py": ["tests/test_models_inputs.py", "tests/test_filters_transform.py", "tests/test_interpolation.py"],
+    "filters/explode.py": ["tests/test_models_inputs.py", "tests/test_filters_transform.py", "tests/test_interpolation.py",
+                           "tests/test_pyvista_api.py"],
     "filters/elevation.py": ["tests/test_datasets.py", "tests/test_textures.py"],
     "filters/extract_surface.py": ["tests/test_datasets.py"],
     "filters/contour.py": ["tests/test_datasets.py"],

@@ -40,6 +40,9 @@ MUTATIONS = [
              "filters/texture_map.py", "if not length >= SHORTEST_TEXTURE_AXIS:", "if not length >= 0:"),
     Mutation("printable: control characters drawn as they are (matplotlib's glyph warnings)",
              "pipeline/values/printable.py", "ch if ch.isprintable() else repr(ch)[1:-1]", "ch"),
+    Mutation("lights changed later: the problem raised from the render callback (a traceback, a stale image)",
+             "pipeline/plotting/follow.py", "            except PipelineError as exc:  # a light set later",
+             "            except KeyError as exc:  # a light set later"),
 ]
 
 COVERAGE = {

@@ -89,6 +89,8 @@ MUTATIONS = [
     Mutation("fluorescence: the energy check reads the sRGB-encoded colour, not the linear one", FLUORESCENCE,
              "return spectra.uplift_basis() @ np.asarray(color.linear)",
              "return spectra.uplift_basis() @ np.asarray(color.encoded)"),
+    Mutation("spectral range: the observer's share of ȳ summed over the whole grid (no range is ever refused)",
+             SPECTRA, "return float(y[grid_rows(lo, hi)].sum() / y.sum())", "return float(y.sum() / y.sum())"),
 ]
 
 COVERAGE = {
